@@ -357,7 +357,7 @@ def arap(V, F, *, init="lscm", iterations=100, tol=1e-6, return_energies=False):
             from .weights import uniform_weights
 
             B = boundary_loop(F)
-            UV = harmonic_map(laplacian(uniform_weights(F, n=n)), B, map_to_circle(V, B))
+            UV = harmonic_map(laplacian(uniform_weights(F, n=n)), B, map_to_circle(V, B), V=V)
         else:
             raise ValueError(f"init must be 'lscm', 'tutte' or an (n, 2) array; got {init!r}")
     else:

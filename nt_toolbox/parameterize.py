@@ -264,7 +264,7 @@ def parameterize(V, F, *, method="harmonic", boundary=None, weights=None, on_fli
         elif on_flip == "fallback":
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore", DegenerateFaceWarning)
-                UV = harmonic_map(laplacian(mean_value_weights(V, F)), B, Z)
+                UV = harmonic_map(laplacian(mean_value_weights(V, F)), B, Z, V=V)
                 flips = int(sum(mask.sum() for mask in _folds(V, F, UV, method)[:2]))
             info["weights"] = "mean_value"
             info["fallback"] = True
@@ -300,4 +300,4 @@ def _solve(V, F, method, boundary, weights, on_flip, options, info):
     B = boundary_loop(F)
     Z = _boundary_positions(V, B, "circle" if boundary is None else boundary, bopts)
     W, info["weights"] = _weights(V, F, weights, options.get("clamp"))
-    return harmonic_map(laplacian(W), B, Z), B, Z
+    return harmonic_map(laplacian(W), B, Z, V=V), B, Z

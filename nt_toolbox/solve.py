@@ -26,6 +26,12 @@ one installed for the size of the problem (see :class:`HarmonicSolver`):
 
 The first three are optional: ``pip install nt_toolbox[fast]`` (and
 ``nt_toolbox[cholmod]`` once SuiteSparse is installed, see the README).
+
+Given the vertex positions (``V=``), the direct solvers order the unknowns
+by a geometric nested dissection (planes through the mesh's boxes, see
+``nt_toolbox._ordering``) instead of their graph partitioner: on large
+meshes the partitioner was most of the analysis, and the factorization with
+the cheaper order is 1.5 to 3 times faster (benchmarks/README.md).
 """
 
 import importlib
@@ -38,6 +44,7 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 from scipy.sparse import csgraph
 
+from ._ordering import geometric_ordering
 from ._validate import as_index_array, as_square_sparse, as_vertices
 
 __all__ = ["HarmonicSolver", "harmonic_map", "available_solvers", "SOLVERS"]
@@ -50,23 +57,29 @@ SOLVERS = ("pardiso", "cholmod", "amg", "superlu")
 # and SuperLU factor in a fraction of a second, PARDISO's thread start-up
 # dominates and CHOLMOD re-solves fastest (the slider); above, PARDISO is 2 to
 # 3x faster than CHOLMOD and SuperLU 10x slower, with 4 GB of fill at 1.15M
-# vertices. Past 250k free vertices AMG-CG (to 1e-10) beats SuperLU: 2.3 s
-# vs 5.5 s at 286k (bare), 4x in time and 3x in memory at 1.15M, so "auto"
-# takes it when neither PARDISO nor CHOLMOD is installed (pyamg is in
-# requirements.txt). Below, SuperLU is about as fast (0.7 s vs 0.5 s at 70k)
-# and its factorization makes the slider's re-solves cheap.
-_LARGE, _HUGE = 100_000, 250_000
+# vertices. Past 250k free vertices AMG-CG (to 1e-10) beats SuperLU with its
+# COLAMD order: 2.3 s vs 5.5 s at 286k (bare), 4x in time and 3x in memory at
+# 1.15M, so "auto" takes it when neither PARDISO nor CHOLMOD is installed
+# (pyamg is in requirements.txt). With the geometric order SuperLU is as fast
+# as AMG at 286k (2.0 s) and re-solves in a tenth of a second; it stays ahead
+# up to 600k free vertices, past which its 3 to 4 GB of fill is too much.
+_LARGE, _HUGE, _HUGE_GEOMETRIC = 100_000, 250_000, 600_000
 
 
-def _auto_order(n, spd):
+def _auto_order(n, spd, geometric=False):
     """Backends "auto" tries, best first, for an interior block of size n."""
     if not spd:
         return ("superlu", "pardiso") if n < _LARGE else ("pardiso", "superlu")
     if n < _LARGE:
         return ("cholmod", "superlu", "pardiso")
-    return ("pardiso", "cholmod", "amg", "superlu") if n >= _HUGE else \
-        ("pardiso", "cholmod", "superlu")
+    return ("pardiso", "cholmod", "amg", "superlu") if n >= (
+        _HUGE_GEOMETRIC if geometric else _HUGE) else ("pardiso", "cholmod", "superlu")
 
+
+_ORDERINGS = ("auto", "geometric", "solver")
+# "auto" orders by geometric nested dissection from this many free vertices
+# on (when V is given): below, METIS costs little and fills less.
+_GEOMETRIC_MIN = 50_000
 
 _MODULES = {"pardiso": "pypardiso", "cholmod": "sksparse.cholmod", "amg": "pyamg"}
 _PACKAGES = {"pardiso": "pypardiso", "cholmod": "scikit-sparse", "amg": "pyamg"}
@@ -122,11 +135,42 @@ def _singular(detail):
     )
 
 
-def _factor_superlu(A, spd):
+def _permuted(A, order):
+    """``A[order][:, order]`` of a CSR matrix with a symmetric pattern, as CSR."""
+    inv = np.empty_like(order)
+    inv[order] = np.arange(len(order))
+    P = A[order]
+    P.indices = inv[P.indices].astype(P.indices.dtype)
+    P.has_sorted_indices = False
+    P.sort_indices()
+    return P
+
+
+def _reordered(solve, order):
+    """``solve`` for ``A[order][:, order]``, turned into a solve for ``A``."""
+    def unpermuted(rhs):
+        out = np.empty_like(rhs)
+        out[order] = np.asarray(solve(np.asfortranarray(rhs[order]))).reshape(rhs.shape)
+        return out
+
+    return unpermuted
+
+
+def _factor_superlu(A, spd, order=None):
     # COLAMD in both modes: MMD_AT_PLUS_A, the textbook choice for symmetric
     # matrices, filled 2.3 times more at 288k vertices and took 14 times
-    # longer (benchmarks/README.md).
+    # longer (benchmarks/README.md). A geometric nested dissection, when
+    # given, beats both: 1.9 s against 5.8 s at 288k.
     try:
+        if spd and order is not None:
+            P = _permuted(A, order)  # symmetric: its CSR arrays are its CSC
+            lu = spla.splu(
+                sp.csc_matrix((P.data, P.indices, P.indptr), shape=P.shape),
+                permc_spec="NATURAL",
+                diag_pivot_thresh=0.0,
+                options={"SymmetricMode": True},
+            )
+            return _reordered(lu.solve, order)
         if spd:
             lu = spla.splu(
                 A.tocsc(),
@@ -141,8 +185,18 @@ def _factor_superlu(A, spd):
     return lu.solve
 
 
-def _factor_cholmod(A):
+def _factor_cholmod(A, order=None):
     cholmod = _module("cholmod")
+    if order is not None:
+        P = _permuted(A, order)  # symmetric: its CSR arrays are its CSC
+        P = sp.csc_matrix((P.data, P.indices, P.indptr), shape=P.shape)
+        try:
+            factor = cholmod.cholesky(P, ordering_method="natural")
+        except cholmod.CholmodNotPositiveDefiniteError:
+            raise _NotPositiveDefinite from None
+        if not (factor.D().min() > 0):
+            raise _NotPositiveDefinite
+        return _reordered(factor, order)
     A = A.tocsc()
     try:
         try:
@@ -190,13 +244,19 @@ def _pardiso_solver(mtype):
         del os.environ["PYPARDISO_MKL_RT"]
 
 
-def _factor_pardiso(A, spd):
+def _factor_pardiso(A, spd, order=None):
     pypardiso = _module("pardiso")
     ps = _pardiso_solver(2 if spd else 11)
+    if order is not None:  # iparm(5) = 1: use this fill-reducing order
+        ps.set_iparm(5, 1)
+        ps.perm = (order + 1).astype(np.int32)
+
     # User-set parameters: those are MKL's defaults for the matrix type,
     # except iparm(8) = 0, which drops the two steps of iterative refinement
     # MKL otherwise runs on every solve (they doubled the re-solve time and
     # are only needed when pivots are perturbed, which MKL then still does).
+    # Not iparm(24) = 10 (the two-level factorization, whose solves are twice
+    # as fast): it crashes once SuiteSparse's CHOLMOD is loaded in the process.
     settings = {1: 1, 2: 2, 8: 0, 10: 8 if spd else 13, 11: 0 if spd else 1,
                 13: 0 if spd else 1}
     for key, value in settings.items():
@@ -267,6 +327,19 @@ class HarmonicSolver:
     tol : float, optional
         Relative residual ``|A y - b| / |b|`` at which ``solver='amg'``
         stops (default 1e-10). The direct solvers ignore it.
+    V : (n, 3) or (n, 2) float array, optional
+        Vertex positions. They let the direct solvers order the unknowns by
+        a geometric nested dissection instead of the backend's graph
+        partitioner (see ``ordering``).
+    ordering : {'auto', 'geometric', 'solver'}, optional
+        Fill-reducing order of the free vertices for the direct solvers.
+        ``'geometric'`` cuts the mesh by planes through its boxes (needs
+        ``V``; a 0.5 s sort at 1.15M vertices, where PARDISO's METIS takes
+        3.4 s, for about 25% more fill); ``'solver'`` leaves it to the
+        backend (METIS for PARDISO and CHOLMOD, COLAMD for SuperLU).
+        ``'auto'`` (default) is ``'geometric'`` when ``V`` is given and there
+        are at least 50,000 free vertices, else ``'solver'``. ``'amg'``, and
+        SuperLU on a non-symmetric block, ignore it.
 
     Attributes
     ----------
@@ -278,18 +351,25 @@ class HarmonicSolver:
         Whether the interior block is symmetric.
     solver : str
         The backend used (never ``'auto'``).
+    ordering : str
+        The fill-reducing order used: ``'geometric'`` or ``'solver'``.
     factor_seconds : float
-        Wall time of the factorization (with the singularity probe).
+        Wall time of the factorization (with the ordering and the
+        singularity probe).
+    ordering_seconds : float
+        Of which the geometric ordering (0 for ``ordering='solver'``).
 
     Raises
     ------
     ValueError
-        Unknown or not installed ``solver``; ``'cholmod'`` or ``'amg'`` asked
-        for a non-symmetric or non-positive-definite block; a free vertex
+        Unknown or not installed ``solver``; unknown ``ordering``, or
+        ``'geometric'`` without ``V``; ``V`` of the wrong shape;
+        ``'cholmod'`` or ``'amg'`` asked for a non-symmetric or
+        non-positive-definite block; a free vertex
         with no edge (unreferenced by the faces, so its row of ``L`` is
         empty); a singular or numerically singular interior block.
     TypeError
-        ``solver`` not a string or ``tol`` not a number.
+        ``solver`` or ``ordering`` not a string or ``tol`` not a number.
 
     See Also
     --------
@@ -316,7 +396,7 @@ class HarmonicSolver:
     >>> UV2 = solver.solve(nt.map_to_square(V, B, shift=5))  # no refactoring  # doctest: +SKIP
     """
 
-    def __init__(self, L, B, *, solver="auto", tol=1e-10):
+    def __init__(self, L, B, *, solver="auto", tol=1e-10, V=None, ordering="auto"):
         if not isinstance(solver, str):
             raise TypeError(f"solver must be a string; got {type(solver).__name__}")
         if solver != "auto" and solver not in SOLVERS:
@@ -334,8 +414,24 @@ class HarmonicSolver:
                 f"installed (installed: {', '.join(available_solvers())}); "
                 "see `pip install nt_toolbox[fast]`"
             )
+        if not isinstance(ordering, str):
+            raise TypeError(f"ordering must be a string; got {type(ordering).__name__}")
+        if ordering not in _ORDERINGS:
+            raise ValueError(
+                f"ordering must be one of {{{', '.join(repr(o) for o in _ORDERINGS)}}}; "
+                f"got {ordering!r}"
+            )
         L = as_square_sparse(L, "L")
         n = L.shape[0]
+        if V is not None:
+            planar = np.ndim(V) == 2 and np.shape(V)[1] == 2
+            V = as_vertices(V, "V", dim=2 if planar else 3)
+            if len(V) != n:
+                raise ValueError(
+                    f"V must have one row per vertex of L, {n}; got {len(V)} rows"
+                )
+        elif ordering == "geometric":
+            raise ValueError("ordering='geometric' needs the vertex positions: pass V")
         B = as_index_array(B, n)
         if len(B) == 0:
             raise ValueError("B must fix at least one vertex; got an empty array")
@@ -364,16 +460,22 @@ class HarmonicSolver:
                     "face; remove unreferenced vertices first"
                 )
             start = time.perf_counter()
-            self._solve = self._factor(A, solver)
+            geometric = ordering == "geometric" or (
+                ordering == "auto" and V is not None and len(interior) >= _GEOMETRIC_MIN
+            )
+            self._solve = self._factor(A, solver, V[interior] if geometric else None)
             self.factor_seconds = time.perf_counter() - start
         else:
             self.solver = "superlu" if solver == "auto" else solver
-            self.factor_seconds = 0.0
+            self.ordering = "solver"
+            self.ordering_seconds = self.factor_seconds = 0.0
 
     # -- factorization ---------------------------------------------------
 
-    def _factor(self, A, solver):
+    def _factor(self, A, solver, X):
+        """Factor ``A``; ``X``: positions of its rows for a geometric order, or None."""
         spd_candidate = self.symmetric and bool(np.all(A.diagonal() > 0))
+        self.ordering, self.ordering_seconds = "solver", 0.0
         if solver in ("cholmod", "amg") and not self.symmetric:
             raise ValueError(
                 f"solver={solver!r} needs a symmetric interior block; this L is not "
@@ -388,11 +490,19 @@ class HarmonicSolver:
                     f"{floating.size} group(s) of free vertices, e.g. the one of "
                     f"vertex {v}, have no edge to a fixed vertex"
                 )
-            self.solver = "amg"
+            self.solver = "amg"  # CG keeps the matrix as it is: no ordering
             return _factor_amg(A, self.tol, maxiter=max(1000, 10 * int(np.sqrt(A.shape[0]))))
         if solver == "auto":
-            order = _auto_order(A.shape[0], spd_candidate)
-            solver = next(s for s in order if _module(s) is not None)
+            candidates = _auto_order(A.shape[0], spd_candidate, X is not None)
+            solver = next(s for s in candidates if _module(s) is not None)
+            if solver == "amg":
+                return self._factor(A, "amg", None)
+        order = None
+        if X is not None and (spd_candidate or solver == "pardiso"):
+            # SuperLU's LU of a non-symmetric block pivots: COLAMD stays.
+            start = time.perf_counter()
+            order = geometric_ordering(A.indptr, A.indices, X)
+            self.ordering, self.ordering_seconds = "geometric", time.perf_counter() - start
         if solver == "cholmod" and not spd_candidate:
             raise ValueError(
                 "solver='cholmod' needs a positive definite interior block; this one "
@@ -401,7 +511,7 @@ class HarmonicSolver:
         self.solver = solver
         if solver == "cholmod":
             try:
-                solve = _factor_cholmod(A)
+                solve = _factor_cholmod(A, order)
             except _NotPositiveDefinite:
                 raise ValueError(
                     "solver='cholmod': the interior block of L is not positive "
@@ -410,16 +520,16 @@ class HarmonicSolver:
                 ) from None
         elif solver == "pardiso":
             try:
-                ps, M = _factor_pardiso(A, spd_candidate)
+                ps, M = _factor_pardiso(A, spd_candidate, order)
             except _NotPositiveDefinite:
                 # Symmetric but not positive definite: general LU instead.
-                ps, M = _factor_pardiso(A, False)
+                ps, M = _factor_pardiso(A, False, order)
             weakref.finalize(self, ps.free_memory)
 
             def solve(rhs, ps=ps, M=M):
                 return ps.solve(M, np.asfortranarray(rhs))
         else:
-            solve = _factor_superlu(A, spd_candidate)
+            solve = _factor_superlu(A, spd_candidate, order)
         self._probe(A, solve)
         return solve
 
@@ -474,7 +584,7 @@ class HarmonicSolver:
         return Y
 
 
-def harmonic_map(L, B, Z, *, solver="auto", tol=1e-10):
+def harmonic_map(L, B, Z, *, solver="auto", tol=1e-10, V=None, ordering="auto"):
     """Fixed-boundary harmonic map: ``(L Y)_i = 0`` inside, ``Y[B] = Z``.
 
     Parameters
@@ -492,6 +602,11 @@ def harmonic_map(L, B, Z, *, solver="auto", tol=1e-10):
         :func:`available_solvers`.
     tol : float, optional
         Relative residual for ``solver='amg'`` (default 1e-10).
+    V : (n, 3) float array, optional
+        Vertex positions, for a geometric fill-reducing order on large
+        meshes (see :class:`HarmonicSolver`).
+    ordering : {'auto', 'geometric', 'solver'}, optional
+        See :class:`HarmonicSolver`.
 
     Returns
     -------
@@ -535,4 +650,4 @@ def harmonic_map(L, B, Z, *, solver="auto", tol=1e-10):
     Z = np.asarray(Z)
     if Z.ndim != 2 or Z.shape[1] != 2:
         raise ValueError(f"pass Z with shape (p, 2); got {Z.shape}")
-    return HarmonicSolver(L, B, solver=solver, tol=tol).solve(Z)
+    return HarmonicSolver(L, B, solver=solver, tol=tol, V=V, ordering=ordering).solve(Z)

@@ -130,6 +130,33 @@ def test_auto_order():
         assert "superlu" in nt_solve._auto_order(n, True)
 
 
+def test_auto_order_with_geometric_ordering():
+    # SuperLU with the geometric order stays ahead of AMG up to 600k free vertices
+    mid, huge = 400_000, 2_000_000
+    assert "amg" in nt_solve._auto_order(mid, True, False)
+    assert "amg" not in nt_solve._auto_order(mid, True, True)
+    assert nt_solve._auto_order(huge, True, True) == ("pardiso", "cholmod", "amg", "superlu")
+
+
+def test_auto_runs_amg_when_it_picks_it(nefertiti, monkeypatch):
+    """With only SciPy and pyamg, "auto" on a huge block runs conjugate gradients."""
+    require("amg")
+    V, F, B, L = nefertiti
+    monkeypatch.setattr(nt_solve, "_HUGE", 10)
+    monkeypatch.setattr(nt_solve, "_LARGE", 10)
+    real = nt_solve._module
+    monkeypatch.setattr(nt_solve, "_module",
+                        lambda name: real(name) if name in ("amg", "superlu") else None)
+    calls = []
+    factor_amg = nt_solve._factor_amg
+    monkeypatch.setattr(nt_solve, "_factor_amg", lambda *a, **k: calls.append(1) or factor_amg(*a, **k))
+    S = nt.HarmonicSolver(L, B, V=V)
+    assert (S.solver, S.ordering, len(calls)) == ("amg", "solver", 1)
+    Z = nt.map_to_circle(V, B)
+    np.testing.assert_allclose(S.solve(Z), nt.harmonic_map(L, B, Z, solver="superlu"),
+                               rtol=0, atol=1e-8)
+
+
 def test_available_solvers():
     names = nt.available_solvers()
     assert "superlu" in names

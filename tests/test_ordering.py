@@ -1,0 +1,217 @@
+"""Tests of the geometric nested-dissection ordering (nt_toolbox._ordering)
+and of its use by every direct solver backend.
+
+What a fill-reducing order must do: be a permutation, put a small separator
+last (removing the last vertices of the order splits the mesh into large
+pieces), and make the Cholesky factor much sparser than a random order does.
+The factorizations with it must give the same harmonic map as the backends'
+own orderings and as libigl.
+"""
+
+import numpy as np
+import pytest
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
+from scipy.sparse import csgraph
+
+import nt_toolbox as nt
+from nt_toolbox import solve as nt_solve
+from nt_toolbox._ordering import _high_bit, _morton_codes, geometric_ordering
+
+DIRECT = ["pardiso", "cholmod", "superlu"]
+
+
+def require(solver):
+    if solver not in nt.available_solvers():
+        pytest.skip(f"solver={solver!r} is not installed")
+
+
+def grid_graph(k, seed=0):
+    """The 5-point Laplacian of a k x k grid, vertices labelled at random."""
+    rng = np.random.default_rng(seed)
+    x, y = np.meshgrid(np.arange(k, dtype=float), np.arange(k, dtype=float))
+    X = np.column_stack([x.ravel(), y.ravel()])
+    n = k * k
+    idx = np.arange(n).reshape(k, k)
+    e = np.concatenate([np.c_[idx[:, :-1].ravel(), idx[:, 1:].ravel()],
+                        np.c_[idx[:-1].ravel(), idx[1:].ravel()]])
+    label = rng.permutation(n)
+    e, X2 = label[e], np.empty_like(X)
+    X2[label] = X
+    W = sp.coo_array((np.ones(len(e)), (e[:, 0], e[:, 1])), shape=(n, n))
+    W = (W + W.T).tocsr()
+    A = sp.csr_array(sp.diags_array(np.asarray(W.sum(axis=1)).ravel() + 0.1) - W)
+    return A, X2
+
+
+def fill(A, order):
+    """Entries of L + U of the unpivoted LU of A[order][:, order]."""
+    P = sp.csc_matrix(A[order][:, order])
+    lu = spla.splu(P, permc_spec="NATURAL", diag_pivot_thresh=0.0,
+                   options={"SymmetricMode": True})
+    return lu.L.nnz + lu.U.nnz
+
+
+def test_permutation_of_every_row():
+    A, X = grid_graph(20)
+    order = geometric_ordering(A.indptr, A.indices, X)
+    assert order.dtype == np.int64
+    assert np.array_equal(np.sort(order), np.arange(A.shape[0]))
+
+
+@pytest.mark.parametrize("X", [np.zeros((0, 3)), np.zeros((1, 3)), np.ones((5, 3))])
+def test_degenerate_positions_give_identity(X):
+    n = len(X)
+    A = sp.csr_array(sp.eye_array(n))
+    assert np.array_equal(geometric_ordering(A.indptr, A.indices, X), np.arange(n))
+
+
+def test_last_vertices_separate_the_grid():
+    """The top separator comes last: about k vertices cut a k x k grid in two."""
+    k = 40
+    A, X = grid_graph(k)
+    order = geometric_ordering(A.indptr, A.indices, X)
+    keep = np.ones(k * k, dtype=bool)
+    keep[order[-k:]] = False
+    sub = A[keep][:, keep]
+    ncomp, label = csgraph.connected_components(sub, directed=False)
+    sizes = np.bincount(label)
+    assert ncomp >= 2
+    assert np.sort(sizes)[-2] >= 0.3 * k * k  # two big, balanced halves
+
+
+def test_fill_far_below_a_random_order_and_close_to_colamd():
+    A, X = grid_graph(60)
+    order = geometric_ordering(A.indptr, A.indices, X)
+    ours = fill(A, order)
+    rand = fill(A, np.random.default_rng(1).permutation(A.shape[0]))
+    colamd = spla.splu(sp.csc_matrix(A), permc_spec="COLAMD", diag_pivot_thresh=0.0,
+                       options={"SymmetricMode": True})
+    assert ours < 0.2 * rand
+    assert ours < 1.2 * (colamd.L.nnz + colamd.U.nnz)
+
+
+def test_mesh_fill_close_to_colamd(nefertiti):
+    """On nefertiti-dense (4,429 free vertices): 283k entries against 273k
+    for COLAMD and 5.1M for a random order. (On the 265 free vertices of
+    nefertiti it fills 20% more than COLAMD: "auto" uses it only on large
+    meshes.)"""
+    V, F = nt.load_mesh("nefertiti-dense")
+    B = nt.boundary_loop(F)
+    L = nt.laplacian(nt.cotangent_weights(V, F))
+    free = np.setdiff1d(np.arange(len(V)), B)
+    A = sp.csr_array(L[free][:, free])
+    order = geometric_ordering(A.indptr, A.indices, V[free])
+    lu = spla.splu(sp.csc_matrix(A), permc_spec="COLAMD", diag_pivot_thresh=0.0,
+                   options={"SymmetricMode": True})
+    ours = fill(A, order)
+    assert ours < 1.1 * (lu.L.nnz + lu.U.nnz)
+
+
+def test_morton_codes_split_the_longest_axis_first():
+    # x spans 8 times y: the three top bits split x, then x and y alternate.
+    X = np.array([[0.0, 0.0], [8.0, 1.0], [7.9, 0.0], [0.1, 0.9]])
+    code = _morton_codes(X, bits=4)
+    top = code >> (int(code.max()).bit_length() - 1)
+    assert top.tolist() == [0, 1, 1, 0]  # first bit: the x half
+    # Same cell in x, opposite y halves: they differ in a low bit only.
+    a = _morton_codes(np.array([[0.0, 0.0], [0.0, 1.0], [8.0, 0.0]]), bits=4)
+    assert (a[0] ^ a[1]) < (a[0] ^ a[2])
+
+
+def test_high_bit():
+    x = np.array([1, 2, 3, 4, 255, 256, 2**40 - 1, 2**40, 2**52 + 1, 2**62 - 1], dtype=np.int64)
+    expected = [int(v).bit_length() - 1 for v in x]
+    assert _high_bit(x).tolist() == expected
+
+
+# -- the solvers with it -------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def nef(nefertiti):
+    V, F = nefertiti
+    B = nt.boundary_loop(F)
+    return V, F, B, nt.laplacian(nt.cotangent_weights(V, F))
+
+
+@pytest.mark.parametrize("solver", DIRECT)
+def test_geometric_ordering_same_map(nef, solver):
+    require(solver)
+    igl = pytest.importorskip("igl")
+    V, F, B, L = nef
+    Z = nt.map_to_circle(V, B, spacing="arclength")
+    S = nt.HarmonicSolver(L, B, solver=solver, V=V, ordering="geometric")
+    assert S.ordering == "geometric"
+    UV = S.solve(Z)
+    ref = nt.HarmonicSolver(L, B, solver=solver, ordering="solver")
+    assert ref.ordering == "solver"
+    np.testing.assert_allclose(UV, ref.solve(Z), rtol=0, atol=1e-12)
+    np.testing.assert_allclose(UV, igl.harmonic(V, F, B, Z, 1), rtol=0, atol=1e-8)
+    assert np.array_equal(UV[B], Z)
+    # and the re-solve for the slider
+    Z5 = nt.map_to_square(V, B, shift=5)
+    np.testing.assert_allclose(S.solve(Z5), ref.solve(Z5), rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize("solver", ["pardiso", "superlu"])
+def test_geometric_ordering_nonsymmetric(nef, solver):
+    require(solver)
+    V, F, B, L = nef
+    P = sp.csr_array(sp.diags_array(1 / L.diagonal()) @ L)  # same map, not symmetric
+    S = nt.HarmonicSolver(P, B, solver=solver, V=V, ordering="geometric")
+    assert not S.symmetric
+    # PARDISO's LU takes the order; SuperLU's pivoting LU keeps COLAMD.
+    assert S.ordering == ("geometric" if solver == "pardiso" else "solver")
+    Z = nt.map_to_circle(V, B)
+    np.testing.assert_allclose(S.solve(Z), nt.harmonic_map(L, B, Z, solver="superlu"),
+                               rtol=0, atol=1e-10)
+
+
+def test_auto_ordering_threshold(nef, monkeypatch):
+    V, F, B, L = nef
+    assert nt.HarmonicSolver(L, B, V=V).ordering == "solver"  # 265 free vertices
+    monkeypatch.setattr(nt_solve, "_GEOMETRIC_MIN", 100)
+    assert nt.HarmonicSolver(L, B, V=V).ordering == "geometric"
+    assert nt.HarmonicSolver(L, B).ordering == "solver"  # no positions, no geometry
+    if "amg" in nt.available_solvers():
+        assert nt.HarmonicSolver(L, B, V=V, solver="amg").ordering == "solver"
+
+
+def test_harmonic_map_passes_the_ordering(nef):
+    V, F, B, L = nef
+    Z = nt.map_to_circle(V, B)
+    np.testing.assert_allclose(nt.harmonic_map(L, B, Z, V=V, ordering="geometric"),
+                               nt.harmonic_map(L, B, Z), rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize("solver", DIRECT)
+def test_geometric_ordering_still_detects_singular(solver):
+    require(solver)
+    k = 6
+    x, y = np.meshgrid(np.linspace(0, 1, k), np.linspace(0, 1, k))
+    V = np.column_stack([x.ravel(), y.ravel(), np.zeros(k * k)])
+    idx = np.arange(k * k).reshape(k, k)
+    a, b, c, d = idx[:-1, :-1].ravel(), idx[:-1, 1:].ravel(), idx[1:, 1:].ravel(), idx[1:, :-1].ravel()
+    F = np.concatenate([np.c_[a, b, c], np.c_[a, c, d]])
+    V2, F2 = np.vstack([V, V + [2.0, 0, 0]]), np.vstack([F, F + len(V)])
+    L = nt.laplacian(nt.cotangent_weights(V2, F2))
+    with pytest.raises(ValueError, match="singular"):
+        nt.HarmonicSolver(L, nt.boundary_loop(F), solver=solver, V=V2, ordering="geometric")
+
+
+def test_ordering_errors(nef):
+    V, F, B, L = nef
+    with pytest.raises(ValueError, match=r"ordering must be one of \{'auto', 'geometric', 'solver'\}; got 'metis'"):
+        nt.HarmonicSolver(L, B, ordering="metis")
+    with pytest.raises(TypeError, match="ordering must be a string; got int"):
+        nt.HarmonicSolver(L, B, ordering=1)
+    with pytest.raises(ValueError, match="ordering='geometric' needs the vertex positions: pass V"):
+        nt.HarmonicSolver(L, B, ordering="geometric")
+    with pytest.raises(ValueError, match=rf"V must have one row per vertex of L, {len(V)}; got 10 rows"):
+        nt.HarmonicSolver(L, B, V=V[:10])
+    with pytest.raises(ValueError, match=r"pass V with shape \(n, 3\)"):
+        nt.HarmonicSolver(L, B, V=V[:, :1])
+    bad = V.copy()
+    bad[3, 0] = np.nan
+    with pytest.raises(ValueError, match="V must be finite"):
+        nt.HarmonicSolver(L, B, V=bad)
