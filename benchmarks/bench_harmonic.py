@@ -97,11 +97,12 @@ def run_nt(V, F, solver):
     t3 = clock()
     Z = nt.map_to_circle(V, B, spacing="arclength")
     t4 = clock()
-    S = nt.HarmonicSolver(L, B, solver=solver)
+    S = nt.HarmonicSolver(L, B, solver=solver, V=V)
     UV = S.solve(Z)
     t5 = clock()
     st.update(time=t5 - t0, weights=t1 - t0, laplacian=t2 - t1, boundary=t3 - t2,
-              placement=t4 - t3, solve=t5 - t4, factor=S.factor_seconds, used=S.solver)
+              placement=t4 - t3, solve=t5 - t4, factor=S.factor_seconds, used=S.solver,
+              ordering=S.ordering, ordering_seconds=S.ordering_seconds)
     return st, (UV, L, B, Z)
 
 
@@ -112,14 +113,26 @@ def interior_system(V, F):
     free = np.ones(len(V), bool)
     free[B] = False
     L_I = L[free]
-    return L_I[:, free].tocsr(), np.asfortranarray(-(L_I[:, B] @ Z))
+    return L_I[:, free].tocsr(), np.asfortranarray(-(L_I[:, B] @ Z)), V[free]
 
 
-def run_bare(A, rhs, solver):
-    """Factor + solve with the backend's own API, nothing else."""
+def run_bare(A, rhs, solver, X=None):
+    """Factor + solve with the backend's own API, nothing else.
+
+    With ``X`` (positions of the rows), the backend gets the package's
+    geometric order, computed before the clock: the factor + solve that
+    HarmonicSolver(..., V=V) wraps."""
     import scipy.sparse as sp
     import scipy.sparse.linalg as spla
 
+    order = None
+    if X is not None:
+        from nt_toolbox._ordering import geometric_ordering
+
+        order = geometric_ordering(A.indptr, A.indices, X)
+        if solver != "pardiso":  # natural order on the permuted block
+            A = A[order][:, order].tocsr()
+            rhs = np.asfortranarray(rhs[order])
     if solver == "pardiso":
         import pypardiso
 
@@ -128,6 +141,9 @@ def run_bare(A, rhs, solver):
         ps = pypardiso.PyPardisoSolver(mtype=2)  # (its search for MKL is not timed)
         for key, value in {1: 1, 2: 2, 8: 0, 10: 8, 11: 0, 13: 0}.items():
             ps.set_iparm(key, value)
+        if order is not None:
+            ps.set_iparm(5, 1)
+            ps.perm = (order + 1).astype(np.int32)
         t0 = clock()
         ps.factorize(M)
         x = ps.solve(M, rhs)
@@ -136,7 +152,7 @@ def run_bare(A, rhs, solver):
 
         C = A.tocsc()
         t0 = clock()
-        x = cholesky(C, ordering_method="metis")(rhs)
+        x = cholesky(C, ordering_method="metis" if order is None else "natural")(rhs)
     elif solver == "amg":
         import pyamg
 
@@ -149,8 +165,8 @@ def run_bare(A, rhs, solver):
     else:
         C = A.tocsc()
         t0 = clock()
-        lu = spla.splu(C, permc_spec="COLAMD", diag_pivot_thresh=0.0,
-                       options={"SymmetricMode": True})
+        lu = spla.splu(C, permc_spec="COLAMD" if order is None else "NATURAL",
+                       diag_pivot_thresh=0.0, options={"SymmetricMode": True})
         x = lu.solve(rhs)
     t = clock() - t0
     return {"time": t, "residual": float(np.abs(A @ x - rhs).max())}
@@ -172,10 +188,30 @@ def run_dense(V, F):
     return {"time": clock() - t0}, UV
 
 
+def warm_up(method):
+    """One tiny solve with the method's backend before the clock: loads its
+    shared libraries (MKL: 0.1 to 0.3 s) and starts its threads, as the
+    imports are done before the clock for every method, libigl included."""
+    solver = method.split(":")[1].partition("+")[0] if ":" in method else None
+    if solver is None:
+        return
+    k = 4
+    x, y = np.meshgrid(np.linspace(0, 1, k), np.linspace(0, 1, k))
+    V = np.column_stack([x.ravel(), y.ravel(), np.zeros(k * k)])
+    i = np.arange(k * k).reshape(k, k)
+    a, b, c, d = i[:-1, :-1].ravel(), i[:-1, 1:].ravel(), i[1:, 1:].ravel(), i[1:, :-1].ravel()
+    F = np.concatenate([np.c_[a, b, c], np.c_[a, c, d]])
+    B = nt.boundary_loop(F)
+    L = nt.laplacian(nt.cotangent_weights(V, F))
+    for s in ([solver] if solver != "auto" else nt.available_solvers()):
+        nt.HarmonicSolver(L, B, solver=s, V=V, ordering="geometric" if s != "amg" else "auto").solve(V[B, :2])
+
+
 def worker(spec):
     """Run one method on one mesh and print a JSON line."""
     level, method = spec["level"], spec["method"]
     nt.available_solvers()  # import the backends before the clock (pypardiso: 1.2 s)
+    warm_up(method)
     V, F = mesh(level)
     out = {"level": level, "method": method, "n": len(V), "m": len(F),
            "rss_before_mb": maxrss_mb()}
@@ -194,9 +230,10 @@ def worker(spec):
             res["err_vs_igl"] = float(np.abs(UV - ref).max())
             res["boundary_exact"] = bool(np.array_equal(UV[B], Z))
     elif method.startswith("bare:"):
-        A, rhs = interior_system(V, F)
+        A, rhs, X = interior_system(V, F)
         out["rss_before_mb"] = maxrss_mb()
-        res = run_bare(A, rhs, method[5:])
+        solver, _, geo = method[5:].partition("+")
+        res = run_bare(A, rhs, solver, X if geo else None)
     else:
         raise ValueError(f"unknown method {method!r}")
     out.update(res)
@@ -254,7 +291,7 @@ def slider(level, solvers):
     rows = []
     for s in solvers:
         t0 = clock()
-        S = nt.HarmonicSolver(L, B, solver=s)
+        S = nt.HarmonicSolver(L, B, solver=s, V=V)
         Y0 = S.solve(nt.map_to_square(V, B, shift=0))
         first = clock() - t0
         re = []
@@ -263,7 +300,7 @@ def slider(level, solvers):
             t1 = clock()
             Y = S.solve(Z)
             re.append(clock() - t1)
-        fresh = nt.HarmonicSolver(L, B, solver=s).solve(Z)
+        fresh = nt.HarmonicSolver(L, B, solver=s, V=V).solve(Z)
         rows.append({"solver": S.solver, "requested": s, "n": len(V), "first": first, "resolve": min(re),
                      "ratio": min(re) / first, "same_as_fresh": float(np.abs(Y - fresh).max()),
                      "moved": float(np.abs(Y - Y0).max())})
@@ -358,19 +395,22 @@ def table(results):
             if "err_vs_igl" in r:
                 acc = f"{r['err_vs_igl']:.1e}" + (", B exact" if r.get("boundary_exact") else ", B NOT exact")
             label = name + (f" ({r['used']})" if r.get("used") and name.endswith(":auto") else "")
+            if r.get("ordering") == "geometric":
+                label += " +geo"
             lines.append(f"| {r['n']} | {r['m']} | {label} | {t:.2f} | {vs_igl} | {vs_bare} | "
                          f"{r['peak_mb']:.0f} | {acc} |")
     return "\n".join(lines)
 
 
 def stages_table(results):
-    lines = ["| n | method | weights | laplacian | boundary | placement | solve (factor) | boundary / solve |",
+    lines = ["| n | method | weights | laplacian | boundary | placement | solve (factor; of which ordering) "
+             "| boundary / solve |",
              "|---:|---|---:|---:|---:|---:|---:|---:|"]
     for r in results:
         if r["method"].startswith("nt:") and "solve" in r:
-            lines.append(f"| {r['n']} | {r['method']} | {r['weights']:.2f} | {r['laplacian']:.2f} | "
-                         f"{r['boundary']:.2f} | {r['placement']:.3f} | {r['solve']:.2f} ({r['factor']:.2f}) | "
-                         f"{r['boundary'] / r['solve']:.3f} |")
+            lines.append(f"| {r['n']} | {r['method']} ({r['used']}) | {r['weights']:.2f} | {r['laplacian']:.2f} | "
+                         f"{r['boundary']:.2f} | {r['placement']:.3f} | {r['solve']:.2f} ({r['factor']:.2f}; "
+                         f"{r.get('ordering_seconds', 0):.2f}) | {r['boundary'] / r['solve']:.3f} |")
     return "\n".join(lines)
 
 
@@ -477,9 +517,11 @@ def main(argv=None):
                 print(f"   {k:40s} {v:8.3f} s", flush=True)
         del V, F
         methods = ([] if a.no_igl else ["libigl"]) + [f"nt:{s}" for s in solvers] \
-            + [f"bare:{s}" for s in bare_solvers] + (["tour-dense"] if n <= a.dense_max else [])
+            + [f"bare:{s}" for s in bare_solvers] \
+            + [f"bare:{s}+geo" for s in bare_solvers if s != "amg"] \
+            + (["tour-dense"] if n <= a.dense_max else [])
         if a.superlu_max and n > a.superlu_max:
-            methods = [m for m in methods if not m.endswith(":superlu")]
+            methods = [m for m in methods if ":superlu" not in m]
         for m in methods:
             spec = {"level": level, "method": m,
                     "accuracy": (not a.no_igl) and m.startswith("nt:")

@@ -94,11 +94,14 @@ def geometric_ordering(indptr, indices, X):
     # An edge whose codes first differ at bit h crosses the splitting plane
     # of the box at level h; its endpoint on the upper side of the plane
     # (the larger code) joins that box's separator, or a larger box's when
-    # another of its edges crosses a larger box's plane.
-    h = np.where(mine > other, _high_bit(np.maximum(mine ^ other, 1)), -1)
-    level = np.full(n, -1, dtype=np.int64)
+    # another of its edges crosses a larger box's plane. The highest
+    # differing bit is increasing in the xor of the codes: the largest xor
+    # per row, then one bit length per vertex.
+    x = np.where(mine > other, mine ^ other, 0)
+    top = np.zeros(n, dtype=np.int64)
     full = counts > 0
-    level[full] = np.maximum.reduceat(h, indptr[:-1][full])
+    top[full] = np.maximum.reduceat(x, indptr[:-1][full])
+    level = np.where(top > 0, _high_bit(np.maximum(top, 1)), -1)
     # Sort key: a separator of the box at level h takes the largest code of
     # the box (its prefix then all ones) and comes after the box's
     # descendants, deeper separators first; vertices in no separator keep
