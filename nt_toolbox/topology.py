@@ -208,7 +208,9 @@ def _loops_and_euler(F):
     m = len(F)
     n = int(F.max()) + 1
     a = F.ravel()  # half-edge 3 f + k runs F[f, k] -> F[f, k+1] and leaves corner 3 f + k
-    b = F[:, [1, 2, 0]].ravel()
+    b = np.empty_like(F)
+    b[:, :2], b[:, 2] = F[:, 1:], F[:, 0]
+    b = b.ravel()
     h, key = _edge_groups(a, b, n)
     first = np.empty(3 * m, dtype=bool)
     first[:1] = True
@@ -232,7 +234,10 @@ def _loops_and_euler(F):
     # arrives at c (3 f + k - 1), to the corner its twin leaves; -1 at the
     # end of an open fan. Walks start where an open fan starts (a boundary
     # half-edge leaves the corner), else anywhere.
-    nxt = twin.reshape(m, 3)[:, [2, 0, 1]].ravel()
+    t3 = twin.reshape(m, 3)
+    nxt = np.empty_like(t3)  # columns 2, 0, 1 of t3 (copies: a fancy index is 5x slower)
+    nxt[:, 0], nxt[:, 1:] = t3[:, 2], t3[:, :2]
+    nxt = nxt.ravel()
     start = np.empty(n, dtype=np.int64)
     start[a] = np.arange(3 * m)
     start[src] = boundary
