@@ -463,8 +463,8 @@ def main(argv=None):
     p.add_argument("--bare", choices=["all", "fastest", "none"], default="all",
                    help="which bare factor+solve runs: every solver, or only pardiso/cholmod")
     p.add_argument("--superlu-max", type=int, default=300_000,
-                   help="run SuperLU (nt: and bare:) up to this many vertices (default 300000; "
-                        "at 1.15M it takes ~4 min and 4 GB here); 0: no limit")
+                   help="run the bare SuperLU factorizations up to this many vertices (default "
+                        "300000; at 1.15M COLAMD takes ~3 min and 4 GB here); 0: no limit")
     p.add_argument("--no-igl", action="store_true", help="skip libigl")
     p.add_argument("--dense-max", type=int, default=5000,
                    help="run the tour's dense solve up to this many vertices (default 5000)")
@@ -521,7 +521,7 @@ def main(argv=None):
             + [f"bare:{s}+geo" for s in bare_solvers if s != "amg"] \
             + (["tour-dense"] if n <= a.dense_max else [])
         if a.superlu_max and n > a.superlu_max:
-            methods = [m for m in methods if ":superlu" not in m]
+            methods = [m for m in methods if not m.startswith("bare:superlu")]
         for m in methods:
             spec = {"level": level, "method": m,
                     "accuracy": (not a.no_igl) and m.startswith("nt:")

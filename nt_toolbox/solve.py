@@ -22,7 +22,9 @@ one installed for the size of the problem (see :class:`HarmonicSolver`):
     accelerator is installed.
 ``"superlu"``
     SciPy's SuperLU, always available (COLAMD ordering; symmetric mode with
-    diagonal pivots for symmetric positive definite blocks).
+    diagonal pivots for symmetric positive definite blocks; with the
+    geometric order below and 250,000 free vertices or more, factored in
+    float32 and refined to float64 accuracy).
 
 The first three are optional: ``pip install nt_toolbox[fast]`` (and
 ``nt_toolbox[cholmod]`` once SuiteSparse is installed, see the README).
@@ -61,9 +63,13 @@ SOLVERS = ("pardiso", "cholmod", "amg", "superlu")
 # COLAMD order: 2.3 s vs 5.5 s at 286k (bare), 4x in time and 3x in memory at
 # 1.15M, so "auto" takes it when neither PARDISO nor CHOLMOD is installed
 # (pyamg is in requirements.txt). With the geometric order SuperLU is as fast
-# as AMG at 286k (2.0 s) and re-solves in a tenth of a second; it stays ahead
-# up to 600k free vertices, past which its 3 to 4 GB of fill is too much.
-_LARGE, _HUGE, _HUGE_GEOMETRIC = 100_000, 250_000, 600_000
+# as AMG at 286k (2.0 s) and re-solves in a tenth of a second; factored in
+# float32 and refined (_MixedPrecision) it stays ahead at 1.15M (10.5 s
+# against 16 to 19 s, 2.7 GB); past 1.2M free vertices its fill is too much.
+_LARGE, _HUGE, _HUGE_GEOMETRIC = 100_000, 250_000, 1_200_000
+# From this many free vertices SuperLU (with the geometric order) factors in
+# float32 and refines: 25% faster, a third less memory.
+_SINGLE_MIN = 250_000
 
 
 def _auto_order(n, spd, geometric=False):
@@ -156,21 +162,69 @@ def _reordered(solve, order):
     return unpermuted
 
 
-def _factor_superlu(A, spd, order=None):
+def _splu_spd(C, dtype=np.float64):
+    """SuperLU of a symmetric positive definite CSC block, in its given order."""
+    return spla.splu(C.astype(dtype, copy=False), permc_spec="NATURAL",
+                     diag_pivot_thresh=0.0, options={"SymmetricMode": True})
+
+
+class _MixedPrecision:
+    """Solve with a float32 LU, refined to float64 accuracy.
+
+    Each step solves for the float64 residual with the float32 factors; the
+    error shrinks by about cond(A) * 6e-8 per step (3 steps at 1.15M
+    vertices). The solve stops when the normwise backward error
+    ``|b - A x| / (|A| |x| + |b|)`` (max norms) is below 1e-14, as a float64
+    factorization's would be. If the steps stop gaining first (too
+    ill-conditioned for float32), the block is factored again in float64
+    and that factorization serves from then on.
+    """
+
+    steps = 10
+
+    def __init__(self, C):
+        self.C = C
+        self.norm = float(abs(C).sum(axis=0).max()) if C.nnz else 0.0  # symmetric: = inf-norm
+        self.lu32 = _splu_spd(C, np.float32)
+        self.lu64 = None
+
+    def __call__(self, rhs):
+        if self.lu64 is not None:
+            return self.lu64.solve(rhs)
+        x = self.lu32.solve(rhs.astype(np.float32)).astype(np.float64)
+        last = np.inf
+        for _ in range(self.steps):
+            r = rhs - self.C @ x
+            err = float(np.abs(r).max()) / max(
+                self.norm * float(np.abs(x).max()) + float(np.abs(rhs).max()), 1e-300)
+            if err <= 1e-14 or not np.isfinite(err):
+                break
+            if err > 0.5 * last:  # no longer converging
+                self.lu64 = _splu_spd(self.C)
+                self.lu32 = None
+                return self.lu64.solve(rhs)
+            last = err
+            x += self.lu32.solve(r.astype(np.float32))
+        return x
+
+
+def _factor_superlu(A, spd, order=None, single=False):
     # COLAMD in both modes: MMD_AT_PLUS_A, the textbook choice for symmetric
     # matrices, filled 2.3 times more at 288k vertices and took 14 times
     # longer (benchmarks/README.md). A geometric nested dissection, when
-    # given, beats both: 1.9 s against 5.8 s at 288k.
+    # given, beats both: 1.9 s against 5.8 s at 288k. ``single``: factor
+    # in float32 and refine (geometric order only), 9.2 s against 12.7 s and
+    # 2.7 GB against 4 GB at 1.15M vertices.
     try:
         if spd and order is not None:
             P = _permuted(A, order)  # symmetric: its CSR arrays are its CSC
-            lu = spla.splu(
-                sp.csc_matrix((P.data, P.indices, P.indptr), shape=P.shape),
-                permc_spec="NATURAL",
-                diag_pivot_thresh=0.0,
-                options={"SymmetricMode": True},
-            )
-            return _reordered(lu.solve, order)
+            C = sp.csc_matrix((P.data, P.indices, P.indptr), shape=P.shape)
+            if single:
+                try:
+                    return _reordered(_MixedPrecision(C), order)
+                except RuntimeError:  # a zero pivot in float32: try float64
+                    pass
+            return _reordered(_splu_spd(C).solve, order)
         if spd:
             lu = spla.splu(
                 A.tocsc(),
@@ -321,7 +375,8 @@ class HarmonicSolver:
         Sparse backend (see the module docstring). ``'auto'`` (default) takes
         the first installed of CHOLMOD, SuperLU, PARDISO below 100,000 free
         vertices, of PARDISO, CHOLMOD, SuperLU above (and AMG before SuperLU
-        above 250,000, where SuperLU is slower and needs gigabytes). A non-symmetric or
+        above 250,000 free vertices, or 1,200,000 with the geometric order,
+        where SuperLU is slower and needs gigabytes). A non-symmetric or
         non-positive-definite block (mean-value weights, or the opposite sign
         convention) goes to an LU: SuperLU's, or PARDISO's above 100,000.
     tol : float, optional
@@ -529,7 +584,8 @@ class HarmonicSolver:
             def solve(rhs, ps=ps, M=M):
                 return ps.solve(M, np.asfortranarray(rhs))
         else:
-            solve = _factor_superlu(A, spd_candidate, order)
+            solve = _factor_superlu(A, spd_candidate, order,
+                                    single=A.shape[0] >= _SINGLE_MIN)
         self._probe(A, solve)
         return solve
 

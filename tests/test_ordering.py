@@ -215,3 +215,66 @@ def test_ordering_errors(nef):
     bad[3, 0] = np.nan
     with pytest.raises(ValueError, match="V must be finite"):
         nt.HarmonicSolver(L, B, V=bad)
+
+
+# -- SuperLU in float32, refined ------------------------------------------------
+
+@pytest.fixture
+def mixed(monkeypatch):
+    """Every SuperLU factorization with the geometric order in mixed precision;
+    the _MixedPrecision objects made are collected."""
+    made = []
+
+    class Recorded(nt_solve._MixedPrecision):
+        def __init__(self, C):
+            super().__init__(C)
+            made.append(self)
+
+    monkeypatch.setattr(nt_solve, "_SINGLE_MIN", 0)
+    monkeypatch.setattr(nt_solve, "_MixedPrecision", Recorded)
+    return made
+
+
+def test_mixed_precision_superlu_is_float64_accurate(nef, mixed):
+    igl = pytest.importorskip("igl")
+    V, F, B, L = nef
+    Z = nt.map_to_circle(V, B, spacing="arclength")
+    UV = nt.harmonic_map(L, B, Z, solver="superlu", V=V, ordering="geometric")
+    assert len(mixed) == 1 and mixed[0].lu64 is None  # float32 factors were enough
+    ref = nt.harmonic_map(L, B, Z, solver="superlu", ordering="solver")
+    np.testing.assert_allclose(UV, ref, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(UV, igl.harmonic(V, F, B, Z, 1), rtol=0, atol=1e-8)
+
+
+def test_mixed_precision_backward_error(mixed):
+    A, X = grid_graph(30)
+    order = geometric_ordering(A.indptr, A.indices, X)
+    C = sp.csc_matrix(A[order][:, order])
+    solve = nt_solve._MixedPrecision(C)
+    b = np.random.default_rng(2).standard_normal((A.shape[0], 2))
+    x = solve(b)
+    err = np.abs(b - C @ x).max() / (abs(C).sum(axis=0).max() * np.abs(x).max() + np.abs(b).max())
+    assert err <= 1e-14
+    assert solve.lu64 is None
+
+
+def test_mixed_precision_falls_back_to_float64(mixed):
+    """Weights over 12 orders of magnitude: float32 factors cannot converge,
+    the block is factored again in float64 and the answer is exact."""
+    k = 30
+    A, X = grid_graph(k)
+    rng = np.random.default_rng(3)
+    W = sp.triu(sp.diags_array(A.diagonal()) - A, k=1).tocoo()
+    W = sp.coo_array((10.0 ** rng.uniform(-6, 6, W.nnz), (W.row, W.col)), shape=W.shape)
+    W = W + W.T
+    A = sp.csr_array(sp.diags_array(np.asarray(W.sum(axis=1)).ravel() * (1 + 1e-9)) - W)
+    order = geometric_ordering(A.indptr, A.indices, X)
+    C = sp.csc_matrix(A[order][:, order])
+    solve = nt_solve._MixedPrecision(C)
+    b = rng.standard_normal((A.shape[0], 1))
+    x = solve(b)
+    assert solve.lu64 is not None and solve.lu32 is None
+    ref = spla.splu(C, permc_spec="NATURAL", diag_pivot_thresh=0.0,
+                    options={"SymmetricMode": True}).solve(b)
+    np.testing.assert_allclose(x, ref, rtol=1e-12, atol=0)
+    np.testing.assert_array_equal(solve(b), ref)  # from then on, float64 only

@@ -131,7 +131,7 @@ def test_auto_order():
 
 
 def test_auto_order_with_geometric_ordering():
-    # SuperLU with the geometric order stays ahead of AMG up to 600k free vertices
+    # SuperLU with the geometric order (float32 + refinement) stays ahead of AMG up to 1.2M
     mid, huge = 400_000, 2_000_000
     assert "amg" in nt_solve._auto_order(mid, True, False)
     assert "amg" not in nt_solve._auto_order(mid, True, True)
