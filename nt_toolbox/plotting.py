@@ -5,9 +5,9 @@ this module except the widgets."""
 import numpy as np
 
 from ._validate import as_faces, as_vertices
-from .render import rasterize, view_matrix
+from .render import _edge_functions, _nearest_faces, view_matrix
 from .topology import edges
-from .texture import uv_to_pixel
+from .texture import _BLOCK, _bilinear_padded, _pad_edges, uv_to_pixel
 
 __all__ = [
     "TOUR_VIEW",
@@ -179,10 +179,10 @@ def plot_parameterization(UV, F, *, ax=None, color="tab:blue", linewidth=0.6, te
 class TexturedView:
     """A mesh rasterized once from a camera, to be textured through any UV.
 
-    The depth buffer, the barycentric coordinates of every pixel and the
-    shading depend on the mesh and the camera only; texturing through new
-    texture coordinates (the slider's new shift) then costs an interpolation
-    and a texture lookup per pixel.
+    The depth buffer, which face covers each pixel and the shading depend on
+    the mesh and the camera only; texturing through new texture coordinates
+    (the slider's new shift) then costs an interpolation and a bilinear
+    texture lookup per covered pixel.
 
     Parameters
     ----------
@@ -201,6 +201,15 @@ class TexturedView:
     supersample : int
         Rasterize at ``supersample`` times the resolution and average down
         (anti-aliasing).
+
+    Notes
+    -----
+    Every attribute interpolated over a face (texture coordinates, normals)
+    is an affine function of the pixel, ``a0 + ax * dx + ay * dy`` with
+    ``(dx, dy)`` the pixel's offset from the face's first corner: the view
+    keeps, per covered pixel of the supersampled raster, its face and that
+    offset (float32, small numbers), and per face the gradients of the
+    barycentric coordinates.
     """
 
     def __init__(self, V, F, *, elev=TOUR_VIEW["elev"], azim=TOUR_VIEW["azim"],
@@ -222,16 +231,55 @@ class TexturedView:
         half = np.abs(C[:, :2]).max() * 1.04 / zoom
         s = (big - 1) / (2 * half)
         P = np.column_stack([(C[:, 0] + half) * s, (half - C[:, 1]) * s, -C[:, 2]])
-        face, bary = rasterize(P, F, (big, big))
-        self._hit = np.flatnonzero(face.ravel() >= 0)
-        self._corners = F[face.ravel()[self._hit]]  # (k, 3) vertex indices per seen pixel
-        self._bary = bary.reshape(-1, 3)[self._hit]
+        face = _nearest_faces(P, F, big, big)
+        covered = face >= 0
+        self._hit = np.flatnonzero(covered)
+        self._face = face[self._hit]
+        py, px = np.divmod(self._hit, big)
+        T = P[F]
+        self._dx = (px - np.take(T[:, 0, 0], self._face)).astype(np.float32)
+        self._dy = (py - np.take(T[:, 0, 1], self._face)).astype(np.float32)
+        # gradients of the barycentric coordinates, (m, 3) each
+        _, G = _edge_functions(T)
+        self._gx, self._gy = G[:, :, 0], G[:, :, 1]
+        self._alpha = _block_mean(covered.reshape(1, big, big).astype(np.float32),
+                                  self.supersample)[0]
         if shading:
-            N = np.einsum("ij,ijk->ik", self._bary, (_vertex_normals(V, F) @ R.T)[self._corners])
-            N /= np.linalg.norm(N, axis=1, keepdims=True).clip(1e-12)
-            self._light = 0.35 + 0.65 * np.abs(N @ (_LIGHT / np.linalg.norm(_LIGHT)))
+            N = self._interpolate(_vertex_normals(V, F) @ R.T)  # (3, k) float32
+            L = _LIGHT / np.linalg.norm(_LIGHT)
+            dot, sq = N[0] * L[0], np.square(N[0])
+            for c in (1, 2):
+                dot += N[c] * L[c]
+                sq += np.square(N[c])
+            np.abs(dot, out=dot)
+            dot /= np.sqrt(sq, out=sq).clip(1e-12, out=sq)
+            dot *= 0.65
+            dot += 0.35
+            self._light = dot
         else:
             self._light = None
+
+    def _interpolate(self, A):
+        """Per-vertex values A (n, d) at every covered pixel: (d, k) float32."""
+        AF = A[self.F]  # (m, 3, d)
+        a0 = AF[:, 0, :].T.astype(np.float32)
+        ax = np.einsum("mj,mjd->dm", self._gx, AF).astype(np.float32)
+        ay = np.einsum("mj,mjd->dm", self._gy, AF).astype(np.float32)
+        out = np.empty((A.shape[1], len(self._face)), dtype=np.float32)
+        tmp = np.empty(_BLOCK, dtype=np.float32)
+        for s in range(0, len(self._face), _BLOCK):
+            f, dx, dy = (a[s:s + _BLOCK] for a in (self._face, self._dx, self._dy))
+            t = tmp[:len(f)]
+            for c in range(A.shape[1]):
+                o = out[c, s:s + _BLOCK]
+                np.take(ax[c], f, out=o, mode="clip")
+                o *= dx
+                np.take(ay[c], f, out=t, mode="clip")
+                t *= dy
+                o += t
+                np.take(a0[c], f, out=t, mode="clip")
+                o += t
+        return out
 
     def render(self, UV, texture):
         """The textured picture, an RGBA (size, size, 4) float array.
@@ -241,37 +289,49 @@ class TexturedView:
         UV : (n, 2) float array
             Texture coordinates, OBJ convention (see :func:`nt_toolbox.uv_to_pixel`).
         texture : (h, w) or (h, w, c) array with values in [0, 1]
+            Grey when ``c`` is 1, RGB from the first three channels otherwise.
         """
-        from scipy import ndimage
-
         UV = as_vertices(UV, "UV", dim=2)
         if len(UV) != self.n:
             raise ValueError(f"UV must have one row per vertex ({self.n}); got {len(UV)}")
-        tex = np.asarray(texture, dtype=np.float64)
+        tex = np.asarray(texture)
         if tex.ndim == 2:
             tex = tex[..., None]
-        if tex.ndim != 3 or tex.shape[0] < 1 or tex.shape[1] < 1:
-            raise ValueError(f"texture must have shape (h, w) or (h, w, c); got {np.shape(texture)}")
-        uv = np.einsum("ij,ijk->ik", self._bary, UV[self._corners])
-        rc = uv_to_pixel(uv, tex.shape)
-        cols = np.stack([ndimage.map_coordinates(tex[..., c], rc.T, order=1, mode="nearest")
-                         for c in range(min(tex.shape[2], 3))], axis=1)
-        if cols.shape[1] == 1:
-            cols = np.repeat(cols, 3, axis=1)
+        if tex.ndim != 3 or tex.shape[0] < 1 or tex.shape[1] < 1 or tex.shape[2] == 2:
+            raise ValueError(f"texture must have shape (h, w), (h, w, 1) or (h, w, c >= 3); "
+                             f"got {np.shape(texture)}")
+        tex = tex[..., : min(tex.shape[2], 3)]
+        # texture coordinates are affine over a face: interpolate (row, col) directly
+        r, c = self._interpolate(uv_to_pixel(UV, tex.shape))
+        cols = _bilinear_padded(_pad_edges(tex), tex.shape[0], tex.shape[1], r, c)
         if self._light is not None:
-            cols *= self._light[:, None]
+            cols *= self._light
+        np.clip(cols, 0, 1, out=cols)
         big, k = self.size * self.supersample, self.supersample
-        rgb = np.zeros((big * big, 3))
-        alpha = np.zeros(big * big)
-        rgb[self._hit] = np.clip(cols, 0, 1)
-        alpha[self._hit] = 1.0
-        # average k x k blocks (premultiplied by coverage), composite on the background
-        rgb = rgb.reshape(self.size, k, self.size, k, 3).mean(axis=(1, 3))
-        alpha = alpha.reshape(self.size, k, self.size, k).mean(axis=(1, 3))
+        # uncovered pixels take the background colour: the k x k average is
+        # then the coverage-weighted colour composited on the background
+        raster = np.empty((3, big * big), dtype=np.float32)
+        raster[:] = self.background.astype(np.float32)[:, None]
+        for ch in range(3):
+            raster[ch, self._hit] = cols[min(ch, len(cols) - 1)]
+        rgb = _block_mean(raster.reshape(3, big, big), k)
         out = np.empty((self.size, self.size, 4))
-        out[..., :3] = rgb + (1 - alpha[..., None]) * self.background
-        out[..., 3] = alpha
+        out[..., :3] = rgb.transpose(1, 2, 0)
+        out[..., 3] = self._alpha
         return out
+
+
+def _block_mean(A, k):
+    """Mean of the k x k blocks of A (c, k * h, k * w): (c, h, w)."""
+    if k == 1:
+        return A.copy()
+    out = A[:, 0::k, 0::k].copy()
+    for i in range(k):
+        for j in range(k):
+            if i or j:
+                out += A[:, i::k, j::k]
+    out *= 1.0 / (k * k)
+    return out
 
 
 def render_textured_mesh(V, F, UV, texture, *, elev=TOUR_VIEW["elev"], azim=TOUR_VIEW["azim"],

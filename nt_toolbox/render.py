@@ -14,7 +14,7 @@ from ._validate import as_faces
 
 __all__ = ["rasterize", "interpolate", "view_matrix"]
 
-_CHUNK = 4_000_000  # candidate pixels per chunk (about 200 MB of temporaries)
+_CHUNK = 4_000_000  # candidate pixels per chunk (bounds the temporaries)
 
 
 def view_matrix(elev=30.0, azim=-60.0, roll=0.0):
@@ -34,38 +34,153 @@ def view_matrix(elev=30.0, azim=-60.0, roll=0.0):
     return np.stack([right, up, toward])
 
 
+_EPS = -1e-9  # barycentric tolerance: pixel centres on an edge belong to both faces
+
+
 def _ranks(cnt):
     """0, 1, ..., cnt[0] - 1, 0, 1, ..., cnt[1] - 1, ...: rank within each run."""
     return np.arange(cnt.sum()) - np.repeat(np.cumsum(cnt) - cnt, cnt)
 
 
-def _span_candidates(fc, x, y, x0, x1, y0, bh):
-    """Candidate pixels of faces ``fc``, row by row, within each row's span.
+def _edge_functions(T):
+    """Per face, the barycentric coordinates as affine functions of the pixel.
 
-    On pixel row ``py`` the triangle covers ``[lo, hi]``, where its
-    non-horizontal edges cross the row; ``[lo - 1, hi + 1]`` (within the
-    bounding box) is a safe superset of the pixels the barycentric test
-    keeps. Candidates come face by face in row-major order, as the
-    bounding-box enumeration gives them, so ties resolve the same way.
+    Returns ``det`` (m,), the signed double area of the projected triangle,
+    and ``G`` (m, 3, 3) with ``l_k = G[:, k, 0] * px + G[:, k, 1] * py +
+    G[:, k, 2]`` (0 for degenerate faces).
+    """
+    x, y = T[:, :, 0], T[:, :, 1]
+    det = (x[:, 1] - x[:, 0]) * (y[:, 2] - y[:, 0]) - (x[:, 2] - x[:, 0]) * (y[:, 1] - y[:, 0])
+    d = np.where(det == 0, np.inf, det)
+    G = np.empty((len(T), 3, 3))
+    for k in range(3):  # l_k vanishes on the edge opposite corner k
+        i, j = (k + 1) % 3, (k + 2) % 3
+        G[:, k, 0] = (y[:, i] - y[:, j]) / d
+        G[:, k, 1] = (x[:, j] - x[:, i]) / d
+        G[:, k, 2] = (x[:, i] * y[:, j] - x[:, j] * y[:, i]) / d
+    return det, G
+
+
+def _row_spans(fc, G, x0, x1, y0, bh):
+    """Pixel spans of faces ``fc``: the pixel centres that pass the barycentric test.
+
+    On pixel row ``py`` each barycentric coordinate is an affine function
+    ``g * px + e`` of the column, so ``l >= eps`` bounds ``px`` from below
+    (``g > 0``) or from above (``g < 0``); a horizontal edge (``g = 0``)
+    bounds the rows only, and the bounding box already does. The span is
+    made of the integers between the largest lower and the smallest upper
+    bound, within the bounding box.
+
+    Returns
+    -------
+    rf, ry, xs, cnt : (s,) int64 arrays
+        Face, row, first column and length of each non-empty span, face by
+        face and row by row (the order of a row-major enumeration).
     """
     rf = np.repeat(fc, bh[fc])
-    ry = (y0[rf] + _ranks(bh[fc])).astype(np.float64)[:, None]
-    X, Y = x[rf], y[rf]  # (rows, 3): corners; edge k runs corner k -> k + 1
-    Xq, Yq = X[:, [1, 2, 0]], Y[:, [1, 2, 0]]
-    dy = Yq - Y
-    cross = (dy != 0) & (np.minimum(Y, Yq) <= ry) & (ry <= np.maximum(Y, Yq))
-    xc = X + (ry - Y) / np.where(dy != 0, dy, 1.0) * (Xq - X)
-    lo = np.where(cross, xc, np.inf).min(axis=1)
-    hi = np.where(cross, xc, -np.inf).max(axis=1)
-    xs = np.maximum(np.ceil(lo - 1), x0[rf])
-    xe = np.minimum(np.floor(hi + 1), x1[rf])
-    cnt = np.clip(xe - xs + 1, 0, None).astype(np.int64)
-    keep = cnt > 0
-    rf, xs, cnt = rf[keep], xs[keep].astype(np.int64), cnt[keep]
-    f = np.repeat(rf, cnt)
-    px = np.repeat(xs, cnt) + _ranks(cnt)
-    py = np.repeat(ry[keep, 0].astype(np.int64), cnt)
-    return f, px, py
+    ry = y0[rf] + _ranks(bh[fc])
+    lo = np.full(len(rf), -np.inf)
+    hi = np.full(len(rf), np.inf)
+    for k in range(3):
+        g, h, c = (np.take(G[:, k, i], rf) for i in range(3))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            bound = (_EPS - c - h * ry) / g
+        lo = np.maximum(lo, np.where(g > 0, bound, -np.inf))
+        hi = np.minimum(hi, np.where(g < 0, bound, np.inf))
+    xs = np.maximum(np.ceil(lo), x0[rf])
+    cnt = np.minimum(np.floor(hi), x1[rf]) - xs + 1
+    keep = np.flatnonzero(cnt > 0)
+    return rf[keep], ry[keep], xs[keep].astype(np.int64), cnt[keep].astype(np.int64)
+
+
+def _nearest_faces(P, F, h, w):
+    """The visible face at each pixel centre, flat (h * w,) int64, -1 where none.
+
+    The depth buffer holds one int64 key per pixel: the depth, scaled to
+    ``[0, 2**30]`` over the depth range of the faces and truncated, in the
+    high bits, the face index in the low 32 bits. A single scatter-min of
+    the candidates' keys then gives the nearest face, and among faces at
+    the same (quantized) depth the lowest index.
+    """
+    m = len(F)
+    if m >= 2**32:
+        raise ValueError(f"F must have fewer than 2**32 faces; got {m}")
+    T = P[F]  # (m, 3, 3)
+    x, y = T[:, :, 0], T[:, :, 1]
+    x0 = np.clip(np.ceil(x.min(1)), 0, w - 1).astype(np.int64)
+    x1 = np.clip(np.floor(x.max(1)), 0, w - 1).astype(np.int64)
+    y0 = np.clip(np.ceil(y.min(1)), 0, h - 1).astype(np.int64)
+    y1 = np.clip(np.floor(y.max(1)), 0, h - 1).astype(np.int64)
+    visible = (x.max(1) >= 0) & (x.min(1) <= w - 1) & (y.max(1) >= 0) & (y.min(1) <= h - 1)
+    bw = np.where(visible, x1 - x0 + 1, 0).clip(min=0)
+    bh = np.where(visible, y1 - y0 + 1, 0).clip(min=0)
+    counts = bw * bh
+    det, G = _edge_functions(T)
+    counts[det == 0] = 0
+    faces = np.flatnonzero(counts)
+    # scaled depth, an affine function of the pixel: zx * px + zy * py + zc
+    z = T[:, :, 2]
+    zmin = z[faces].min() if len(faces) else 0.0
+    span = z[faces].max() - zmin if len(faces) else 0.0
+    scale = 2.0**30 / span if span > 0 else 0.0
+    zx, zy, zc = np.einsum("mk,mki->im", (z - zmin) * scale, G)
+    empty = np.iinfo(np.int64).max  # above every key: depth <= 2**30 + rounding
+    best = np.full(h * w, empty, dtype=np.int64)
+
+    csum = np.cumsum(counts[faces])
+    start = 0
+    while start < len(faces):
+        # a chunk of whole faces whose candidates fit the budget
+        base = csum[start - 1] if start else 0
+        stop = int(np.searchsorted(csum, base + _CHUNK, side="right"))
+        stop = max(stop, start + 1)
+        fc = faces[start:stop]
+        if counts[fc].sum() > 4 * bh[fc].sum():  # wide faces: row spans, no test
+            rf, ry, xs, cnt = _row_spans(fc, G, x0, x1, y0, bh)
+            # candidate n of the chunk, k-th of its span (which starts at n0):
+            # pixel ry * w + xs + k, depth at xs + k
+            n = np.arange(cnt.sum())
+            n0 = np.cumsum(cnt) - cnt
+            f = np.repeat(rf, cnt)
+            pix = np.repeat(ry * w + xs - n0, cnt) + n
+            zr = np.take(zx, rf)
+            depth = np.repeat(zr * (xs - n0) + np.take(zy, rf) * ry + np.take(zc, rf), cnt)
+            depth += np.repeat(zr, cnt) * n
+        else:  # faces of a few pixels: whole bounding boxes, tested
+            cnt = counts[fc]
+            f = np.repeat(fc, cnt)
+            offs = _ranks(cnt)
+            px = x0[f] + offs % bw[f]
+            py = y0[f] + offs // bw[f]
+            inside = np.ones(len(f), dtype=bool)
+            for k in range(3):
+                inside &= (np.take(G[:, k, 0], f) * px + np.take(G[:, k, 1], f) * py
+                           + np.take(G[:, k, 2], f)) >= _EPS
+            f, px, py = f[inside], px[inside], py[inside]
+            depth = np.take(zx, f) * px + np.take(zy, f) * py + np.take(zc, f)
+            pix = py * w + px
+        key = depth.astype(np.int64)  # truncation: depth >= 0 up to rounding
+        key <<= 32
+        key |= f
+        np.minimum.at(best, pix, key)
+        start = stop
+    face = best & 0xFFFFFFFF
+    face[best == empty] = -1
+    return face
+
+
+def _barycentric(P, F, f, px, py):
+    """Barycentric coordinates (k, 3) of the pixel centres (px, py) in faces f."""
+    T = P[F]
+    x, y = T[:, :, 0], T[:, :, 1]
+    xa, ya = np.take(x[:, 0], f), np.take(y[:, 0], f)
+    x1, y1 = np.take(x[:, 1] - x[:, 0], f), np.take(y[:, 1] - y[:, 0], f)
+    x2, y2 = np.take(x[:, 2] - x[:, 0], f), np.take(y[:, 2] - y[:, 0], f)
+    d = x1 * y2 - x2 * y1
+    dx, dy = px - xa, py - ya
+    l1 = (dx * y2 - x2 * dy) / d
+    l2 = (x1 * dy - dx * y1) / d
+    return np.stack([1.0 - l1 - l2, l1, l2], axis=1)
 
 
 def rasterize(P, F, shape):
@@ -86,71 +201,23 @@ def rasterize(P, F, shape):
         Index of the visible face at each pixel centre, -1 where none.
     bary : (h, w, 3) float64 array
         Barycentric coordinates of the pixel centre in that face (0 where none).
+
+    Notes
+    -----
+    A pixel centre belongs to a face when its three barycentric coordinates
+    are >= -1e-9, so that centres on a shared edge are covered. Depth is
+    resolved per pixel (a z-buffer); among faces at equal depth the lowest
+    index wins.
     """
     P = np.asarray(P, dtype=np.float64)
     F = as_faces(F, len(P))
     h, w = int(shape[0]), int(shape[1])
-    best_depth = np.full(h * w, np.inf)
-    best_face = np.full(h * w, -1, dtype=np.int64)
-    best_bary = np.zeros((h * w, 3))
-    first = np.empty(h * w, dtype=np.int64)  # scratch: a winning candidate per pixel
-
-    T = P[F]  # (m, 3, 3)
-    x, y = T[:, :, 0], T[:, :, 1]
-    x0 = np.clip(np.ceil(x.min(1)), 0, w - 1).astype(np.int64)
-    x1 = np.clip(np.floor(x.max(1)), 0, w - 1).astype(np.int64)
-    y0 = np.clip(np.ceil(y.min(1)), 0, h - 1).astype(np.int64)
-    y1 = np.clip(np.floor(y.max(1)), 0, h - 1).astype(np.int64)
-    visible = (x.max(1) >= 0) & (x.min(1) <= w - 1) & (y.max(1) >= 0) & (y.min(1) <= h - 1)
-    bw = np.where(visible, x1 - x0 + 1, 0).clip(min=0)
-    bh = np.where(visible, y1 - y0 + 1, 0).clip(min=0)
-    counts = bw * bh
-    # signed double area of each projected triangle
-    det = (x[:, 1] - x[:, 0]) * (y[:, 2] - y[:, 0]) - (x[:, 2] - x[:, 0]) * (y[:, 1] - y[:, 0])
-    counts[det == 0] = 0
-
-    faces = np.flatnonzero(counts)
-    csum = np.cumsum(counts[faces])
-    start = 0
-    while start < len(faces):
-        # a chunk of whole faces whose candidates fit the budget
-        base = csum[start - 1] if start else 0
-        stop = int(np.searchsorted(csum, base + _CHUNK, side="right"))
-        stop = max(stop, start + 1)
-        fc = faces[start:stop]
-        if counts[fc].sum() > 4 * bh[fc].sum():  # wide faces: row spans
-            f, px, py = _span_candidates(fc, x, y, x0, x1, y0, bh)
-        else:  # faces of a few pixels: whole bounding boxes
-            cnt = counts[fc]
-            f = np.repeat(fc, cnt)
-            offs = _ranks(cnt)
-            px = x0[f] + offs % bw[f]
-            py = y0[f] + offs // bw[f]
-        # barycentric coordinates of the pixel centre
-        xa, ya = x[f, 0], y[f, 0]
-        d = det[f]
-        l1 = ((px - xa) * (y[f, 2] - ya) - (x[f, 2] - xa) * (py - ya)) / d
-        l2 = ((x[f, 1] - xa) * (py - ya) - (px - xa) * (y[f, 1] - ya)) / d
-        l0 = 1.0 - l1 - l2
-        eps = -1e-9
-        inside = (l0 >= eps) & (l1 >= eps) & (l2 >= eps)
-        f, px, py = f[inside], px[inside], py[inside]
-        lam = np.stack([l0[inside], l1[inside], l2[inside]], axis=1)
-        depth = np.einsum("ij,ij->i", lam, T[f, :, 2])
-        pix = py * w + px
-        # nearest candidate per pixel: a scatter-min into the depth buffer,
-        # then the candidates that reach it; ties go to the earliest
-        # candidate (lowest face, earlier chunk first), as a stable sort would
-        before = best_depth[pix]
-        np.minimum.at(best_depth, pix, depth)
-        win = np.flatnonzero((depth == best_depth[pix]) & (depth < before))
-        first[pix[win[::-1]]] = win[::-1]
-        win = win[first[pix[win]] == win]  # one winner per pixel: the earliest
-        pix = pix[win]
-        best_face[pix] = f[win]
-        best_bary[pix] = lam[win]
-        start = stop
-    return best_face.reshape(h, w), best_bary.reshape(h, w, 3)
+    face = _nearest_faces(P, F, h, w)
+    bary = np.zeros((h * w, 3))
+    hit = np.flatnonzero(face >= 0)
+    py, px = np.divmod(hit, w)
+    bary[hit] = _barycentric(P, F, face[hit], px, py)
+    return face.reshape(h, w), bary.reshape(h, w, 3)
 
 
 def interpolate(face, bary, F, values, *, fill=np.nan):

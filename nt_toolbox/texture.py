@@ -141,6 +141,75 @@ def uv_to_pixel(UV, shape):
     return np.column_stack([(1.0 - UV[:, 1]) * h - 0.5, UV[:, 0] * w - 0.5])
 
 
+_BLOCK = 65536  # points per block: the temporaries of a block stay in cache
+
+
+def _pad_edges(image):
+    """Channels of ``image`` (h, w, c) as float32 planes (c, (h + 1) * (w + 1)),
+    with one more row and column copying the last ones."""
+    h, w, nc = image.shape
+    pad = np.empty((nc, h + 1, w + 1), dtype=np.float32)
+    pad[:, :h, :w] = np.moveaxis(np.asarray(image), 2, 0)
+    pad[:, h, :w] = pad[:, h - 1, :w]
+    pad[:, :, w] = pad[:, :, w - 1]
+    return pad.reshape(nc, -1)
+
+
+def _bilinear(image, r, c):
+    """Bilinear interpolation of an image at (row, col) points, edges extended.
+
+    Equal to ``scipy.ndimage.map_coordinates(image[..., ch], [r, c],
+    order=1, mode="nearest")`` for each channel, to float32 rounding.
+
+    Parameters
+    ----------
+    image : (h, w, c) array
+    r, c : (k,) float arrays
+        Rows and columns, pixel centres at integers.
+
+    Returns
+    -------
+    (c, k) float32 array
+    """
+    h, w = image.shape[:2]
+    return _bilinear_padded(_pad_edges(image), h, w, r, c)
+
+
+def _bilinear_padded(pad, h, w, r, c):
+    """:func:`_bilinear` of the planes ``pad`` of :func:`_pad_edges`, by blocks
+    of points, with one gather per corner and channel."""
+    nc, k = len(pad), len(r)
+    out = np.empty((nc, k), dtype=np.float32)
+    for s in range(0, k, _BLOCK):
+        fr = np.clip(r[s:s + _BLOCK], 0, h - 1, dtype=np.float32)
+        fc = np.clip(c[s:s + _BLOCK], 0, w - 1, dtype=np.float32)
+        idx = fr.astype(np.intp)  # floor, as fr >= 0
+        j = fc.astype(np.intp)
+        fr -= np.floor(fr)  # fractional parts
+        fc -= np.floor(fc)
+        idx *= w + 1
+        idx += j
+        a = np.empty(len(idx), dtype=np.float32)
+        b = np.empty(len(idx), dtype=np.float32)
+        for ch in range(nc):
+            p, top = pad[ch], out[ch, s:s + _BLOCK]
+            # corner (i, j) of p; p[1:] gives (i, j + 1), p[w + 1:] (i + 1, j), ...
+            np.take(p, idx, out=top, mode="clip")
+            np.take(p[1:], idx, out=a, mode="clip")
+            a -= top
+            a *= fc
+            top += a  # row i, interpolated along the columns
+            np.take(p[w + 1:], idx, out=b, mode="clip")
+            np.take(p[w + 2:], idx, out=a, mode="clip")
+            a -= b
+            a *= fc
+            b += a  # row i + 1
+            b -= top
+            b *= fr
+            top += b
+    return out
+
+
 def pixel_to_uv(RC, shape):
     """Inverse of :func:`uv_to_pixel`."""
     RC = np.asarray(RC, dtype=np.float64)

@@ -99,7 +99,7 @@ def test_textured_view_retextures_without_rasterizing_again(monkeypatch):
     board = nt.checkerboard(16, 2)
     expected = nt.render_textured_mesh(V, F, V[:, :2], board, size=32, supersample=1, shading=False)
     view = nt.TexturedView(V, F, size=32, supersample=1, shading=False)
-    monkeypatch.setattr(plotting, "rasterize", lambda *a: pytest.fail("rasterized again"))
+    monkeypatch.setattr(plotting, "_nearest_faces", lambda *a: pytest.fail("rasterized again"))
     a = view.render(V[:, :2], board)
     b = view.render(np.column_stack([1 - V[:, 0], V[:, 1]]), board)  # mirrored texture
     np.testing.assert_allclose(a, expected)
@@ -109,19 +109,21 @@ def test_textured_view_retextures_without_rasterizing_again(monkeypatch):
         view.render(np.zeros((3, 2)), board)
 
 
-def test_row_spans_cover_every_pixel_of_the_bounding_box_test():
-    """The per-row span enumeration misses no pixel that the barycentric
-    test of the whole bounding box keeps (vertices on pixel centres too)."""
-    from nt_toolbox.render import _span_candidates
+def test_row_spans_are_the_pixels_of_the_barycentric_test():
+    """The row spans hold exactly the pixel centres whose barycentric
+    coordinates are all >= -1e-9 (vertices on pixel centres too), without
+    testing each pixel."""
+    from nt_toolbox.render import _edge_functions, _ranks, _row_spans
 
     rng = np.random.default_rng(3)
+    checked = 0
     for trial in range(50):
         P = rng.uniform(-5, 45, (3, 2))
         if trial % 2:
             P = np.round(P)
         x, y = P[None, :, 0], P[None, :, 1]
-        det = (x[0, 1] - x[0, 0]) * (y[0, 2] - y[0, 0]) - (x[0, 2] - x[0, 0]) * (y[0, 1] - y[0, 0])
-        if det == 0:
+        det, G = _edge_functions(np.column_stack([P, np.zeros(3)])[None])
+        if det[0] == 0:
             continue
         x0 = np.clip(np.ceil(x.min(1)), 0, 39).astype(np.int64)
         x1 = np.clip(np.floor(x.max(1)), 0, 39).astype(np.int64)
@@ -129,12 +131,18 @@ def test_row_spans_cover_every_pixel_of_the_bounding_box_test():
         y1 = np.clip(np.floor(y.max(1)), 0, 39).astype(np.int64)
         if x1[0] < x0[0] or y1[0] < y0[0]:
             continue
-        f, px, py = _span_candidates(np.array([0]), x, y, x0, x1, y0, y1 - y0 + 1)
-        # every pixel centre of the image, barycentric test as in rasterize
+        rf, ry, xs, cnt = _row_spans(np.array([0]), G, x0, x1, y0, y1 - y0 + 1)
+        assert (rf == 0).all() and (cnt > 0).all()
+        px, py = np.repeat(xs, cnt) + _ranks(cnt), np.repeat(ry, cnt)
+        # every pixel centre of the image, the barycentric test of the old rasterizer
         gy, gx = np.mgrid[0:40, 0:40].reshape(2, -1).astype(float)
         xa, ya = P[0]
-        l1 = ((gx - xa) * (P[2, 1] - ya) - (P[2, 0] - xa) * (gy - ya)) / det
-        l2 = ((P[1, 0] - xa) * (gy - ya) - (gx - xa) * (P[1, 1] - ya)) / det
+        l1 = ((gx - xa) * (P[2, 1] - ya) - (P[2, 0] - xa) * (gy - ya)) / det[0]
+        l2 = ((P[1, 0] - xa) * (gy - ya) - (gx - xa) * (P[1, 1] - ya)) / det[0]
         keep = (l1 >= -1e-9) & (l2 >= -1e-9) & (1 - l1 - l2 >= -1e-9)
         inside = set(zip(gy[keep].astype(int).tolist(), gx[keep].astype(int).tolist()))
-        assert inside <= set(zip(py.tolist(), px.tolist()))
+        spans = list(zip(py.tolist(), px.tolist()))
+        assert len(spans) == len(set(spans))  # no pixel twice
+        assert set(spans) == inside
+        checked += keep.any()
+    assert checked > 20
