@@ -7,7 +7,7 @@ import numpy as np
 from ._validate import as_faces, as_vertices
 from .render import _edge_functions, _nearest_faces, view_matrix
 from .topology import edges
-from .texture import _BLOCK, _bilinear_padded, _pad_edges, uv_to_pixel
+from .texture import _BLOCK, _bilinear_block, _pad_edges, uv_to_pixel
 
 __all__ = [
     "TOUR_VIEW",
@@ -206,10 +206,11 @@ class TexturedView:
     -----
     Every attribute interpolated over a face (texture coordinates, normals)
     is an affine function of the pixel, ``a0 + ax * dx + ay * dy`` with
-    ``(dx, dy)`` the pixel's offset from the face's first corner: the view
-    keeps, per covered pixel of the supersampled raster, its face and that
-    offset (float32, small numbers), and per face the gradients of the
-    barycentric coordinates.
+    ``(dx, dy)`` the offset of the pixel centre from the face's first
+    corner. The view keeps, for each covered pixel of the supersampled
+    raster, its face and that offset (float32, small numbers), and per face
+    the gradients of the barycentric coordinates; the work per pixel is done
+    by blocks that stay in the processor's cache.
     """
 
     def __init__(self, V, F, *, elev=TOUR_VIEW["elev"], azim=TOUR_VIEW["azim"],
@@ -225,60 +226,69 @@ class TexturedView:
         self.F, self.n = F, len(V)
         self.size, self.supersample = int(size), int(supersample)
         self.background = np.broadcast_to(np.asarray(background, dtype=np.float64), (3,))
-        big = self.size * self.supersample
+        k = self.supersample
+        big = self.size * k
         R = view_matrix(elev, azim, roll)
         C = (V - (V.min(0) + V.max(0)) / 2) @ R.T  # camera coords: right, up, toward
         half = np.abs(C[:, :2]).max() * 1.04 / zoom
         s = (big - 1) / (2 * half)
         P = np.column_stack([(C[:, 0] + half) * s, (half - C[:, 1]) * s, -C[:, 2]])
         face = _nearest_faces(P, F, big, big)
-        covered = face >= 0
-        self._hit = np.flatnonzero(covered)
-        self._face = face[self._hit]
-        py, px = np.divmod(self._hit, big)
+        hit = np.flatnonzero(face >= 0)
+        self._face = np.take(face, hit)
+        index = np.int32 if big * big < 2**31 else np.int64
+        py, px = np.divmod(hit.astype(index), index(big))
         T = P[F]
         self._dx = (px - np.take(T[:, 0, 0], self._face)).astype(np.float32)
         self._dy = (py - np.take(T[:, 0, 1], self._face)).astype(np.float32)
+        # the output pixel of each covered pixel, and the coverage of each output pixel
+        px //= k
+        py //= k
+        py *= self.size
+        py += px
+        self._pixel = py.astype(np.intp)
+        self._alpha = np.bincount(self._pixel, minlength=self.size**2) / k**2
+        self._back = (1 - self._alpha) * self.background[:, None]  # (3, size**2)
         # gradients of the barycentric coordinates, (m, 3) each
         _, G = _edge_functions(T)
         self._gx, self._gy = G[:, :, 0], G[:, :, 1]
-        self._alpha = _block_mean(covered.reshape(1, big, big).astype(np.float32),
-                                  self.supersample)[0]
+        self._light = None
         if shading:
-            N = self._interpolate(_vertex_normals(V, F) @ R.T)  # (3, k) float32
-            L = _LIGHT / np.linalg.norm(_LIGHT)
-            dot, sq = N[0] * L[0], np.square(N[0])
-            for c in (1, 2):
-                dot += N[c] * L[c]
-                sq += np.square(N[c])
-            np.abs(dot, out=dot)
-            dot /= np.sqrt(sq, out=sq).clip(1e-12, out=sq)
-            dot *= 0.65
-            dot += 0.35
-            self._light = dot
-        else:
-            self._light = None
+            L = (_LIGHT / np.linalg.norm(_LIGHT)).astype(np.float32)
+            N = self._coefficients(_vertex_normals(V, F) @ R.T)
+            self._light = light = np.empty(len(hit), dtype=np.float32)
+            for b, (f, dx, dy) in self._blocks():
+                n = [self._affine(N[c], f, dx, dy) for c in range(3)]
+                dot = n[0] * L[0] + n[1] * L[1] + n[2] * L[2]
+                norm = np.sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).clip(1e-12)
+                np.abs(dot, out=dot)
+                dot /= norm
+                dot *= 0.65
+                dot += 0.35
+                light[b] = dot
 
-    def _interpolate(self, A):
-        """Per-vertex values A (n, d) at every covered pixel: (d, k) float32."""
-        AF = A[self.F]  # (m, 3, d)
-        a0 = AF[:, 0, :].T.astype(np.float32)
-        ax = np.einsum("mj,mjd->dm", self._gx, AF).astype(np.float32)
-        ay = np.einsum("mj,mjd->dm", self._gy, AF).astype(np.float32)
-        out = np.empty((A.shape[1], len(self._face)), dtype=np.float32)
-        tmp = np.empty(_BLOCK, dtype=np.float32)
+    def _blocks(self):
+        """Slices of the covered pixels, with their faces and offsets."""
         for s in range(0, len(self._face), _BLOCK):
-            f, dx, dy = (a[s:s + _BLOCK] for a in (self._face, self._dx, self._dy))
-            t = tmp[:len(f)]
-            for c in range(A.shape[1]):
-                o = out[c, s:s + _BLOCK]
-                np.take(ax[c], f, out=o, mode="clip")
-                o *= dx
-                np.take(ay[c], f, out=t, mode="clip")
-                t *= dy
-                o += t
-                np.take(a0[c], f, out=t, mode="clip")
-                o += t
+            b = slice(s, s + _BLOCK)
+            yield b, (self._face[b], self._dx[b], self._dy[b])
+
+    def _coefficients(self, A):
+        """Per-face affine coefficients of per-vertex values A (n, d):
+        (d, 3, m) float32, a0, ax, ay."""
+        AF = A[self.F]  # (m, 3, d)
+        return np.stack([AF[:, 0, :].T, np.einsum("mj,mjd->dm", self._gx, AF),
+                         np.einsum("mj,mjd->dm", self._gy, AF)], axis=1).astype(np.float32)
+
+    @staticmethod
+    def _affine(coef, f, dx, dy):
+        """a0 + ax * dx + ay * dy at pixels of faces f, coef = (a0, ax, ay)."""
+        out = np.take(coef[1], f, mode="clip")
+        out *= dx
+        t = np.take(coef[2], f, mode="clip")
+        t *= dy
+        out += t
+        out += np.take(coef[0], f, mode="clip")
         return out
 
     def render(self, UV, texture):
@@ -291,6 +301,11 @@ class TexturedView:
         texture : (h, w) or (h, w, c) array with values in [0, 1]
             Grey when ``c`` is 1, RGB from the first three channels otherwise.
         """
+        return self._render(UV, texture, np.float64)
+
+    def _render(self, UV, texture, dtype):
+        """:meth:`render` as an array of ``dtype``: matplotlib draws float32
+        images faster than float64 ones, with the same 8-bit result."""
         UV = as_vertices(UV, "UV", dim=2)
         if len(UV) != self.n:
             raise ValueError(f"UV must have one row per vertex ({self.n}); got {len(UV)}")
@@ -301,37 +316,29 @@ class TexturedView:
             raise ValueError(f"texture must have shape (h, w), (h, w, 1) or (h, w, c >= 3); "
                              f"got {np.shape(texture)}")
         tex = tex[..., : min(tex.shape[2], 3)]
+        h, w = tex.shape[:2]
+        pad = _pad_edges(tex)
         # texture coordinates are affine over a face: interpolate (row, col) directly
-        r, c = self._interpolate(uv_to_pixel(UV, tex.shape))
-        cols = _bilinear_padded(_pad_edges(tex), tex.shape[0], tex.shape[1], r, c)
-        if self._light is not None:
-            cols *= self._light
-        np.clip(cols, 0, 1, out=cols)
-        big, k = self.size * self.supersample, self.supersample
-        # uncovered pixels take the background colour: the k x k average is
-        # then the coverage-weighted colour composited on the background
-        raster = np.empty((3, big * big), dtype=np.float32)
-        raster[:] = self.background.astype(np.float32)[:, None]
+        RC = self._coefficients(uv_to_pixel(UV, tex.shape))
+        cols = np.empty((len(pad), len(self._face)), dtype=np.float32)
+        for b, (f, dx, dy) in self._blocks():
+            c = cols[:, b]
+            _bilinear_block(pad, h, w, self._affine(RC[0], f, dx, dy),
+                            self._affine(RC[1], f, dx, dy), c)
+            if self._light is not None:
+                c *= self._light[b]
+            np.clip(c, 0, 1, out=c)
+        # average of the k x k covered pixels (0 where none) per output pixel,
+        # composited on the background
+        out = np.empty((self.size**2, 4), dtype=dtype)
         for ch in range(3):
-            raster[ch, self._hit] = cols[min(ch, len(cols) - 1)]
-        rgb = _block_mean(raster.reshape(3, big, big), k)
-        out = np.empty((self.size, self.size, 4))
-        out[..., :3] = rgb.transpose(1, 2, 0)
-        out[..., 3] = self._alpha
-        return out
-
-
-def _block_mean(A, k):
-    """Mean of the k x k blocks of A (c, k * h, k * w): (c, h, w)."""
-    if k == 1:
-        return A.copy()
-    out = A[:, 0::k, 0::k].copy()
-    for i in range(k):
-        for j in range(k):
-            if i or j:
-                out += A[:, i::k, j::k]
-    out *= 1.0 / (k * k)
-    return out
+            sums = np.bincount(self._pixel, weights=cols[min(ch, len(cols) - 1)],
+                               minlength=self.size**2)
+            sums *= 1 / self.supersample**2
+            sums += self._back[ch]
+            out[:, ch] = sums
+        out[:, 3] = self._alpha
+        return out.reshape(self.size, self.size, 4)
 
 
 def render_textured_mesh(V, F, UV, texture, *, elev=TOUR_VIEW["elev"], azim=TOUR_VIEW["azim"],
@@ -368,9 +375,9 @@ def plot_textured_mesh(V, F, UV, texture, *, ax=None, elev=TOUR_VIEW["elev"],
     matplotlib.image.AxesImage
     """
     ax = _axes(ax)
-    img = render_textured_mesh(V, F, UV, texture, elev=elev, azim=azim, roll=roll, size=size,
-                               shading=shading, zoom=zoom)
-    im = ax.imshow(img, interpolation="antialiased")
+    view = TexturedView(V, F, elev=elev, azim=azim, roll=roll, size=size, shading=shading,
+                        zoom=zoom)
+    im = ax.imshow(view._render(UV, texture, np.float32), interpolation="antialiased")
     ax.set_axis_off()
     return im
 

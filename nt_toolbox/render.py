@@ -164,9 +164,10 @@ def _nearest_faces(P, F, h, w):
         key |= f
         np.minimum.at(best, pix, key)
         start = stop
-    face = best & 0xFFFFFFFF
-    face[best == empty] = -1
-    return face
+    none = best == empty
+    best &= 0xFFFFFFFF  # in place: a new 8 MB array costs more than the operation
+    best[none] = -1
+    return best
 
 
 def _barycentric(P, F, f, px, py):

@@ -141,7 +141,7 @@ def uv_to_pixel(UV, shape):
     return np.column_stack([(1.0 - UV[:, 1]) * h - 0.5, UV[:, 0] * w - 0.5])
 
 
-_BLOCK = 65536  # points per block: the temporaries of a block stay in cache
+_BLOCK = 131072  # points per block: the temporaries of a block stay in cache
 
 
 def _pad_edges(image):
@@ -176,38 +176,43 @@ def _bilinear(image, r, c):
 
 
 def _bilinear_padded(pad, h, w, r, c):
-    """:func:`_bilinear` of the planes ``pad`` of :func:`_pad_edges`, by blocks
-    of points, with one gather per corner and channel."""
-    nc, k = len(pad), len(r)
-    out = np.empty((nc, k), dtype=np.float32)
-    for s in range(0, k, _BLOCK):
-        fr = np.clip(r[s:s + _BLOCK], 0, h - 1, dtype=np.float32)
-        fc = np.clip(c[s:s + _BLOCK], 0, w - 1, dtype=np.float32)
-        idx = fr.astype(np.intp)  # floor, as fr >= 0
-        j = fc.astype(np.intp)
-        fr -= np.floor(fr)  # fractional parts
-        fc -= np.floor(fc)
-        idx *= w + 1
-        idx += j
-        a = np.empty(len(idx), dtype=np.float32)
-        b = np.empty(len(idx), dtype=np.float32)
-        for ch in range(nc):
-            p, top = pad[ch], out[ch, s:s + _BLOCK]
-            # corner (i, j) of p; p[1:] gives (i, j + 1), p[w + 1:] (i + 1, j), ...
-            np.take(p, idx, out=top, mode="clip")
-            np.take(p[1:], idx, out=a, mode="clip")
-            a -= top
-            a *= fc
-            top += a  # row i, interpolated along the columns
-            np.take(p[w + 1:], idx, out=b, mode="clip")
-            np.take(p[w + 2:], idx, out=a, mode="clip")
-            a -= b
-            a *= fc
-            b += a  # row i + 1
-            b -= top
-            b *= fr
-            top += b
+    """:func:`_bilinear` of the planes ``pad`` of :func:`_pad_edges`, by blocks."""
+    out = np.empty((len(pad), len(r)), dtype=np.float32)
+    for s in range(0, len(r), _BLOCK):
+        b = slice(s, s + _BLOCK)
+        _bilinear_block(pad, h, w, r[b], c[b], out[:, b])
     return out
+
+
+def _bilinear_block(pad, h, w, r, c, out):
+    """Bilinear lookup into ``pad`` at (r, c), one gather per corner and
+    channel, written to ``out`` (channels, k) float32."""
+    fr = np.clip(r, 0, h - 1, dtype=np.float32)
+    fc = np.clip(c, 0, w - 1, dtype=np.float32)
+    idx = fr.astype(np.intp)  # floor, as fr >= 0
+    j = fc.astype(np.intp)
+    fr -= np.floor(fr)  # fractional parts
+    fc -= np.floor(fc)
+    idx *= w + 1
+    idx += j
+    a = np.empty(len(idx), dtype=np.float32)
+    b = np.empty(len(idx), dtype=np.float32)
+    for ch, p in enumerate(pad):
+        top = out[ch]
+        # corner (i, j) of p; p[1:] gives (i, j + 1), p[w + 1:] (i + 1, j), ...
+        np.take(p, idx, out=top, mode="clip")
+        np.take(p[1:], idx, out=a, mode="clip")
+        a -= top
+        a *= fc
+        top += a  # row i, interpolated along the columns
+        np.take(p[w + 1:], idx, out=b, mode="clip")
+        np.take(p[w + 2:], idx, out=a, mode="clip")
+        a -= b
+        a *= fc
+        b += a  # row i + 1
+        b -= top
+        b *= fr
+        top += b
 
 
 def pixel_to_uv(RC, shape):

@@ -95,7 +95,7 @@ class ShiftExplorer:
         self._title()
 
     def _render(self):
-        return self._view.render(self.UV, self.texture)
+        return self._view._render(self.UV, self.texture, np.float32)
 
     def _title(self):
         text = f"square parameterization, shift δ = {self.shift}"
