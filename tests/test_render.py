@@ -146,3 +146,114 @@ def test_row_spans_are_the_pixels_of_the_barycentric_test():
         assert set(spans) == inside
         checked += keep.any()
     assert checked > 20
+
+
+def _brute_force_depth(P, F, shape):
+    """Nearest depth at each pixel centre, face by face over the whole image
+    (inf where no face): the z-buffer's definition, without its machinery."""
+    h, w = shape
+    gy, gx = np.mgrid[0:h, 0:w].astype(float)
+    best = np.full(shape, np.inf)
+    for a, b, c in F:
+        (xa, ya, za), (xb, yb, zb), (xc, yc, zc) = P[a], P[b], P[c]
+        d = (xb - xa) * (yc - ya) - (xc - xa) * (yb - ya)
+        if d == 0:
+            continue
+        l1 = ((gx - xa) * (yc - ya) - (xc - xa) * (gy - ya)) / d
+        l2 = ((xb - xa) * (gy - ya) - (gx - xa) * (yb - ya)) / d
+        l0 = 1 - l1 - l2
+        inside = (l0 >= -1e-9) & (l1 >= -1e-9) & (l2 >= -1e-9)
+        best = np.where(inside, np.minimum(best, l0 * za + l1 * zb + l2 * zc), best)
+    return best
+
+
+@pytest.mark.parametrize("scale", [30.0, 1.5])  # wide faces (row spans), tiny faces (boxes)
+@pytest.mark.parametrize("chunk", [None, 40])
+def test_rasterize_finds_the_nearest_face_of_a_triangle_soup(scale, chunk, monkeypatch):
+    """Overlapping random triangles: every pixel centre inside some face gets
+    the nearest one, its barycentric coordinates reproduce its corners'
+    depth, and no other pixel is covered."""
+    import nt_toolbox.render as render
+
+    if chunk:
+        monkeypatch.setattr(render, "_CHUNK", chunk)
+    rng = np.random.default_rng(7)
+    m = 60 if scale > 2 else 600
+    centres = rng.uniform(-4, 52, (m, 1, 2))
+    P = np.concatenate([centres + rng.normal(0, scale, (m, 3, 2)),
+                        rng.uniform(0, 10, (m, 3, 1))], axis=2).reshape(-1, 3)
+    F = np.arange(3 * m).reshape(m, 3)
+    face, bary = rasterize(P, F, (48, 50))
+    expected = _brute_force_depth(P, F, (48, 50))
+    covered = face >= 0
+    np.testing.assert_array_equal(covered, np.isfinite(expected))
+    depth = np.einsum("ij,ij->i", bary[covered], P[F[face[covered]], 2])
+    np.testing.assert_allclose(depth, expected[covered], atol=1e-6)  # 2**-30 of the range: 1e-8
+    np.testing.assert_allclose(bary[covered].sum(axis=1), 1.0)
+    assert (bary[covered] >= -1e-9).all() and (bary[~covered] == 0).all()
+
+
+def test_equal_depths_go_to_the_lowest_face():
+    P = np.array([[2.0, 2.0, 1.0], [30.0, 2.0, 1.0], [2.0, 30.0, 1.0]])
+    face, _ = rasterize(np.vstack([P, P]), np.array([[3, 4, 5], [0, 1, 2]]), (32, 32))
+    assert set(np.unique(face)) == {-1, 0}
+
+
+def _reference_render(V, F, UV, texture, *, size, supersample, shading, background):
+    """The renderer before it was vectorized per face: public rasterize and
+    interpolate, scipy's bilinear lookup, k x k block means."""
+    from scipy import ndimage
+
+    from nt_toolbox.plotting import _LIGHT, _vertex_normals
+
+    big = size * supersample
+    R = view_matrix(**nt.TOUR_VIEW)
+    C = (V - (V.min(0) + V.max(0)) / 2) @ R.T
+    half = np.abs(C[:, :2]).max() * 1.04
+    s = (big - 1) / (2 * half)
+    P = np.column_stack([(C[:, 0] + half) * s, (half - C[:, 1]) * s, -C[:, 2]])
+    face, bary = rasterize(P, F, (big, big))
+    hit = face >= 0
+    rc = nt.uv_to_pixel(interpolate(face, bary, F, UV)[hit], texture.shape)
+    cols = np.stack([ndimage.map_coordinates(texture[..., c], rc.T, order=1, mode="nearest")
+                     for c in range(3)], axis=1)
+    if shading:
+        N = interpolate(face, bary, F, _vertex_normals(V, F) @ R.T)[hit]
+        N /= np.linalg.norm(N, axis=1, keepdims=True)
+        cols *= (0.35 + 0.65 * np.abs(N @ (_LIGHT / np.linalg.norm(_LIGHT))))[:, None]
+    rgb = np.zeros((big, big, 3))
+    rgb[hit] = np.clip(cols, 0, 1)
+    k = supersample
+    rgb = rgb.reshape(size, k, size, k, 3).mean(axis=(1, 3))
+    alpha = hit.reshape(size, k, size, k).mean(axis=(1, 3))
+    return np.dstack([rgb + (1 - alpha[..., None]) * background, alpha])
+
+
+@pytest.mark.parametrize("supersample, shading", [(1, False), (2, True), (3, True)])
+def test_textured_view_equals_the_reference_renderer(supersample, shading):
+    """A bumpy grid that hides part of itself (a fold seen from the front),
+    textured with noise: the view matches the straightforward renderer."""
+    V, F = grid_mesh(9, jitter=0.3)
+    V[:, 2] = 0.3 * np.sin(5 * V[:, 0]) * np.cos(3 * V[:, 1])
+    V[V[:, 0] > 0.7, 0] = 1.4 - V[V[:, 0] > 0.7, 0]  # folded over: occlusion
+    UV = V[:, :2] * [0.8, 1.1] + 0.05
+    texture = np.random.default_rng(2).random((23, 17, 3))
+    background = np.array([0.2, 0.5, 0.9])
+    expected = _reference_render(V, F, UV, texture, size=40, supersample=supersample,
+                                 shading=shading, background=background)
+    view = nt.TexturedView(V, F, size=40, supersample=supersample, shading=shading,
+                           background=background)
+    got = view.render(UV, texture)
+    assert got.shape == (40, 40, 4) and got.dtype == np.float64
+    assert 0 < got[..., 3].mean() < 1
+    np.testing.assert_allclose(got, expected, atol=1e-5)
+    np.testing.assert_allclose(view._render(UV, texture, np.float32), got, atol=1e-6)
+
+
+def test_render_checks_the_texture_channels():
+    V, F = grid_mesh(3)
+    grey = nt.render_textured_mesh(V, F, V[:, :2], np.full((4, 4), 0.5), size=8, shading=False)
+    seen = grey[..., 3] == 1
+    np.testing.assert_allclose(grey[seen, :3], 0.5, atol=1e-6)
+    with pytest.raises(ValueError, match=r"texture must have shape .* got \(4, 4, 2\)"):
+        nt.render_textured_mesh(V, F, V[:, :2], np.zeros((4, 4, 2)))

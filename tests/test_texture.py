@@ -104,3 +104,27 @@ def test_checkerboard():
     assert board[0, 0, 0] != board[0, 16, 0] and board[0, 0, 0] == board[16, 16, 0]
     with pytest.raises(ValueError, match="must be positive"):
         nt.checkerboard(0, 4)
+
+
+@pytest.mark.parametrize("shape", [(7, 9, 3), (1, 6, 1), (5, 1, 2), (1, 1, 3)])
+def test_bilinear_lookup_equals_map_coordinates(shape, monkeypatch):
+    """The renderer's bilinear lookup is scipy's order-1 interpolation with
+    the edges extended, inside and outside the image, on texel centres too."""
+    from scipy import ndimage
+
+    from nt_toolbox import texture as tx
+
+    rng = np.random.default_rng(1)
+    image = rng.random(shape)
+    h, w = shape[:2]
+    r = np.concatenate([rng.uniform(-2, h + 1, 500), np.arange(h), np.full(w, h - 1)])
+    c = np.concatenate([rng.uniform(-2, w + 1, 500), np.zeros(h), np.arange(w)])
+    expected = np.stack([ndimage.map_coordinates(image[..., ch], [r, c], order=1, mode="nearest")
+                         for ch in range(shape[2])])
+    got = tx._bilinear(image, r.astype(np.float32), c.astype(np.float32))
+    assert got.shape == (shape[2], len(r)) and got.dtype == np.float32
+    np.testing.assert_allclose(got, expected, atol=1e-6)
+    monkeypatch.setattr(tx, "_BLOCK", 64)  # several blocks
+    blocked = tx._bilinear_padded(tx._pad_edges(image), h, w, r.astype(np.float32),
+                                  c.astype(np.float32))
+    np.testing.assert_array_equal(blocked, got)
