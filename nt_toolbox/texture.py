@@ -141,7 +141,7 @@ def uv_to_pixel(UV, shape):
     return np.column_stack([(1.0 - UV[:, 1]) * h - 0.5, UV[:, 0] * w - 0.5])
 
 
-_BLOCK = 131072  # points per block: the temporaries of a block stay in cache
+_BLOCK = 65536  # points per block: the temporaries of a block stay in cache
 
 
 def _pad_edges(image):
