@@ -3,9 +3,11 @@
 It serves both the textured display of a mesh (rasterize the projected mesh,
 interpolate UV per pixel, sample the texture) and the resampling of mesh
 attributes on a regular grid of the parameter domain (geometry images).
-Everything is vectorized over faces: candidate pixels of every face's
-bounding box are enumerated with numpy, tested with barycentric coordinates
-and resolved by depth, in chunks of bounded memory.
+Everything is vectorized over faces, in chunks of bounded memory: the pixels
+of a wide face are enumerated row by row between the bounds that its
+barycentric coordinates put on each row (no per-pixel test), those of faces
+of a few pixels by testing their bounding boxes; depth is resolved by one
+scatter-min of integer keys (depth, then face) into the depth buffer.
 """
 
 import numpy as np
@@ -207,7 +209,8 @@ def rasterize(P, F, shape):
     -----
     A pixel centre belongs to a face when its three barycentric coordinates
     are >= -1e-9, so that centres on a shared edge are covered. Depth is
-    resolved per pixel (a z-buffer); among faces at equal depth the lowest
+    resolved per pixel by a z-buffer of 2**30 levels over the depth range of
+    the faces (a GPU's has 2**24); among faces at the same level the lowest
     index wins.
     """
     P = np.asarray(P, dtype=np.float64)
