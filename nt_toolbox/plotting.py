@@ -5,9 +5,9 @@ this module except the widgets."""
 import numpy as np
 
 from ._validate import as_faces, as_vertices
-from .render import rasterize, view_matrix
+from .render import _edge_functions, _nearest_faces, view_matrix
 from .topology import edges
-from .texture import uv_to_pixel
+from .texture import _BLOCK, _bilinear_block, _pad_edges, uv_to_pixel
 
 __all__ = [
     "TOUR_VIEW",
@@ -179,10 +179,10 @@ def plot_parameterization(UV, F, *, ax=None, color="tab:blue", linewidth=0.6, te
 class TexturedView:
     """A mesh rasterized once from a camera, to be textured through any UV.
 
-    The depth buffer, the barycentric coordinates of every pixel and the
-    shading depend on the mesh and the camera only; texturing through new
-    texture coordinates (the slider's new shift) then costs an interpolation
-    and a texture lookup per pixel.
+    The depth buffer, which face covers each pixel and the shading depend on
+    the mesh and the camera only; texturing through new texture coordinates
+    (the slider's new shift) then costs an interpolation and a bilinear
+    texture lookup per covered pixel.
 
     Parameters
     ----------
@@ -201,6 +201,16 @@ class TexturedView:
     supersample : int
         Rasterize at ``supersample`` times the resolution and average down
         (anti-aliasing).
+
+    Notes
+    -----
+    Every attribute interpolated over a face (texture coordinates, normals)
+    is an affine function of the pixel, ``a0 + ax * dx + ay * dy`` with
+    ``(dx, dy)`` the offset of the pixel centre from the face's first
+    corner. The view keeps, for each covered pixel of the supersampled
+    raster, its face and that offset (float32, small numbers), and per face
+    the gradients of the barycentric coordinates; the work per pixel is done
+    by blocks that stay in the processor's cache.
     """
 
     def __init__(self, V, F, *, elev=TOUR_VIEW["elev"], azim=TOUR_VIEW["azim"],
@@ -216,22 +226,70 @@ class TexturedView:
         self.F, self.n = F, len(V)
         self.size, self.supersample = int(size), int(supersample)
         self.background = np.broadcast_to(np.asarray(background, dtype=np.float64), (3,))
-        big = self.size * self.supersample
+        k = self.supersample
+        big = self.size * k
         R = view_matrix(elev, azim, roll)
         C = (V - (V.min(0) + V.max(0)) / 2) @ R.T  # camera coords: right, up, toward
         half = np.abs(C[:, :2]).max() * 1.04 / zoom
         s = (big - 1) / (2 * half)
         P = np.column_stack([(C[:, 0] + half) * s, (half - C[:, 1]) * s, -C[:, 2]])
-        face, bary = rasterize(P, F, (big, big))
-        self._hit = np.flatnonzero(face.ravel() >= 0)
-        self._corners = F[face.ravel()[self._hit]]  # (k, 3) vertex indices per seen pixel
-        self._bary = bary.reshape(-1, 3)[self._hit]
+        face = _nearest_faces(P, F, big, big)
+        hit = np.flatnonzero(face >= 0)
+        self._face = np.take(face, hit)
+        index = np.int32 if big * big < 2**31 else np.int64
+        py, px = np.divmod(hit.astype(index), index(big))
+        T = P[F]
+        self._dx = (px - np.take(T[:, 0, 0], self._face)).astype(np.float32)
+        self._dy = (py - np.take(T[:, 0, 1], self._face)).astype(np.float32)
+        # the output pixel of each covered pixel, and the coverage of each output pixel
+        px //= k
+        py //= k
+        py *= self.size
+        py += px
+        self._pixel = py.astype(np.intp)
+        self._alpha = np.bincount(self._pixel, minlength=self.size**2) / k**2
+        self._back = (1 - self._alpha) * self.background[:, None]  # (3, size**2)
+        # gradients of the barycentric coordinates, (m, 3) each
+        _, G = _edge_functions(T)
+        self._gx, self._gy = G[:, :, 0], G[:, :, 1]
+        self._light = None
         if shading:
-            N = np.einsum("ij,ijk->ik", self._bary, (_vertex_normals(V, F) @ R.T)[self._corners])
-            N /= np.linalg.norm(N, axis=1, keepdims=True).clip(1e-12)
-            self._light = 0.35 + 0.65 * np.abs(N @ (_LIGHT / np.linalg.norm(_LIGHT)))
-        else:
-            self._light = None
+            L = (_LIGHT / np.linalg.norm(_LIGHT)).astype(np.float32)
+            N = self._coefficients(_vertex_normals(V, F) @ R.T)
+            self._light = light = np.empty(len(hit), dtype=np.float32)
+            for b, (f, dx, dy) in self._blocks():
+                n = [self._affine(N[c], f, dx, dy) for c in range(3)]
+                dot = n[0] * L[0] + n[1] * L[1] + n[2] * L[2]
+                norm = np.sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).clip(1e-12)
+                np.abs(dot, out=dot)
+                dot /= norm
+                dot *= 0.65
+                dot += 0.35
+                light[b] = dot
+
+    def _blocks(self):
+        """Slices of the covered pixels, with their faces and offsets."""
+        for s in range(0, len(self._face), _BLOCK):
+            b = slice(s, s + _BLOCK)
+            yield b, (self._face[b], self._dx[b], self._dy[b])
+
+    def _coefficients(self, A):
+        """Per-face affine coefficients of per-vertex values A (n, d):
+        (d, 3, m) float32, a0, ax, ay."""
+        AF = A[self.F]  # (m, 3, d)
+        return np.stack([AF[:, 0, :].T, np.einsum("mj,mjd->dm", self._gx, AF),
+                         np.einsum("mj,mjd->dm", self._gy, AF)], axis=1).astype(np.float32)
+
+    @staticmethod
+    def _affine(coef, f, dx, dy):
+        """a0 + ax * dx + ay * dy at pixels of faces f, coef = (a0, ax, ay)."""
+        out = np.take(coef[1], f, mode="clip")
+        out *= dx
+        t = np.take(coef[2], f, mode="clip")
+        t *= dy
+        out += t
+        out += np.take(coef[0], f, mode="clip")
+        return out
 
     def render(self, UV, texture):
         """The textured picture, an RGBA (size, size, 4) float array.
@@ -241,37 +299,46 @@ class TexturedView:
         UV : (n, 2) float array
             Texture coordinates, OBJ convention (see :func:`nt_toolbox.uv_to_pixel`).
         texture : (h, w) or (h, w, c) array with values in [0, 1]
+            Grey when ``c`` is 1, RGB from the first three channels otherwise.
         """
-        from scipy import ndimage
+        return self._render(UV, texture, np.float64)
 
+    def _render(self, UV, texture, dtype):
+        """:meth:`render` as an array of ``dtype``: matplotlib draws float32
+        images faster than float64 ones, with the same 8-bit result."""
         UV = as_vertices(UV, "UV", dim=2)
         if len(UV) != self.n:
             raise ValueError(f"UV must have one row per vertex ({self.n}); got {len(UV)}")
-        tex = np.asarray(texture, dtype=np.float64)
+        tex = np.asarray(texture)
         if tex.ndim == 2:
             tex = tex[..., None]
-        if tex.ndim != 3 or tex.shape[0] < 1 or tex.shape[1] < 1:
-            raise ValueError(f"texture must have shape (h, w) or (h, w, c); got {np.shape(texture)}")
-        uv = np.einsum("ij,ijk->ik", self._bary, UV[self._corners])
-        rc = uv_to_pixel(uv, tex.shape)
-        cols = np.stack([ndimage.map_coordinates(tex[..., c], rc.T, order=1, mode="nearest")
-                         for c in range(min(tex.shape[2], 3))], axis=1)
-        if cols.shape[1] == 1:
-            cols = np.repeat(cols, 3, axis=1)
-        if self._light is not None:
-            cols *= self._light[:, None]
-        big, k = self.size * self.supersample, self.supersample
-        rgb = np.zeros((big * big, 3))
-        alpha = np.zeros(big * big)
-        rgb[self._hit] = np.clip(cols, 0, 1)
-        alpha[self._hit] = 1.0
-        # average k x k blocks (premultiplied by coverage), composite on the background
-        rgb = rgb.reshape(self.size, k, self.size, k, 3).mean(axis=(1, 3))
-        alpha = alpha.reshape(self.size, k, self.size, k).mean(axis=(1, 3))
-        out = np.empty((self.size, self.size, 4))
-        out[..., :3] = rgb + (1 - alpha[..., None]) * self.background
-        out[..., 3] = alpha
-        return out
+        if tex.ndim != 3 or tex.shape[0] < 1 or tex.shape[1] < 1 or tex.shape[2] == 2:
+            raise ValueError(f"texture must have shape (h, w), (h, w, 1) or (h, w, c >= 3); "
+                             f"got {np.shape(texture)}")
+        tex = tex[..., : min(tex.shape[2], 3)]
+        h, w = tex.shape[:2]
+        pad = _pad_edges(tex)
+        # texture coordinates are affine over a face: interpolate (row, col) directly
+        RC = self._coefficients(uv_to_pixel(UV, tex.shape))
+        cols = np.empty((len(pad), len(self._face)), dtype=np.float32)
+        for b, (f, dx, dy) in self._blocks():
+            c = cols[:, b]
+            _bilinear_block(pad, h, w, self._affine(RC[0], f, dx, dy),
+                            self._affine(RC[1], f, dx, dy), c)
+            if self._light is not None:
+                c *= self._light[b]
+            np.clip(c, 0, 1, out=c)
+        # average of the k x k covered pixels (0 where none) per output pixel,
+        # composited on the background
+        out = np.empty((self.size**2, 4), dtype=dtype)
+        for ch in range(3):
+            sums = np.bincount(self._pixel, weights=cols[min(ch, len(cols) - 1)],
+                               minlength=self.size**2)
+            sums *= 1 / self.supersample**2
+            sums += self._back[ch]
+            out[:, ch] = sums
+        out[:, 3] = self._alpha
+        return out.reshape(self.size, self.size, 4)
 
 
 def render_textured_mesh(V, F, UV, texture, *, elev=TOUR_VIEW["elev"], azim=TOUR_VIEW["azim"],
@@ -308,9 +375,9 @@ def plot_textured_mesh(V, F, UV, texture, *, ax=None, elev=TOUR_VIEW["elev"],
     matplotlib.image.AxesImage
     """
     ax = _axes(ax)
-    img = render_textured_mesh(V, F, UV, texture, elev=elev, azim=azim, roll=roll, size=size,
-                               shading=shading, zoom=zoom)
-    im = ax.imshow(img, interpolation="antialiased")
+    view = TexturedView(V, F, elev=elev, azim=azim, roll=roll, size=size, shading=shading,
+                        zoom=zoom)
+    im = ax.imshow(view._render(UV, texture, np.float32), interpolation="antialiased")
     ax.set_axis_off()
     return im
 
