@@ -52,23 +52,38 @@ def _corner_cotangents(V, F):
     ``dot(u, v) / |u x v|`` (no arccos, no loss of accuracy near 0 or pi),
     and the (m,) mask of :func:`_double_areas`'s degenerate faces. Each edge
     vector is formed once, and every operation runs on contiguous rows of
-    one coordinate (``V.T[:, F.T]``), not on strided (m, 3) slices.
+    one coordinate (``V.T`` taken at ``F.T``), not on strided (m, 3) slices.
     """
-    P = np.ascontiguousarray(_unit_scale(V).T)[:, np.ascontiguousarray(F.T)]  # (xyz, corner, m)
+    Vt = np.ascontiguousarray(_unit_scale(V).T)
+    Ft = np.ascontiguousarray(F.T)
+    m = F.shape[0]
+    P = np.empty((3, 3, m))  # (xyz, corner, m); one 1-D take per coordinate is
+    for c in range(3):       # 2 to 5x faster than the 2-D fancy index V.T[:, F.T]
+        np.take(Vt[c], Ft, out=P[c])
     e = np.empty_like(P)  # e[:, k]: the edge opposite corner k, P[k+2] - P[k+1]
     for k in range(3):
         np.subtract(P[:, (k + 2) % 3], P[:, (k + 1) % 3], out=e[:, k])
-    u, v = e[:, 2], -e[:, 1]  # P[1] - P[0] and P[2] - P[0], as in _double_areas
-    cross = np.stack([u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]])
-    double_area = np.sqrt(np.einsum("cm,cm->m", cross, cross))
+    del P
+    # |u x v| for u = P[1] - P[0] = e[2] and v = P[2] - P[0] = -e[1], as in
+    # _double_areas (|u x e[1]| is the same number), in place.
+    u, w = e[:, 2], e[:, 1]
+    area2, t, s = np.zeros(m), np.empty(m), np.empty(m)
+    for a, b in ((1, 2), (2, 0), (0, 1)):
+        np.multiply(u[a], w[b], out=t)
+        np.multiply(u[b], w[a], out=s)
+        t -= s
+        t *= t
+        area2 += t
+    double_area = np.sqrt(area2, out=area2)
     longest2 = np.einsum("ckm,ckm->km", e, e).max(axis=0)
     degenerate = double_area <= 1e-12 * longest2
-    inv = 1.0 / np.where(degenerate, 1.0, double_area)
-    cot = np.empty((3, P.shape[2]))
+    scale = np.where(degenerate, 1.0, double_area)
+    np.divide(-1.0, scale, out=scale)
+    cot = np.empty((3, m))
     for k in range(3):
         # at corner k, u = P[k+1] - P[k] = e[k+2] and v = P[k+2] - P[k] = -e[k+1]
-        cot[k] = np.einsum("cm,cm->m", e[:, (k + 2) % 3], e[:, (k + 1) % 3])
-        cot[k] *= -inv
+        np.einsum("cm,cm->m", e[:, (k + 2) % 3], e[:, (k + 1) % 3], out=cot[k])
+        cot[k] *= scale
     cot[:, degenerate] = 0.0
     return cot, degenerate
 
