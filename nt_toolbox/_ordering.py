@@ -13,17 +13,22 @@ it into pieces with small separators, so a geometric nested dissection
    every prefix of the code is a box split at its midpoint across its
    longest side (a k-d tree, built by one pass over the bits);
 2. an edge whose endpoints' codes first differ at bit ``h`` crosses the
-   splitting plane of the box of their common prefix; one endpoint of every
-   such edge goes into that box's separator (the one on the side of the box
-   with fewer cut-edge endpoints);
+   splitting plane of the box of their common prefix; its endpoint on the
+   upper side of the plane goes into that box's separator, or into a larger
+   box's when another of its edges crosses a larger box's plane (one pass
+   over the matrix entries);
 3. sort the vertices so that each box lists its two halves first, then its
    separator: the nested-dissection order, with the separators of the
    largest boxes last.
 
-It is one sort of the edges by level and one sort of the vertices: 0.15 s at
-288k vertices (METIS inside PARDISO: 1.0 s), with 25% more fill than METIS
-on the subdivided Nefertiti meshes (18.4M against 14.5M entries in the
-Cholesky factor at 288k), which the numerical factorization barely notices.
+On the subdivided Nefertiti meshes it takes 0.09 s at 288k vertices and 0.4
+to 0.7 s at 1.15M (METIS inside PARDISO: 1.0 s and 3.4 s) and fills 27% more
+than METIS (18.5M against 14.5M entries in the Cholesky factor at 288k) with
+about twice its flops; PARDISO's analysis with the given order takes 0.2 s
+instead of 1.2 s, so factor + solve goes from 1.34 to 0.82 s at 288k and
+from 7.15 to 3.34 s at 1.15M (benchmarks/README.md). Planes through the
+best of the three axes for the top cuts saved 16% of the flops for 0.15 s
+more at 288k; not worth it.
 """
 
 import numpy as np
