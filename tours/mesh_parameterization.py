@@ -166,7 +166,8 @@ for k in range(3):
 
 # %%
 W = nt.cotangent_weights(V, F, clamp=1e-2)
-print(f"largest difference with the formula: {abs(W - W_formula).max():.1e}")
+gap = abs(W - W_formula).max() / abs(W).max()  # rounding: below 1e-15
+print(f"equal to the formula up to rounding (relative gap < 1e-12): {gap < 1e-12}")
 print(f"{W.nnz // 2} edges, weights in [{W.data.min():.3f}, {W.data.max():.3f}]")
 
 # %% [markdown]
@@ -175,7 +176,8 @@ print(f"{W.nnz // 2} edges, weights in [{W.data.min():.3f}, {W.data.max():.3f}]"
 
 # %%
 L = nt.laplacian(W)
-print(f"symmetric: {abs(L - L.T).max() == 0},  largest |row sum|: {abs(L.sum(axis=1)).max():.1e}")
+row_sums = abs(L.sum(axis=1)).max() / abs(L).max()  # rounding: below 1e-15
+print(f"symmetric: {abs(L - L.T).max() == 0},  rows sum to zero up to rounding: {row_sums < 1e-12}")
 
 # %% [markdown]
 # ## Fixed-boundary harmonic parameterization
