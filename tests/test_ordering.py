@@ -18,6 +18,8 @@ import nt_toolbox as nt
 from nt_toolbox import solve as nt_solve
 from nt_toolbox._ordering import _high_bit, _morton_codes, geometric_ordering
 
+from conftest import grid_mesh
+
 DIRECT = ["pardiso", "cholmod", "superlu"]
 
 
@@ -187,12 +189,7 @@ def test_harmonic_map_passes_the_ordering(nef):
 @pytest.mark.parametrize("solver", DIRECT)
 def test_geometric_ordering_still_detects_singular(solver):
     require(solver)
-    k = 6
-    x, y = np.meshgrid(np.linspace(0, 1, k), np.linspace(0, 1, k))
-    V = np.column_stack([x.ravel(), y.ravel(), np.zeros(k * k)])
-    idx = np.arange(k * k).reshape(k, k)
-    a, b, c, d = idx[:-1, :-1].ravel(), idx[:-1, 1:].ravel(), idx[1:, 1:].ravel(), idx[1:, :-1].ravel()
-    F = np.concatenate([np.c_[a, b, c], np.c_[a, c, d]])
+    V, F = grid_mesh(6)
     V2, F2 = np.vstack([V, V + [2.0, 0, 0]]), np.vstack([F, F + len(V)])
     L = nt.laplacian(nt.cotangent_weights(V2, F2))
     with pytest.raises(ValueError, match="singular"):
