@@ -64,8 +64,9 @@ SOLVERS = ("pardiso", "cholmod", "amg", "superlu")
 # 1.15M, so "auto" takes it when neither PARDISO nor CHOLMOD is installed
 # (pyamg is in requirements.txt). With the geometric order SuperLU is as fast
 # as AMG at 286k (2.0 s) and re-solves in a tenth of a second; factored in
-# float32 and refined (_MixedPrecision) it stays ahead at 1.15M (10.5 s
-# against 16 to 19 s, 2.7 GB); past 1.2M free vertices its fill is too much.
+# float32 and refined (_MixedPrecision) it stays ahead at 1.15M (10.5 s bare
+# against 15 to 16 s, 2.2 to 2.7 GB); past 1.2M free vertices its fill
+# would pass 3 GB.
 _LARGE, _HUGE, _HUGE_GEOMETRIC = 100_000, 250_000, 1_200_000
 # From this many free vertices SuperLU (with the geometric order) factors in
 # float32 and refines: 25% faster, a third less memory.
@@ -78,8 +79,9 @@ def _auto_order(n, spd, geometric=False):
         return ("superlu", "pardiso") if n < _LARGE else ("pardiso", "superlu")
     if n < _LARGE:
         return ("cholmod", "superlu", "pardiso")
-    return ("pardiso", "cholmod", "amg", "superlu") if n >= (
-        _HUGE_GEOMETRIC if geometric else _HUGE) else ("pardiso", "cholmod", "superlu")
+    if n >= (_HUGE_GEOMETRIC if geometric else _HUGE):
+        return ("pardiso", "cholmod", "amg", "superlu")
+    return ("pardiso", "cholmod", "superlu")
 
 
 _ORDERINGS = ("auto", "geometric", "solver")
@@ -552,17 +554,17 @@ class HarmonicSolver:
             solver = next(s for s in candidates if _module(s) is not None)
             if solver == "amg":
                 return self._factor(A, "amg", None)
+        if solver == "cholmod" and not spd_candidate:
+            raise ValueError(
+                "solver='cholmod' needs a positive definite interior block; this one "
+                "has non-positive diagonal entries: use solver='pardiso' or 'superlu'"
+            )
         order = None
         if X is not None and (spd_candidate or solver == "pardiso"):
             # SuperLU's LU of a non-symmetric block pivots: COLAMD stays.
             start = time.perf_counter()
             order = geometric_ordering(A.indptr, A.indices, X)
             self.ordering, self.ordering_seconds = "geometric", time.perf_counter() - start
-        if solver == "cholmod" and not spd_candidate:
-            raise ValueError(
-                "solver='cholmod' needs a positive definite interior block; this one "
-                "has non-positive diagonal entries: use solver='pardiso' or 'superlu'"
-            )
         self.solver = solver
         if solver == "cholmod":
             try:
