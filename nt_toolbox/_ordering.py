@@ -7,7 +7,11 @@ nested dissection: 1.0 of PARDISO's 1.6 s at 288k vertices, 3.4 of 5.7 s at
 it into pieces with small separators, so a geometric nested dissection
 (George 1973; Miller, Teng, Thurston and Vavasis 1998) needs no partitioner:
 
-1. quantize the positions on a grid of cubic cells and interleave the bits
+0. the top cut, whose separator is the largest and costs the most, is the
+   plane across one coordinate axis with the smallest separator among those
+   leaving 40 to 60% of the vertices on each side (one pass over the matrix
+   entries per axis);
+1. below it, quantize the positions on a grid of cubic cells and interleave the bits
    of the cell coordinates into one Morton code per vertex, taking the bits
    of the longest axis first while it is longer than the others, so that
    every prefix of the code is a box split at its midpoint across its
@@ -21,14 +25,17 @@ it into pieces with small separators, so a geometric nested dissection
    separator: the nested-dissection order, with the separators of the
    largest boxes last.
 
-On the subdivided Nefertiti meshes it takes 0.09 s at 288k vertices and 0.4
-to 0.7 s at 1.15M (METIS inside PARDISO: 1.0 s and 3.4 s) and fills 27% more
-than METIS (18.5M against 14.5M entries in the Cholesky factor at 288k) with
-about twice its flops; PARDISO's analysis with the given order takes 0.2 s
+On the subdivided Nefertiti meshes it takes 0.14 s at 288k vertices and
+0.6 s at 1.15M (METIS inside PARDISO: 1.0 s and 3.4 s) and fills 22% more
+than METIS (17.7M against 14.5M entries in the Cholesky factor at 288k) with
+1.7 times its flops; PARDISO's analysis with the given order takes 0.2 s
 instead of 1.2 s, so factor + solve goes from 1.34 to 0.82 s at 288k and
-from 7.15 to 3.34 s at 1.15M (benchmarks/README.md). Planes through the
-best of the three axes for the top cuts saved 16% of the flops for 0.15 s
-more at 288k; not worth it.
+from 7.15 to 3.34 s at 1.15M (benchmarks/README.md, measured before the top
+cut). The top cut saves 16% of the flops (6.5 to 5.5 GFlop at 288k, 51.7 to
+43.4 at 1.15M) for 0.05 s (288k) to 0.2 s (1.15M) more ordering: SuperLU's
+float32 factorization goes from 1.68 to 1.24 s at 288k and from 9.4 to 8.5 s
+at 1.15M. Choosing the best plane again for the next levels, with the
+Morton boxes below them, gained less than it cost.
 """
 
 import numpy as np
@@ -70,6 +77,42 @@ def _high_bit(x):
     return h
 
 
+def _top_cut(indices, starts, full, X, bins=1024, balance=(0.4, 0.6)):
+    """The smallest vertex separator among planes across the coordinate axes.
+
+    For each axis, the positions are binned; a vertex is in the separator of
+    the plane between bins ``k - 1`` and ``k`` when it lies at or above it and
+    one of its neighbours below, so it counts for every ``k`` from its
+    lowest neighbour's bin + 1 up to its own bin: one difference array per
+    axis gives every plane's separator size. Among the planes leaving 40 to
+    60% of the vertices below, the smallest separator wins.
+
+    Returns ``(side, separator)`` (bool arrays: above the plane; in its
+    separator) or None when no plane is balanced.
+    """
+    n = len(X)
+    best = None
+    for a in range(X.shape[1]):
+        c = X[:, a]
+        lo, hi = float(c.min()), float(c.max())
+        if not hi > lo:
+            continue
+        b = np.minimum(((c - lo) * (bins / (hi - lo))).astype(np.int64), bins - 1)
+        low = np.full(n, bins, dtype=np.int64)
+        low[full] = np.minimum.reduceat(b[indices], starts)
+        m = low < b
+        size = np.cumsum(np.bincount(low[m] + 1, minlength=bins + 2)
+                         - np.bincount(b[m] + 1, minlength=bins + 2))[:bins + 1]
+        below = np.concatenate([[0], np.cumsum(np.bincount(b, minlength=bins))])
+        ok = (below >= balance[0] * n) & (below <= balance[1] * n)
+        if not ok.any():
+            continue
+        k = int(np.flatnonzero(ok)[np.argmin(size[ok])])
+        if best is None or size[k] < best[0]:
+            best = (size[k], b >= k, (b >= k) & (low < k))
+    return None if best is None else best[1:]
+
+
 def geometric_ordering(indptr, indices, X):
     """Nested-dissection order of a structurally symmetric sparse matrix.
 
@@ -91,9 +134,20 @@ def geometric_ordering(indptr, indices, X):
     X = np.asarray(X, dtype=np.float64)
     if n < 2 or not np.all(np.isfinite(X)) or not np.ptp(X, axis=0).max() > 0:
         return np.arange(n, dtype=np.int64)
-    code = _morton_codes(X)
     indptr = np.asarray(indptr)
+    indices = np.asarray(indices)
     counts = np.diff(indptr)
+    full = counts > 0
+    starts = indptr[:-1][full]
+    code = _morton_codes(X)
+    bits = int(code.max()).bit_length()
+    cut = _top_cut(indices, starts, full, X)
+    if cut is not None:
+        # One more bit above the Morton code, the side of the cut; the cut's
+        # separator gets the largest code, so that no edge to it counts below.
+        side, top_sep = cut
+        code |= side.astype(np.int64) << bits
+        code[top_sep] = (np.int64(1) << (bits + 1)) - 1
     mine = np.repeat(code, counts)  # the code of each entry's row
     other = code[indices]
     # An edge whose codes first differ at bit h crosses the splitting plane
@@ -104,9 +158,10 @@ def geometric_ordering(indptr, indices, X):
     # per row, then one bit length per vertex.
     x = np.where(mine > other, mine ^ other, 0)
     top = np.zeros(n, dtype=np.int64)
-    full = counts > 0
-    top[full] = np.maximum.reduceat(x, indptr[:-1][full])
+    top[full] = np.maximum.reduceat(x, starts)
     level = np.where(top > 0, _high_bit(np.maximum(top, 1)), -1)
+    if cut is not None:
+        level[top_sep] = bits
     # Sort key: a separator of the box at level h takes the largest code of
     # the box (its prefix then all ones) and comes after the box's
     # descendants, deeper separators first; vertices in no separator keep

@@ -16,7 +16,7 @@ from scipy.sparse import csgraph
 
 import nt_toolbox as nt
 from nt_toolbox import solve as nt_solve
-from nt_toolbox._ordering import _high_bit, _morton_codes, geometric_ordering
+from nt_toolbox._ordering import _high_bit, _morton_codes, _top_cut, geometric_ordering
 
 from conftest import grid_mesh
 
@@ -80,6 +80,29 @@ def test_last_vertices_separate_the_grid():
     sizes = np.bincount(label)
     assert ncomp >= 2
     assert np.sort(sizes)[-2] >= 0.3 * k * k  # two big, balanced halves
+
+
+def test_top_cut_is_a_balanced_smallest_plane_separator():
+    """On a grid 60 wide and 40 tall the best plane cuts across the long
+    side: one column of 40 vertices, with no edge left between the sides."""
+    A, X = grid_graph(60)
+    rows = np.flatnonzero(X[:, 1] < 40)
+    A, X = sp.csr_array(A[rows][:, rows]), X[rows]
+    n = len(X)
+    full = np.diff(A.indptr) > 0
+    side, sep = _top_cut(A.indices, A.indptr[:-1][full], full, X)
+    assert sep.sum() == 40 and np.unique(X[sep, 0]).size == 1  # one column
+    assert np.all(side[sep])  # the separator is on the upper side of the plane
+    below, above = ~side, side & ~sep
+    assert 0.4 * n <= below.sum() <= 0.6 * n
+    assert abs(A[below][:, above]).sum() == 0  # nothing joins the two sides
+
+
+def test_top_cut_needs_a_balanced_plane():
+    X = np.array([[0.0, 0.0], [0.0, 0.0], [0.0, 0.0], [1.0, 1.0]])  # 3 of 4 at one point
+    A = sp.csr_array(np.ones((4, 4)))
+    full = np.ones(4, dtype=bool)
+    assert _top_cut(A.indices, A.indptr[:-1], full, X) is None
 
 
 def test_fill_far_below_a_random_order_and_close_to_colamd():
