@@ -479,8 +479,9 @@ def main(argv=None):
     p.add_argument("--plot", help="write a log-log scaling plot (PNG) to this path")
     p.add_argument("--timeout", type=float, default=600, help="seconds per method run")
     p.add_argument("--repeat", type=int, default=1,
-                   help="runs per method below 500k vertices, the fastest kept (default 1; "
-                        "one run above): the machine is shared, times are noisy")
+                   help="runs per method, the fastest kept (default 1): on a shared machine "
+                        "times are noisy, and a run just after a large process exits is often "
+                        "slower")
     a = p.parse_args(argv)
     if a.worker:
         worker(json.loads(a.worker))
@@ -512,7 +513,7 @@ def main(argv=None):
         n = len(V)
         print(f"## level {level}: n = {n}, m = {len(F)}", flush=True)
         if not a.no_assembly:
-            assembly[n] = assembly_times(V, F, 3 if n < 500_000 else 1)
+            assembly[n] = assembly_times(V, F, 3)
             for k, v in assembly[n].items():
                 print(f"   {k:40s} {v:8.3f} s", flush=True)
         del V, F
@@ -526,7 +527,7 @@ def main(argv=None):
             spec = {"level": level, "method": m,
                     "accuracy": (not a.no_igl) and m.startswith("nt:")
                     and level <= a.accuracy_max_level}
-            runs = [spawn(spec, a.timeout) for _ in range(a.repeat if n < 500_000 else 1)]
+            runs = [spawn(spec, a.timeout) for _ in range(a.repeat)]
             ok = [x for x in runs if "time" in x]
             r = min(ok, key=lambda x: x["time"]) if ok else runs[0]
             r["runs"] = [round(x["time"], 3) for x in ok]
