@@ -97,8 +97,9 @@ def _top_cut(indices, starts, full, X, bins=1024, balance=(0.4, 0.6)):
         lo, hi = float(c.min()), float(c.max())
         if not hi > lo:
             continue
-        b = np.minimum(((c - lo) * (bins / (hi - lo))).astype(np.int64), bins - 1)
-        low = np.full(n, bins, dtype=np.int64)
+        # 16-bit bins: the gather over the matrix entries moves 4x less memory
+        b = np.minimum(((c - lo) * (bins / (hi - lo))).astype(np.int16), bins - 1)
+        low = np.full(n, bins, dtype=np.int16)
         low[full] = np.minimum.reduceat(b[indices], starts)
         m = low < b
         size = np.cumsum(np.bincount(low[m] + 1, minlength=bins + 2)
@@ -156,7 +157,10 @@ def geometric_ordering(indptr, indices, X):
     # another of its edges crosses a larger box's plane. The highest
     # differing bit is increasing in the xor of the codes: the largest xor
     # per row, then one bit length per vertex.
-    x = np.where(mine > other, mine ^ other, 0)
+    lower = mine <= other
+    x = np.bitwise_xor(mine, other, out=mine)  # in place: 8M entries at 1.15M
+    x[lower] = 0
+    del other, lower
     top = np.zeros(n, dtype=np.int64)
     top[full] = np.maximum.reduceat(x, starts)
     level = np.where(top > 0, _high_bit(np.maximum(top, 1)), -1)
