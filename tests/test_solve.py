@@ -292,3 +292,22 @@ def test_every_vertex_fixed():
     L = nt.laplacian(nt.cotangent_weights(V, F))
     S = nt.HarmonicSolver(L, np.arange(len(V)))
     assert np.array_equal(S.solve(V[:, :2]), V[:, :2])
+
+
+# -- helpers -------------------------------------------------------------------
+
+def test_is_symmetric():
+    rng = np.random.default_rng(5)
+    A = sp.random_array((40, 40), density=0.2, rng=rng, format="csr")
+    S = sp.csr_array(A + A.T)
+    S.sort_indices()
+    assert nt_solve._is_symmetric(S)
+    P = S.copy()
+    P.data[0] *= 1 + 1e-9  # one entry off by 1e-9: not symmetric
+    assert not nt_solve._is_symmetric(P)
+    # An explicit zero on one side only: a different pattern, the same matrix.
+    Z = sp.csr_array((np.r_[1.0, 1.0, 0.0], (np.r_[0, 1, 0], np.r_[1, 0, 2])), shape=(3, 3))
+    Z.sort_indices()
+    assert nt_solve._is_symmetric(Z)
+    N = sp.csr_array((np.r_[1.0, 2.0], (np.r_[0, 1], np.r_[1, 0])), shape=(2, 2))
+    assert not nt_solve._is_symmetric(N)
