@@ -44,6 +44,13 @@ def _double_areas(P):
     return double_area, double_area <= 1e-12 * longest2
 
 
+# Faces per block of _corner_cotangents: its ten (block,) temporaries then
+# stay in the caches, and no (3, 3, m) array is ever allocated; fresh memory
+# costs more than the arithmetic on it (a first touch of 166 MB takes 0.2 s
+# here). 0.23 s instead of 0.35 to 1.5 s at 2.3M faces.
+_BLOCK = 1 << 14
+
+
 def _corner_cotangents(V, F):
     """Cotangent of the angle at each corner, and a mask of degenerate faces.
 
@@ -52,38 +59,47 @@ def _corner_cotangents(V, F):
     ``dot(u, v) / |u x v|`` (no arccos, no loss of accuracy near 0 or pi),
     and the (m,) mask of :func:`_double_areas`'s degenerate faces. Each edge
     vector is formed once, and every operation runs on contiguous rows of
-    one coordinate (``V.T`` taken at ``F.T``), not on strided (m, 3) slices.
+    one coordinate (``V.T`` taken at ``F.T``), not on strided (m, 3) slices,
+    one block of faces at a time.
     """
     Vt = np.ascontiguousarray(_unit_scale(V).T)
     Ft = np.ascontiguousarray(F.T)
     m = F.shape[0]
-    P = np.empty((3, 3, m))  # (xyz, corner, m); one 1-D take per coordinate is
-    for c in range(3):       # 2 to 5x faster than the 2-D fancy index V.T[:, F.T]
-        np.take(Vt[c], Ft, out=P[c])
-    e = np.empty_like(P)  # e[:, k]: the edge opposite corner k, P[k+2] - P[k+1]
-    for k in range(3):
-        np.subtract(P[:, (k + 2) % 3], P[:, (k + 1) % 3], out=e[:, k])
-    del P
-    # |u x v| for u = P[1] - P[0] = e[2] and v = P[2] - P[0] = -e[1], as in
-    # _double_areas (|u x e[1]| is the same number), in place.
-    u, w = e[:, 2], e[:, 1]
-    area2, t, s = np.zeros(m), np.empty(m), np.empty(m)
-    for a, b in ((1, 2), (2, 0), (0, 1)):
-        np.multiply(u[a], w[b], out=t)
-        np.multiply(u[b], w[a], out=s)
-        t -= s
-        t *= t
-        area2 += t
-    double_area = np.sqrt(area2, out=area2)
-    longest2 = np.einsum("ckm,ckm->km", e, e).max(axis=0)
-    degenerate = double_area <= 1e-12 * longest2
-    scale = np.where(degenerate, 1.0, double_area)
-    np.divide(-1.0, scale, out=scale)
     cot = np.empty((3, m))
-    for k in range(3):
-        # at corner k, u = P[k+1] - P[k] = e[k+2] and v = P[k+2] - P[k] = -e[k+1]
-        np.einsum("cm,cm->m", e[:, (k + 2) % 3], e[:, (k + 1) % 3], out=cot[k])
-        cot[k] *= scale
+    degenerate = np.empty(m, dtype=bool)
+    size = min(_BLOCK, m)
+    P = np.empty((3, 3, size))  # (xyz, corner, face)
+    E = np.empty((3, 3, size))  # E[:, k]: the edge opposite corner k, P[k+2] - P[k+1]
+    A2, T, S = np.empty(size), np.empty(size), np.empty(size)
+    Q = np.empty((3, size))
+    for lo in range(0, m, size):
+        k_ = min(size, m - lo)
+        p, e, area2, t, s, q = P[..., :k_], E[..., :k_], A2[:k_], T[:k_], S[:k_], Q[:, :k_]
+        for c in range(3):  # one 1-D take per coordinate: 2 to 5x faster than V.T[:, F.T]
+            np.take(Vt[c], Ft[:, lo:lo + k_], out=p[c])
+        for k in range(3):
+            np.subtract(p[:, (k + 2) % 3], p[:, (k + 1) % 3], out=e[:, k])
+        # |u x v| for u = P[1] - P[0] = e[2] and v = P[2] - P[0] = -e[1], as in
+        # _double_areas (|u x e[1]| is the same number), in place.
+        u, w = e[:, 2], e[:, 1]
+        area2[:] = 0.0
+        for a, b in ((1, 2), (2, 0), (0, 1)):
+            np.multiply(u[a], w[b], out=t)
+            np.multiply(u[b], w[a], out=s)
+            t -= s
+            t *= t
+            area2 += t
+        double_area = np.sqrt(area2, out=area2)
+        np.einsum("ckm,ckm->km", e, e, out=q)  # squared edge lengths
+        deg = degenerate[lo:lo + k_]
+        np.less_equal(double_area, 1e-12 * q.max(axis=0), out=deg)
+        double_area[deg] = 1.0
+        scale = np.divide(-1.0, double_area, out=double_area)
+        for k in range(3):
+            # at corner k, u = P[k+1] - P[k] = e[k+2] and v = P[k+2] - P[k] = -e[k+1]
+            out = cot[k, lo:lo + k_]
+            np.einsum("cm,cm->m", e[:, (k + 2) % 3], e[:, (k + 1) % 3], out=out)
+            out *= scale
     cot[:, degenerate] = 0.0
     return cot, degenerate
 
@@ -190,15 +206,18 @@ def cotangent_weights(V, F, *, clamp=None, intrinsic_delaunay=False):
         )
     if clamp is not None:
         cot = np.where(degenerate, 0.0, np.maximum(cot, clamp))
-    # Corner k is opposite the edge (F[:, k+1], F[:, k+2]); 32-bit indices
-    # when they fit make the COO to CSR conversion faster.
+    # Corner k is opposite the half-edge F[:, k+1] -> F[:, k+2]. H holds
+    # each half-edge's cotangent at its own (i, j); W = H + H^T then adds the
+    # twin's, and a boundary edge keeps its one term. Half the entries of a
+    # COO with both (i, j) and (j, i): 0.4 s instead of 0.8 to 1.1 s at
+    # 2.3M faces, and the same sums. 32-bit indices when they fit.
     Fi = F.astype(np.int32 if n < 2**31 else np.int64, copy=False)
     i = np.concatenate([Fi[:, 1], Fi[:, 2], Fi[:, 0]])
     j = np.concatenate([Fi[:, 2], Fi[:, 0], Fi[:, 1]])
-    w = cot.reshape(-1)
-    rows = np.concatenate([i, j])
-    cols = np.concatenate([j, i])
-    W = sp.coo_array((np.concatenate([w, w]), (rows, cols)), shape=(n, n)).tocsr()
+    H = sp.coo_array((cot.reshape(-1), (i, j)), shape=(n, n)).tocsr()
+    del i, j
+    H.sum_duplicates()  # a half-edge shared by two faces (not oriented, not manifold)
+    W = (H + H.T).tocsr()
     W.sum_duplicates()
     return W
 

@@ -74,6 +74,25 @@ def test_clamp_makes_weights_positive():
 # --- degenerate geometry --------------------------------------------------------
 
 
+@pytest.mark.parametrize("block", [1, 7, 64])
+def test_blocks_of_faces_give_the_same_weights(monkeypatch, block):
+    # the cotangents are computed one block of faces at a time; blocks that do
+    # not divide m, and zero-area faces in several blocks, change nothing
+    from nt_toolbox import operators
+
+    V, F = bumpy(9)
+    F = np.vstack([F, F[:3, [0, 2, 1]]])  # three half-edges shared the same way
+    V = np.vstack([V, [[0, 0, 0], [1, 0, 0], [2, 0, 0]]])
+    n = len(V)
+    reference = igl.cotmatrix(V, F).toarray()  # (libigl's is NaN on zero-area faces)
+    F = np.vstack([F[:100], [[n - 3, n - 2, n - 1]], F[100:], [[n - 1, n - 2, n - 3]]])
+    monkeypatch.setattr(operators, "_BLOCK", block)
+    with pytest.warns(DegenerateFaceWarning, match=f"2 of {len(F)} faces have zero area"):
+        W = nt.cotangent_weights(V, F)
+    assert W.has_canonical_format
+    np.testing.assert_allclose((-0.5 * nt.laplacian(W)).toarray(), reference, atol=1e-12)
+
+
 def test_zero_area_face_warns_and_contributes_nothing():
     V, F = grid_disk(4)
     V = np.vstack([V, [0.5, -0.5, 0], [1.5, -0.5, 0]])
