@@ -166,23 +166,56 @@ def _raise_non_manifold_vertex(F):
     )
 
 
-def _edge_groups(a, b, n):
+def _edge_groups(F, n):
     """Half-edges sorted by undirected edge, from one sort.
 
-    Half-edge ``h`` goes from ``a[h]`` to ``b[h]``. Returns ``h`` (the
-    half-edge indices, those of one edge adjacent) and ``key`` (the edge key
-    ``min * n + max`` of each, sorted). The index rides in the low digits of
-    the sorted key (``key * 3m + h`` as uint64) when that fits, because a
-    plain sort is 5x faster than an argsort of millions of int64 keys.
+    Half-edge ``3 f + k`` runs ``F[f, k] -> F[f, k+1]``. Returns ``h`` (the
+    half-edge indices, those of one edge adjacent) and ``first`` ((3m + 1,)
+    bool: ``first[p]`` when sorted position ``p`` starts an edge, and
+    ``first[3m]``). The index rides in the low digits of the sorted key
+    (``(min * n + max) * 3m + h`` as uint64) when that fits, because a
+    plain sort is 5x faster than an argsort of millions of int64 keys. The
+    key is built one column of ``F`` at a time into its one buffer, which is
+    sorted in place: fresh memory costs more than the arithmetic here.
     """
-    key = np.minimum(a, b) * n + np.maximum(a, b)
-    H = len(a)
+    m = len(F)
+    H = 3 * m
+    first = np.empty(H + 1, dtype=bool)
+    first[0] = first[H] = True
     if n * n * H < 2**64:
-        s = np.sort(key.astype(np.uint64) * np.uint64(H) + np.arange(H, dtype=np.uint64))
-        key, h = np.divmod(s, np.uint64(H))
-        return h.view(np.int64), key.view(np.int64)  # both below 2**63
+        s = np.empty((m, 3), dtype=np.uint64)
+        lo, hi = np.empty(m, dtype=F.dtype), np.empty(m, dtype=F.dtype)
+        corner = np.arange(0, H, 3, dtype=np.uint64)
+        for k in range(3):
+            x, y = F[:, k], F[:, (k + 1) % 3]
+            np.minimum(x, y, out=lo)
+            np.maximum(x, y, out=hi)
+            col = s[:, k]
+            np.multiply(lo, n, out=col, casting="unsafe")
+            np.add(col, hi, out=col, casting="unsafe")
+            col *= np.uint64(H)
+            col += corner
+            corner += np.uint64(1)
+        del lo, hi, corner
+        s = s.reshape(-1)
+        s.sort()
+        h = np.remainder(s, np.uint64(H))
+        s -= h  # (min * n + max) * 3m: equal within an edge
+        np.not_equal(s[1:], s[:-1], out=first[1:H])
+        return h.view(np.int64), first  # below 2**63
+    b = np.empty_like(F)
+    b[:, :2], b[:, 2] = F[:, 1:], F[:, 0]
+    a, b = F.reshape(-1), b.reshape(-1)
+    key = np.minimum(a, b) * n + np.maximum(a, b)
     h = np.argsort(key)
-    return h, key[h]
+    key = key[h]
+    np.not_equal(key[1:], key[:-1], out=first[1:H])
+    return h, first
+
+
+def _next_in_face(h):
+    """Half-edge after ``h`` in its face: 3 f + (k + 1) % 3."""
+    return h + 1 - 3 * (h % 3 == 2)
 
 
 def _loops_and_euler(F):
@@ -195,7 +228,8 @@ def _loops_and_euler(F):
     come from the slower helpers that check_mesh shares). Then each vertex
     walks its fan of corners once, corner to next corner across the twin
     edges: a vertex whose walk misses some of its corners has two or more
-    fans (a bowtie).
+    fans (a bowtie). Indices are 32-bit when they fit, and no (3m,) array
+    is made that is not needed.
     """
     bad = _repeated_vertex_faces(F)
     if bad.size:
@@ -206,47 +240,54 @@ def _loops_and_euler(F):
             "(see check_mesh)"
         )
     m = len(F)
+    H = 3 * m
     n = int(F.max()) + 1
-    a = F.ravel()  # half-edge 3 f + k runs F[f, k] -> F[f, k+1] and leaves corner 3 f + k
-    b = np.empty_like(F)
-    b[:, :2], b[:, 2] = F[:, 1:], F[:, 0]
-    b = b.ravel()
-    h, key = _edge_groups(a, b, n)
-    first = np.empty(3 * m, dtype=bool)
-    first[:1] = True
-    np.not_equal(key[1:], key[:-1], out=first[1:])
-    starts = np.flatnonzero(first)
-    count = np.diff(np.append(starts, 3 * m))
-    pairs = starts[count == 2]
-    h1, h2 = h[pairs], h[pairs + 1]
-    if np.any(count > 2) or np.any(a[h1] == a[h2]):
-        _boundary_half_edges(F)  # raises: duplicate face, non-manifold edge or orientation
+    a = F.reshape(-1)  # half-edge 3 f + k leaves corner 3 f + k, at vertex a[3 f + k]
+    h, first = _edge_groups(F, n)
+    # position p starts an edge of one half-edge (boundary), of two (p and
+    # p + 1), or of three or more (p + 1 and p + 2 both continue it)
+    cont = ~first
+    if np.any(cont[1:-1] & cont[2:]):
+        _boundary_half_edges(F)  # raises: duplicate face or non-manifold edge
         raise ValueError("F is not an edge-manifold, consistently oriented mesh")
-    twin = np.full(3 * m, -1, dtype=np.int64)
-    twin[h1] = h2
-    twin[h2] = h1
-    boundary = h[starts[count == 1]]
+    n_edges = int(np.count_nonzero(first[:H]))
+    pairs = np.flatnonzero(first[:H] & cont[1:])
+    boundary = h[np.flatnonzero(first[:H] & first[1:])]
+    del cont, first
+    h1, h2 = h[pairs], h[pairs + 1]
+    del h, pairs
+    if np.any(a[h1] == a[h2]):
+        _boundary_half_edges(F)  # raises: duplicate face or orientation
+        raise ValueError("F is not an edge-manifold, consistently oriented mesh")
+    idx = np.int32 if H < 2**31 else np.int64
+    # Corner c's next corner around its vertex: across the half-edge that
+    # arrives at c, to the corner its twin leaves; -1 at the end of an open
+    # fan. The half-edge arriving at corner next_in_face(h) is h.
+    nxt = np.full(H, -1, dtype=idx)
+    nxt[_next_in_face(h1)] = h2
+    nxt[_next_in_face(h2)] = h1
+    del h1, h2
     src = a[boundary]
     valence = np.bincount(a, minlength=n)
     if len(src) and np.bincount(src, minlength=n).max() > 1:
         _raise_non_manifold_vertex(F)  # two open fans at one vertex
-    # Corner c's next corner around its vertex: across the half-edge that
-    # arrives at c (3 f + k - 1), to the corner its twin leaves; -1 at the
-    # end of an open fan. Walks start where an open fan starts (a boundary
-    # half-edge leaves the corner), else anywhere.
-    t3 = twin.reshape(m, 3)
-    nxt = np.empty_like(t3)  # columns 2, 0, 1 of t3 (copies: a fancy index is 5x slower)
-    nxt[:, 0], nxt[:, 1:] = t3[:, 2], t3[:, :2]
-    nxt = nxt.ravel()
-    start = np.empty(n, dtype=np.int64)
-    start[a] = np.arange(3 * m)
+    # Walks start where an open fan starts (a boundary half-edge leaves the
+    # corner), else at any corner.
+    start = np.empty(n, dtype=idx)
+    corner = np.arange(0, H, 3, dtype=idx)
+    for k in range(3):
+        start[F[:, k]] = corner
+        corner += 1
+    del corner
     start[src] = boundary
     verts = np.flatnonzero(valence)
     s = start[verts]
-    steps = np.ones(len(verts), dtype=np.int64)
-    walker, cur = np.arange(len(verts)), nxt[s]
+    del start
+    steps = np.ones(len(verts), dtype=np.int32)
+    walker, cur = np.arange(len(verts), dtype=idx), nxt[s]
     for _ in range(int(valence.max())):
-        going = (cur != -1) & (cur != s[walker])
+        going = cur != -1
+        going &= cur != s[walker]
         walker, cur = walker[going], cur[going]
         if not len(walker):
             break
@@ -254,8 +295,8 @@ def _loops_and_euler(F):
         cur = nxt[cur]
     if np.any(steps != valence[verts]):
         _raise_non_manifold_vertex(F)
-    loops = _trace_loops(np.column_stack([src, b[boundary]]))
-    return loops, int(len(verts) - len(starts) + m)
+    loops = _trace_loops(np.column_stack([src, a[_next_in_face(boundary)]]))
+    return loops, int(len(verts) - n_edges + m)
 
 
 def boundary_loops(F):

@@ -267,10 +267,11 @@ def test_edge_groups_without_packing():
 
     _, F = grid_disk(4)
     a, b = F.ravel(), F[:, [1, 2, 0]].ravel()
-    h, key = T._edge_groups(a, b, int(F.max()) + 1)
-    big = 2**31
-    h2, key2 = T._edge_groups(a, b, big)
-    assert len(np.unique(key)) == len(np.unique(key2))
-    assert np.array_equal(np.sort(np.minimum(a, b)[h2] * big + np.maximum(a, b)[h2]), key2)
-    np.testing.assert_array_equal(np.sort(h), np.arange(len(a)))
-    np.testing.assert_array_equal(np.sort(h2), np.arange(len(a)))
+    key = np.minimum(a, b) * (int(F.max()) + 1) + np.maximum(a, b)
+    for n in (int(F.max()) + 1, 2**31):
+        h, first = T._edge_groups(F, n)
+        np.testing.assert_array_equal(np.sort(h), np.arange(len(a)))
+        assert first[0] and first[-1] and len(first) == len(a) + 1
+        k = key[h]
+        assert np.all(np.diff(k) >= 0)  # sorted by edge ...
+        np.testing.assert_array_equal(first[1:-1], k[1:] != k[:-1])  # ... and split by edge
