@@ -77,7 +77,28 @@ def _high_bit(x):
     return h
 
 
-def _top_cut(indices, starts, full, X, bins=1024, balance=(0.4, 0.6)):
+# Rows per block of the passes over the matrix entries: their temporaries
+# (about 7 entries per row) stay in the caches instead of being fresh
+# (8M,) arrays at 1.15M vertices (a first call 0.53 s instead of 0.72 s there,
+# later calls 0.51 instead of 0.55 s).
+_ROWS = 1 << 16
+
+
+def _row_blocks(indptr, full):
+    """``(rows, entries, first)`` per block of ``_ROWS`` rows of a CSR
+    structure: the two slices, and where each non-empty row of the block
+    starts among the block's entries (for ``reduceat``)."""
+    n, size = len(indptr) - 1, _ROWS
+    for r0 in range(0, n, size):
+        r1 = min(r0 + size, n)
+        e0, e1 = int(indptr[r0]), int(indptr[r1])
+        if e1 == e0:
+            continue
+        first = indptr[r0:r1][full[r0:r1]] - e0
+        yield slice(r0, r1), slice(e0, e1), first
+
+
+def _top_cut(indptr, indices, full, X, bins=1024, balance=(0.4, 0.6)):
     """The smallest vertex separator among planes across the coordinate axes.
 
     For each axis, the positions are binned; a vertex is in the separator of
@@ -100,7 +121,8 @@ def _top_cut(indices, starts, full, X, bins=1024, balance=(0.4, 0.6)):
         # 16-bit bins: the gather over the matrix entries moves 4x less memory
         b = np.minimum(((c - lo) * (bins / (hi - lo))).astype(np.int16), bins - 1)
         low = np.full(n, bins, dtype=np.int16)
-        low[full] = np.minimum.reduceat(b[indices], starts)
+        for rows, entries, first in _row_blocks(indptr, full):
+            low[rows][full[rows]] = np.minimum.reduceat(b[indices[entries]], first)
         m = low < b
         size = np.cumsum(np.bincount(low[m] + 1, minlength=bins + 2)
                          - np.bincount(b[m] + 1, minlength=bins + 2))[:bins + 1]
@@ -139,30 +161,28 @@ def geometric_ordering(indptr, indices, X):
     indices = np.asarray(indices)
     counts = np.diff(indptr)
     full = counts > 0
-    starts = indptr[:-1][full]
     code = _morton_codes(X)
     bits = int(code.max()).bit_length()
-    cut = _top_cut(indices, starts, full, X)
+    cut = _top_cut(indptr, indices, full, X)
     if cut is not None:
         # One more bit above the Morton code, the side of the cut; the cut's
         # separator gets the largest code, so that no edge to it counts below.
         side, top_sep = cut
         code |= side.astype(np.int64) << bits
         code[top_sep] = (np.int64(1) << (bits + 1)) - 1
-    mine = np.repeat(code, counts)  # the code of each entry's row
-    other = code[indices]
     # An edge whose codes first differ at bit h crosses the splitting plane
     # of the box at level h; its endpoint on the upper side of the plane
     # (the larger code) joins that box's separator, or a larger box's when
     # another of its edges crosses a larger box's plane. The highest
     # differing bit is increasing in the xor of the codes: the largest xor
     # per row, then one bit length per vertex.
-    lower = mine <= other
-    x = np.bitwise_xor(mine, other, out=mine)  # in place: 8M entries at 1.15M
-    x[lower] = 0
-    del other, lower
     top = np.zeros(n, dtype=np.int64)
-    top[full] = np.maximum.reduceat(x, starts)
+    for rows, entries, first in _row_blocks(indptr, full):
+        mine = np.repeat(code[rows], counts[rows])  # the code of each entry's row
+        other = code[indices[entries]]
+        x = np.bitwise_xor(mine, other)
+        x[mine <= other] = 0
+        top[rows][full[rows]] = np.maximum.reduceat(x, first)
     level = np.where(top > 0, _high_bit(np.maximum(top, 1)), -1)
     if cut is not None:
         level[top_sep] = bits

@@ -61,6 +61,29 @@ def test_permutation_of_every_row():
     assert np.array_equal(np.sort(order), np.arange(A.shape[0]))
 
 
+@pytest.mark.parametrize("rows", [1, 5, 64])
+def test_blocks_of_rows_give_the_same_order(monkeypatch, rows):
+    # the passes over the entries go one block of rows at a time; blocks that
+    # do not divide n, and blocks or rows with no entries, change nothing
+    from nt_toolbox import _ordering
+
+    A, X = grid_graph(23, seed=3)
+    keep = np.ones(A.shape[0], dtype=bool)
+    keep[[0, 1, 2, 3, 4, 5, 6, 40, 41, 42, 43, 44, 45, 46, 47, 300]] = False  # empty rows
+    A = sp.csr_array(A.multiply(keep[:, None]).multiply(keep[None, :]))
+    A.eliminate_zeros()
+    assert np.diff(A.indptr)[:7].max() == 0
+    expected = geometric_ordering(A.indptr, A.indices, X)
+    monkeypatch.setattr(_ordering, "_ROWS", rows)
+    np.testing.assert_array_equal(geometric_ordering(A.indptr, A.indices, X), expected)
+    full = np.diff(A.indptr) > 0
+    side, sep = _top_cut(A.indptr, A.indices, full, X)
+    monkeypatch.setattr(_ordering, "_ROWS", 10**6)
+    side2, sep2 = _top_cut(A.indptr, A.indices, full, X)
+    np.testing.assert_array_equal(side, side2)
+    np.testing.assert_array_equal(sep, sep2)
+
+
 @pytest.mark.parametrize("X", [np.zeros((0, 3)), np.zeros((1, 3)), np.ones((5, 3))])
 def test_degenerate_positions_give_identity(X):
     n = len(X)
@@ -90,7 +113,7 @@ def test_top_cut_is_a_balanced_smallest_plane_separator():
     A, X = sp.csr_array(A[rows][:, rows]), X[rows]
     n = len(X)
     full = np.diff(A.indptr) > 0
-    side, sep = _top_cut(A.indices, A.indptr[:-1][full], full, X)
+    side, sep = _top_cut(A.indptr, A.indices, full, X)
     assert sep.sum() == 40 and np.unique(X[sep, 0]).size == 1  # one column
     assert np.all(side[sep])  # the separator is on the upper side of the plane
     below, above = ~side, side & ~sep
@@ -102,7 +125,7 @@ def test_top_cut_needs_a_balanced_plane():
     X = np.array([[0.0, 0.0], [0.0, 0.0], [0.0, 0.0], [1.0, 1.0]])  # 3 of 4 at one point
     A = sp.csr_array(np.ones((4, 4)))
     full = np.ones(4, dtype=bool)
-    assert _top_cut(A.indices, A.indptr[:-1], full, X) is None
+    assert _top_cut(A.indptr, A.indices, full, X) is None
 
 
 def test_fill_far_below_a_random_order_and_close_to_colamd():
