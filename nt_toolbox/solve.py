@@ -584,7 +584,15 @@ class HarmonicSolver:
             weakref.finalize(self, ps.free_memory)
 
             def solve(rhs, ps=ps, M=M):
-                return ps.solve(M, np.asfortranarray(rhs))
+                rhs = np.asfortranarray(rhs)
+                if rhs.shape[1] == 0:
+                    return np.empty(rhs.shape)
+                if rhs.shape[1] > 2:
+                    return ps.solve(M, rhs)
+                # PARDISO's solve of two right-hand sides at once takes 1.4x
+                # as long as two solves of one (0.52 s against 0.37 s at
+                # 1.15M vertices, 0.13 against 0.09 s at 288k)
+                return np.column_stack([ps.solve(M, rhs[:, c]) for c in range(rhs.shape[1])])
         else:
             solve = _factor_superlu(A, spd_candidate, order,
                                     single=A.shape[0] >= _SINGLE_MIN)

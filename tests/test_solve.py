@@ -109,6 +109,22 @@ def test_solve_any_number_of_columns(nefertiti):
     np.testing.assert_allclose(Y[:, :2], S.solve(V[B, :2]), atol=1e-12)
 
 
+@pytest.mark.parametrize("solver", nt.SOLVERS)
+def test_every_backend_solves_0_to_4_columns(nefertiti, solver):
+    # PARDISO solves one or two columns one at a time and more at once
+    require(solver)
+    V, F, B, L = nefertiti
+    S = nt.HarmonicSolver(L, B, solver=solver)
+    rng = np.random.default_rng(1)
+    Z = rng.standard_normal((len(B), 4))
+    Y = S.solve(Z)
+    atol = 1e-8 if solver == "amg" else 1e-12
+    for d in range(5):
+        Yd = S.solve(Z[:, :d])
+        assert Yd.shape == (len(V), d)
+        np.testing.assert_allclose(Yd, Y[:, :d], rtol=0, atol=atol)
+
+
 def test_auto_takes_the_first_installed_of_its_order():
     V, F = grid()
     L = nt.laplacian(nt.cotangent_weights(V, F))
