@@ -327,3 +327,11 @@ def test_is_symmetric():
     assert nt_solve._is_symmetric(Z)
     N = sp.csr_array((np.r_[1.0, 2.0], (np.r_[0, 1], np.r_[1, 0])), shape=(2, 2))
     assert not nt_solve._is_symmetric(N)
+    N.data[:] = [1.0, np.nan]
+    assert not nt_solve._is_symmetric(N)
+    assert nt_solve._is_symmetric(sp.csr_array((3, 3)))
+    U = sp.csr_array((np.r_[2.0, 1.0], (np.r_[0, 0], np.r_[1, 0])), shape=(2, 2))  # unsorted
+    U.has_sorted_indices = False
+    assert not U.has_canonical_format and not nt_solve._is_symmetric(U)
+    big = S * 1e300  # the scale of the matrix does not matter
+    assert nt_solve._is_symmetric(big) and not nt_solve._is_symmetric(P * 1e-300)
