@@ -172,35 +172,38 @@ def _edge_groups(F, n):
     Half-edge ``3 f + k`` runs ``F[f, k] -> F[f, k+1]``. Returns ``h`` (the
     half-edge indices, those of one edge adjacent) and ``first`` ((3m + 1,)
     bool: ``first[p]`` when sorted position ``p`` starts an edge, and
-    ``first[3m]``). The index rides in the low digits of the sorted key
-    (``(min * n + max) * 3m + h`` as uint64) when that fits, because a
-    plain sort is 5x faster than an argsort of millions of int64 keys. The
-    key is built one column of ``F`` at a time into its one buffer, which is
-    sorted in place: fresh memory costs more than the arithmetic here.
+    ``first[3m]``). The index rides in the low bits of the sorted key
+    (``(min * n + max) << b | h`` as uint64, ``2**b >= 3m``) when that fits,
+    because a plain sort is 5x faster than an argsort of millions of int64
+    keys. The key is built one column of ``F`` at a time into its one
+    buffer, which is sorted in place: fresh memory costs more than the
+    arithmetic here.
     """
     m = len(F)
     H = 3 * m
     first = np.empty(H + 1, dtype=bool)
     first[0] = first[H] = True
-    if n * n * H < 2**64:
-        s = np.empty((m, 3), dtype=np.uint64)
-        lo, hi = np.empty(m, dtype=F.dtype), np.empty(m, dtype=F.dtype)
-        corner = np.arange(0, H, 3, dtype=np.uint64)
+    b = max(H - 1, 1).bit_length()
+    if n * n << b <= 2**64:
+        s = np.empty((m, 3), dtype=np.int64)  # int64 arithmetic: the same bits as uint64
+        lo, hi = np.empty(m, dtype=np.int64), np.empty(m, dtype=np.int64)
+        corner = np.arange(0, H, 3, dtype=np.int64)
         for k in range(3):
             x, y = F[:, k], F[:, (k + 1) % 3]
             np.minimum(x, y, out=lo)
             np.maximum(x, y, out=hi)
-            col = s[:, k]
-            np.multiply(lo, n, out=col, casting="unsafe")
-            np.add(col, hi, out=col, casting="unsafe")
-            col *= np.uint64(H)
-            col += corner
-            corner += np.uint64(1)
+            lo *= n
+            lo += hi
+            lo <<= b
+            lo |= corner
+            s[:, k] = lo
+            corner += 1
         del lo, hi, corner
-        s = s.reshape(-1)
+        s = s.reshape(-1).view(np.uint64)
         s.sort()
-        h = np.remainder(s, np.uint64(H))
-        s -= h  # (min * n + max) * 3m: equal within an edge
+        shift = np.uint64(b)
+        h = np.bitwise_and(s, np.uint64((1 << b) - 1))
+        s >>= shift  # min * n + max: equal within an edge
         np.not_equal(s[1:], s[:-1], out=first[1:H])
         return h.view(np.int64), first  # below 2**63
     b = np.empty_like(F)
@@ -261,12 +264,17 @@ def _loops_and_euler(F):
         raise ValueError("F is not an edge-manifold, consistently oriented mesh")
     idx = np.int32 if H < 2**31 else np.int64
     # Corner c's next corner around its vertex: across the half-edge that
-    # arrives at c, to the corner its twin leaves; -1 at the end of an open
-    # fan. The half-edge arriving at corner next_in_face(h) is h.
-    nxt = np.full(H, -1, dtype=idx)
-    nxt[_next_in_face(h1)] = h2
-    nxt[_next_in_face(h2)] = h1
+    # arrives at c (3 f + k - 1), to the corner its twin leaves; -1 at the
+    # end of an open fan. Scatter the twins, then roll each face's three.
+    twin = np.full(H, -1, dtype=idx)
+    twin[h1] = h2
+    twin[h2] = h1
     del h1, h2
+    t3 = twin.reshape(m, 3)
+    nxt = np.empty_like(t3)  # columns 2, 0, 1 of t3 (copies: a fancy index is 5x slower)
+    nxt[:, 0], nxt[:, 1:] = t3[:, 2], t3[:, :2]
+    nxt = nxt.reshape(-1)
+    del twin, t3
     src = a[boundary]
     valence = np.bincount(a, minlength=n)
     if len(src) and np.bincount(src, minlength=n).max() > 1:
@@ -283,17 +291,21 @@ def _loops_and_euler(F):
     verts = np.flatnonzero(valence)
     s = start[verts]
     del start
-    steps = np.ones(len(verts), dtype=np.int32)
-    walker, cur = np.arange(len(verts), dtype=idx), nxt[s]
+    # nxt is one-to-one, so a walk visits distinct corners of its vertex
+    # until it is back at its start or at the end of an open fan: no walk
+    # takes more steps than its vertex has corners, and every walk covers
+    # its vertex's corners exactly when the steps add up to all 3m corners.
+    steps = len(verts)
+    cur = nxt[s]
     for _ in range(int(valence.max())):
         going = cur != -1
-        going &= cur != s[walker]
-        walker, cur = walker[going], cur[going]
-        if not len(walker):
+        going &= cur != s
+        s, cur = s[going], cur[going]
+        if not len(cur):
             break
-        steps[walker] += 1
+        steps += len(cur)
         cur = nxt[cur]
-    if np.any(steps != valence[verts]):
+    if steps != H:
         _raise_non_manifold_vertex(F)
     loops = _trace_loops(np.column_stack([src, a[_next_in_face(boundary)]]))
     return loops, int(len(verts) - n_edges + m)
