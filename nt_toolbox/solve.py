@@ -66,7 +66,10 @@ SOLVERS = ("pardiso", "cholmod", "amg", "superlu")
 # as AMG at 286k (2.0 s) and re-solves in a tenth of a second; factored in
 # float32 and refined (_MixedPrecision) it stays ahead at 1.15M (10.5 s bare
 # against 15 to 16 s, 2.2 to 2.7 GB); past 1.2M free vertices its fill
-# would pass 3 GB.
+# would pass 3 GB. With the geometric order (from _GEOMETRIC_MIN free
+# vertices, given V) PARDISO is first from there on: at 72k its first solve
+# takes 0.19 s against 0.49 s for CHOLMOD, and its re-solve for the slider
+# 0.013 s against 0.017 s (benchmarks/README.md).
 _LARGE, _HUGE, _HUGE_GEOMETRIC = 100_000, 250_000, 1_200_000
 # From this many free vertices SuperLU (with the geometric order) factors in
 # float32 and refines: 25% faster, a third less memory.
@@ -77,7 +80,7 @@ def _auto_order(n, spd, geometric=False):
     """Backends "auto" tries, best first, for an interior block of size n."""
     if not spd:
         return ("superlu", "pardiso") if n < _LARGE else ("pardiso", "superlu")
-    if n < _LARGE:
+    if n < (_GEOMETRIC_MIN if geometric else _LARGE):
         return ("cholmod", "superlu", "pardiso")
     if n >= (_HUGE_GEOMETRIC if geometric else _HUGE):
         return ("pardiso", "cholmod", "amg", "superlu")

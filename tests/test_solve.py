@@ -152,6 +152,11 @@ def test_auto_order_with_geometric_ordering():
     assert "amg" in nt_solve._auto_order(mid, True, False)
     assert "amg" not in nt_solve._auto_order(mid, True, True)
     assert nt_solve._auto_order(huge, True, True) == ("pardiso", "cholmod", "amg", "superlu")
+    # PARDISO first from the geometric order's threshold on, CHOLMOD below it
+    at = nt_solve._GEOMETRIC_MIN
+    assert nt_solve._auto_order(at, True, True)[0] == "pardiso"
+    assert nt_solve._auto_order(at - 1, True, True)[0] == "cholmod"
+    assert nt_solve._auto_order(at, True, False)[0] == "cholmod"
 
 
 def test_auto_runs_amg_when_it_picks_it(nefertiti, monkeypatch):
