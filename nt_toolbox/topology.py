@@ -276,28 +276,28 @@ def _loops_and_euler(F):
     nxt = nxt.reshape(-1)
     del twin, t3
     src = a[boundary]
-    valence = np.bincount(a, minlength=n)
     if len(src) and np.bincount(src, minlength=n).max() > 1:
         _raise_non_manifold_vertex(F)  # two open fans at one vertex
     # Walks start where an open fan starts (a boundary half-edge leaves the
-    # corner), else at any corner.
-    start = np.empty(n, dtype=idx)
+    # corner), else at any corner; -1 marks the vertices no face uses.
+    start = np.full(n, -1, dtype=idx)
     corner = np.arange(0, H, 3, dtype=idx)
     for k in range(3):
         start[F[:, k]] = corner
         corner += 1
     del corner
     start[src] = boundary
-    verts = np.flatnonzero(valence)
-    s = start[verts]
+    s = start[start >= 0]
     del start
+    n_used = len(s)
     # nxt is one-to-one, so a walk visits distinct corners of its vertex
-    # until it is back at its start or at the end of an open fan: no walk
-    # takes more steps than its vertex has corners, and every walk covers
-    # its vertex's corners exactly when the steps add up to all 3m corners.
-    steps = len(verts)
+    # until it is back at its start or at the end of an open fan (hence the
+    # loop ends): no walk takes more steps than its vertex has corners, and
+    # every walk covers its vertex's corners exactly when the steps add up
+    # to all 3m corners.
+    steps = n_used
     cur = nxt[s]
-    for _ in range(int(valence.max())):
+    while True:
         going = cur != -1
         going &= cur != s
         s, cur = s[going], cur[going]
@@ -308,7 +308,7 @@ def _loops_and_euler(F):
     if steps != H:
         _raise_non_manifold_vertex(F)
     loops = _trace_loops(np.column_stack([src, a[_next_in_face(boundary)]]))
-    return loops, int(len(verts) - n_edges + m)
+    return loops, int(n_used - n_edges + m)
 
 
 def boundary_loops(F):
