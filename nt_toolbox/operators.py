@@ -247,7 +247,9 @@ def laplacian(W):
            [-2.,  2.]])
     """
     W = as_square_sparse(W, "W")
-    W = W - sp.diags_array(W.diagonal())
+    diagonal = W.diagonal()
+    if np.any(diagonal):  # (cotangent_weights has none: one sparse sum less)
+        W = W - sp.diags_array(diagonal)
     d = np.asarray(W.sum(axis=1)).ravel()
     L = (sp.diags_array(d) - W).tocsr()
     L.eliminate_zeros()
