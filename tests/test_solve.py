@@ -317,6 +317,26 @@ def test_every_vertex_fixed():
 
 # -- helpers -------------------------------------------------------------------
 
+def test_upper_triangle_equals_triu():
+    rng = np.random.default_rng(7)
+    A = sp.random_array((60, 60), density=0.15, rng=rng, format="csr")
+    D = (A + A.T + sp.eye_array(60)).toarray()
+    D[5, :] = D[:, 5] = 0  # an empty row
+    A = sp.csr_array(D)
+    assert A.has_canonical_format and A.indptr[6] == A.indptr[5]
+    for M in (A, sp.csr_matrix(A), sp.csr_array((4, 4))):
+        U = nt_solve._upper(M)
+        T = sp.triu(M, format="csr")
+        T.sort_indices()
+        assert U.has_sorted_indices
+        for name in ("indptr", "indices", "data"):
+            np.testing.assert_array_equal(getattr(U, name), getattr(T, name))
+    B = sp.csr_array(A.toarray())  # unsorted copy: the fallback
+    B.indices[:2], B.data[:2] = B.indices[1::-1].copy(), B.data[1::-1].copy()
+    B.has_sorted_indices = False
+    np.testing.assert_array_equal(nt_solve._upper(B).toarray(), np.triu(A.toarray()))
+
+
 def test_is_symmetric():
     rng = np.random.default_rng(5)
     A = sp.random_array((40, 40), density=0.2, rng=rng, format="csr")
