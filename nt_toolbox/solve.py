@@ -55,9 +55,10 @@ __all__ = ["HarmonicSolver", "harmonic_map", "available_solvers", "SOLVERS"]
 SOLVERS = ("pardiso", "cholmod", "amg", "superlu")
 
 # What "auto" tries, measured with benchmarks/bench_harmonic.py on this
-# 2-core machine (see benchmarks/README.md). Below 100k free vertices CHOLMOD
-# and SuperLU factor in a fraction of a second, PARDISO's thread start-up
-# dominates and CHOLMOD re-solves fastest (the slider); above, PARDISO is 2 to
+# 2-core machine (see benchmarks/README.md). Below 100k free vertices (50k
+# with the geometric order, see below) CHOLMOD and SuperLU factor in a
+# fraction of a second, PARDISO's thread start-up dominates and CHOLMOD
+# re-solves fastest (the slider); above, PARDISO is 2 to
 # 3x faster than CHOLMOD and SuperLU 10x slower, with 4 GB of fill at 1.15M
 # vertices. Past 250k free vertices AMG-CG (to 1e-10) beats SuperLU with its
 # COLAMD order: 2.3 s vs 5.5 s at 286k (bare), 4x in time and 3x in memory at
@@ -414,7 +415,8 @@ class HarmonicSolver:
     solver : {'auto', 'pardiso', 'cholmod', 'amg', 'superlu'}, optional
         Sparse backend (see the module docstring). ``'auto'`` (default) takes
         the first installed of CHOLMOD, SuperLU, PARDISO below 100,000 free
-        vertices, of PARDISO, CHOLMOD, SuperLU above (and AMG before SuperLU
+        vertices (50,000 with the geometric order), of PARDISO, CHOLMOD,
+        SuperLU above (and AMG before SuperLU
         above 250,000 free vertices, or 1,200,000 with the geometric order,
         where SuperLU is slower and needs gigabytes). A non-symmetric or
         non-positive-definite block (mean-value weights, or the opposite sign
