@@ -185,23 +185,24 @@ def _edge_groups(F, n):
     first[0] = first[H] = True
     b = max(H - 1, 1).bit_length()
     if n * n << b <= 2**64:
-        s = np.empty((m, 3), dtype=np.int64)  # int64 arithmetic: the same bits as uint64
+        s = np.empty((m, 3), dtype=np.uint64)
         lo, hi = np.empty(m, dtype=np.int64), np.empty(m, dtype=np.int64)
-        corner = np.arange(0, H, 3, dtype=np.int64)
+        key = lo.view(np.uint64)  # min * n + max < 2**63, then shifted unsigned
+        corner = np.arange(0, H, 3, dtype=np.uint64)
+        shift = np.uint64(b)
         for k in range(3):
             x, y = F[:, k], F[:, (k + 1) % 3]
             np.minimum(x, y, out=lo)
             np.maximum(x, y, out=hi)
             lo *= n
             lo += hi
-            lo <<= b
-            lo |= corner
-            s[:, k] = lo
-            corner += 1
-        del lo, hi, corner
-        s = s.reshape(-1).view(np.uint64)
+            key <<= shift
+            key |= corner
+            s[:, k] = key
+            corner += np.uint64(1)
+        del lo, hi, key, corner
+        s = s.reshape(-1)
         s.sort()
-        shift = np.uint64(b)
         h = np.bitwise_and(s, np.uint64((1 << b) - 1))
         s >>= shift  # min * n + max: equal within an edge
         np.not_equal(s[1:], s[:-1], out=first[1:H])
