@@ -155,6 +155,10 @@ def geometric_ordering(indptr, indices, X):
     """
     n = len(X)
     X = np.asarray(X, dtype=np.float64)
+    if len(indptr) != n + 1:
+        raise ValueError(
+            f"X must have one row per row of the matrix, {len(indptr) - 1}; got {n} rows"
+        )
     if n < 2 or not np.all(np.isfinite(X)) or not np.ptp(X, axis=0).max() > 0:
         return np.arange(n, dtype=np.int64)
     indptr = np.asarray(indptr)

@@ -135,7 +135,10 @@ def cotangent_weights(V, F, *, clamp=None, intrinsic_delaunay=False):
     Returns
     -------
     W : (n, n) scipy.sparse.csr_array
-        Symmetric, zero diagonal, nonzero only on edges.
+        Symmetric, zero diagonal, nonzero only on edges; an edge whose
+        weight is exactly zero (its opposite angles sum to pi, as two right
+        angles do, or it lies only in zero-area faces) stores no entry, so
+        use :func:`edges` for the edge list.
 
     Warns
     -----
@@ -210,7 +213,9 @@ def cotangent_weights(V, F, *, clamp=None, intrinsic_delaunay=False):
     # each half-edge's cotangent at its own (i, j); W = H + H^T then adds the
     # twin's, and a boundary edge keeps its one term. Half the entries of a
     # COO with both (i, j) and (j, i): 0.4 s instead of 0.8 to 1.1 s at
-    # 2.3M faces, and the same sums. 32-bit indices when they fit.
+    # 2.3M faces, and the same sums on an edge-manifold mesh (two terms per
+    # edge; an edge of three or more faces may round differently in the
+    # last bit). 32-bit indices when they fit.
     Fi = F.astype(np.int32 if n < 2**31 else np.int64, copy=False)
     i = np.concatenate([Fi[:, 1], Fi[:, 2], Fi[:, 0]])
     j = np.concatenate([Fi[:, 2], Fi[:, 0], Fi[:, 1]])

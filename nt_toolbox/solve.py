@@ -137,8 +137,8 @@ def _is_symmetric(A, rtol=1e-12):
     1.15M vertices, first call). Patterns that differ (an explicit zero on
     one side) go through ``A - A.T``.
     """
-    if A.has_canonical_format:
-        T = sp.csr_array(A.T)  # the transpose, its indices sorted
+    if A.format == "csr" and A.has_canonical_format:
+        T = sp.csr_array(A.T)  # the transpose (new arrays), its indices sorted
         if np.array_equal(A.indptr, T.indptr) and np.array_equal(A.indices, T.indices):
             if not A.nnz:
                 return True
@@ -300,14 +300,14 @@ def _upper(A):
     through COO (0.08 to 0.11 s instead of 0.10 to 0.27 s at 1.15M
     vertices); the same arrays.
     """
-    if not A.has_canonical_format:
-        return sp.triu(A, format="csr")
+    if A.format != "csr" or not A.has_canonical_format:
+        return sp.csr_array(sp.triu(A, format="csr"))
     n = A.shape[0]
     rows = np.repeat(np.arange(n, dtype=A.indices.dtype), np.diff(A.indptr))
     keep = A.indices >= rows
     indptr = np.zeros(n + 1, dtype=A.indptr.dtype)
     np.cumsum(np.bincount(rows[keep], minlength=n), out=indptr[1:])
-    M = sp.csr_matrix((A.data[keep], A.indices[keep], indptr), shape=A.shape)
+    M = sp.csr_array((A.data[keep], A.indices[keep], indptr), shape=A.shape)
     M.has_sorted_indices = True
     return M
 

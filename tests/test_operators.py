@@ -44,6 +44,13 @@ def test_right_isosceles_triangle():
     np.testing.assert_allclose(W, [[0, 1, 1], [1, 0, 0], [1, 0, 0]], atol=1e-15)
 
 
+def test_zero_weights_store_no_entry():
+    V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0]])
+    W = nt.cotangent_weights(V, np.array([[0, 1, 2]]))  # (1, 2) is opposite the right angle
+    assert W.nnz == 4 and np.all(W.data != 0)
+    assert sorted(zip(*W.nonzero())) == [(0, 1), (0, 2), (1, 0), (2, 0)]
+
+
 def test_equilateral_pair():
     V = np.array([[0.0, 0, 0], [1, 0, 0], [0.5, np.sqrt(3) / 2, 0], [0.5, -np.sqrt(3) / 2, 0]])
     W = nt.cotangent_weights(V, np.array([[0, 1, 2], [0, 3, 1]]))

@@ -84,6 +84,12 @@ def test_blocks_of_rows_give_the_same_order(monkeypatch, rows):
     np.testing.assert_array_equal(sep, sep2)
 
 
+def test_positions_must_match_the_matrix():
+    A, X = grid_graph(5)
+    with pytest.raises(ValueError, match="X must have one row per row of the matrix, 25; got 26"):
+        geometric_ordering(A.indptr, A.indices, np.vstack([X, X[:1]]))
+
+
 @pytest.mark.parametrize("X", [np.zeros((0, 3)), np.zeros((1, 3)), np.ones((5, 3))])
 def test_degenerate_positions_give_identity(X):
     n = len(X)

@@ -358,5 +358,8 @@ def test_is_symmetric():
     U = sp.csr_array((np.r_[2.0, 1.0], (np.r_[0, 0], np.r_[1, 0])), shape=(2, 2))  # unsorted
     U.has_sorted_indices = False
     assert not U.has_canonical_format and not nt_solve._is_symmetric(U)
+    C = sp.csc_array([[1.0, 2.0], [5.0, 1.0]])  # other formats: not symmetric, left as they were
+    assert not nt_solve._is_symmetric(C) and C.data.tolist() == [1.0, 5.0, 2.0, 1.0]
+    assert nt_solve._is_symmetric(sp.csc_array(S)) and not nt_solve._is_symmetric(sp.coo_array(P))
     big = S * 1e300  # the scale of the matrix does not matter
     assert nt_solve._is_symmetric(big) and not nt_solve._is_symmetric(P * 1e-300)
