@@ -25,8 +25,8 @@ it into pieces with small separators, so a geometric nested dissection
    separator: the nested-dissection order, with the separators of the
    largest boxes last.
 
-On the subdivided Nefertiti meshes it takes 0.14 s at 288k vertices and
-0.6 s at 1.15M (METIS inside PARDISO: 1.0 s and 3.4 s) and fills 22% more
+On the subdivided Nefertiti meshes it takes 0.12 s at 288k vertices and
+0.5 s at 1.15M (METIS inside PARDISO: 1.0 s and 3.4 s) and fills 22% more
 than METIS (17.7M against 14.5M entries in the Cholesky factor at 288k) with
 1.7 times its flops; PARDISO's analysis with the given order takes 0.2 s
 instead of 1.2 s, so factor + solve goes from 1.34 to 0.82 s at 288k and
@@ -35,7 +35,10 @@ cut). The top cut saves 16% of the flops (6.5 to 5.5 GFlop at 288k, 51.7 to
 43.4 at 1.15M) for 0.05 s (288k) to 0.2 s (1.15M) more ordering: SuperLU's
 float32 factorization goes from 1.68 to 1.24 s at 288k and from 9.4 to 8.5 s
 at 1.15M. Choosing the best plane again for the next levels, with the
-Morton boxes below them, gained less than it cost.
+Morton boxes below them, gained less than it cost (4.97 to 5.64 GFlop at
+288k for 2 to 4 such levels), and Morton codes of each side of the top cut
+in its own box (5.34) or in the PCA tangent plane only (5.69) changed the
+flops by 3% or less.
 """
 
 import numpy as np
