@@ -25,8 +25,8 @@ it into pieces with small separators, so a geometric nested dissection
    separator: the nested-dissection order, with the separators of the
    largest boxes last.
 
-On the subdivided Nefertiti meshes it takes 0.12 s at 288k vertices and
-0.5 s at 1.15M (METIS inside PARDISO: 1.0 s and 3.4 s) and fills 22% more
+On the subdivided Nefertiti meshes it takes 0.09 s at 288k vertices and
+0.36 s at 1.15M (METIS inside PARDISO: 1.0 s and 3.4 s) and fills 22% more
 than METIS (17.7M against 14.5M entries in the Cholesky factor at 288k) with
 1.7 times its flops; PARDISO's analysis with the given order takes 0.2 s
 instead of 1.2 s, so factor + solve goes from 1.34 to 0.82 s at 288k and
@@ -48,13 +48,13 @@ __all__ = ["geometric_ordering"]
 _BITS = 16  # cells per axis: 2**16, far finer than any mesh's edge lengths
 
 
-def _morton_codes(X, bits=_BITS):
-    """Per-row Morton code of ``X`` (n, d), longest axis first; int64."""
-    n, d = X.shape
-    lo = X.min(axis=0)
-    ext = X.max(axis=0) - lo
+def _morton_codes(Xt, bits=_BITS):
+    """Morton code of each column of ``Xt`` (d, n), longest axis first; int64."""
+    d, n = Xt.shape
+    lo = Xt.min(axis=1)
+    ext = Xt.max(axis=1) - lo
     cell = ext.max() / 2**bits
-    q = np.minimum(((X - lo) / cell).astype(np.int64), 2**bits - 1)
+    q = np.minimum(((Xt - lo[:, None]) / cell).astype(np.int64), 2**bits - 1)
     # Axis a gets as many bits as halvings of its extent down to one cell;
     # bit b of every axis that has it is taken together, longest axes first.
     nbits = [int(np.ceil(np.log2(max(e / cell, 1.0)))) for e in ext]
@@ -69,7 +69,7 @@ def _morton_codes(X, bits=_BITS):
             for i in range(8):
                 if k + i in where:
                     table |= ((byte >> i) & 1) << where[k + i]
-            code |= table[(q[:, a] >> k) & 255]
+            code |= table[(q[a] >> k) & 255]
     return code
 
 
@@ -101,7 +101,7 @@ def _row_blocks(indptr, full):
         yield slice(r0, r1), slice(e0, e1), first
 
 
-def _top_cut(indptr, indices, full, X, bins=1024, balance=(0.4, 0.6)):
+def _top_cut(indptr, indices, full, Xt, bins=1024, balance=(0.4, 0.6)):
     """The smallest vertex separator among planes across the coordinate axes.
 
     For each axis, the positions are binned; a vertex is in the separator of
@@ -114,10 +114,9 @@ def _top_cut(indptr, indices, full, X, bins=1024, balance=(0.4, 0.6)):
     Returns ``(side, separator)`` (bool arrays: above the plane; in its
     separator) or None when no plane is balanced.
     """
-    n = len(X)
+    n = Xt.shape[1]
     best = None
-    for a in range(X.shape[1]):
-        c = X[:, a]
+    for c in Xt:  # the positions along each axis, contiguous
         lo, hi = float(c.min()), float(c.max())
         if not hi > lo:
             continue
@@ -162,15 +161,18 @@ def geometric_ordering(indptr, indices, X):
         raise ValueError(
             f"X must have one row per row of the matrix, {len(indptr) - 1}; got {n} rows"
         )
-    if n < 2 or not np.all(np.isfinite(X)) or not np.ptp(X, axis=0).max() > 0:
+    # One contiguous row per axis: reductions and passes along a column of a
+    # C-ordered (n, 3) array are strided, 5 to 10x slower (0.1 s at 1.15M).
+    Xt = np.ascontiguousarray(X.T)
+    if n < 2 or not np.all(np.isfinite(Xt)) or not (Xt.max(axis=1) - Xt.min(axis=1)).max() > 0:
         return np.arange(n, dtype=np.int64)
     indptr = np.asarray(indptr)
     indices = np.asarray(indices)
     counts = np.diff(indptr)
     full = counts > 0
-    code = _morton_codes(X)
+    code = _morton_codes(Xt)
     bits = int(code.max()).bit_length()
-    cut = _top_cut(indptr, indices, full, X)
+    cut = _top_cut(indptr, indices, full, Xt)
     if cut is not None:
         # One more bit above the Morton code, the side of the cut; the cut's
         # separator gets the largest code, so that no edge to it counts below.
@@ -188,7 +190,7 @@ def geometric_ordering(indptr, indices, X):
         mine = np.repeat(code[rows], counts[rows])  # the code of each entry's row
         other = code[indices[entries]]
         x = np.bitwise_xor(mine, other)
-        x[mine <= other] = 0
+        x *= mine > other  # a multiply: 4x faster than a masked store
         top[rows][full[rows]] = np.maximum.reduceat(x, first)
     level = np.where(top > 0, _high_bit(np.maximum(top, 1)), -1)
     if cut is not None:

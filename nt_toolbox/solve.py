@@ -431,7 +431,7 @@ class HarmonicSolver:
     ordering : {'auto', 'geometric', 'solver'}, optional
         Fill-reducing order of the free vertices for the direct solvers.
         ``'geometric'`` cuts the mesh by planes through its boxes (needs
-        ``V``; a 0.5 s sort at 1.15M vertices, where PARDISO's METIS takes
+        ``V``; 0.36 s at 1.15M vertices, where PARDISO's METIS takes
         3.4 s, for about 25% more fill); ``'solver'`` leaves it to the
         backend (METIS for PARDISO and CHOLMOD, COLAMD for SuperLU).
         ``'auto'`` (default) is ``'geometric'`` when ``V`` is given and there

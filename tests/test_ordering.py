@@ -77,9 +77,9 @@ def test_blocks_of_rows_give_the_same_order(monkeypatch, rows):
     monkeypatch.setattr(_ordering, "_ROWS", rows)
     np.testing.assert_array_equal(geometric_ordering(A.indptr, A.indices, X), expected)
     full = np.diff(A.indptr) > 0
-    side, sep = _top_cut(A.indptr, A.indices, full, X)
+    side, sep = _top_cut(A.indptr, A.indices, full, X.T.copy())
     monkeypatch.setattr(_ordering, "_ROWS", 10**6)
-    side2, sep2 = _top_cut(A.indptr, A.indices, full, X)
+    side2, sep2 = _top_cut(A.indptr, A.indices, full, X.T.copy())
     np.testing.assert_array_equal(side, side2)
     np.testing.assert_array_equal(sep, sep2)
 
@@ -119,7 +119,7 @@ def test_top_cut_is_a_balanced_smallest_plane_separator():
     A, X = sp.csr_array(A[rows][:, rows]), X[rows]
     n = len(X)
     full = np.diff(A.indptr) > 0
-    side, sep = _top_cut(A.indptr, A.indices, full, X)
+    side, sep = _top_cut(A.indptr, A.indices, full, X.T.copy())
     assert sep.sum() == 40 and np.unique(X[sep, 0]).size == 1  # one column
     assert np.all(side[sep])  # the separator is on the upper side of the plane
     below, above = ~side, side & ~sep
@@ -131,7 +131,7 @@ def test_top_cut_needs_a_balanced_plane():
     X = np.array([[0.0, 0.0], [0.0, 0.0], [0.0, 0.0], [1.0, 1.0]])  # 3 of 4 at one point
     A = sp.csr_array(np.ones((4, 4)))
     full = np.ones(4, dtype=bool)
-    assert _top_cut(A.indptr, A.indices, full, X) is None
+    assert _top_cut(A.indptr, A.indices, full, X.T.copy()) is None
 
 
 def test_fill_far_below_a_random_order_and_close_to_colamd():
@@ -165,11 +165,11 @@ def test_mesh_fill_close_to_colamd(nefertiti):
 def test_morton_codes_split_the_longest_axis_first():
     # x spans 8 times y: the three top bits split x, then x and y alternate.
     X = np.array([[0.0, 0.0], [8.0, 1.0], [7.9, 0.0], [0.1, 0.9]])
-    code = _morton_codes(X, bits=4)
+    code = _morton_codes(X.T.copy(), bits=4)
     top = code >> (int(code.max()).bit_length() - 1)
     assert top.tolist() == [0, 1, 1, 0]  # first bit: the x half
     # Same cell in x, opposite y halves: they differ in a low bit only.
-    a = _morton_codes(np.array([[0.0, 0.0], [0.0, 1.0], [8.0, 0.0]]), bits=4)
+    a = _morton_codes(np.array([[0.0, 0.0], [0.0, 1.0], [8.0, 0.0]]).T.copy(), bits=4)
     assert (a[0] ^ a[1]) < (a[0] ^ a[2])
 
 
