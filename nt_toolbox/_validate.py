@@ -99,6 +99,8 @@ def as_faces(F, n=None, name="F", *, check_range=True):
 def as_index_array(B, n=None, name="B"):
     """Return B as a 1-D int64 array of distinct indices in [0, n)."""
     A = np.asarray(B)
+    if A.size == 0 and A.dtype == np.float64 and not isinstance(B, np.ndarray):
+        A = A.astype(np.int64)  # [] or (): no dtype to check
     if A.dtype == bool or not np.issubdtype(A.dtype, np.integer):
         raise TypeError(f"{name} must be an integer index array; got dtype {A.dtype}")
     if A.ndim != 1:
@@ -123,7 +125,14 @@ def as_square_sparse(M, name):
         )
     if M.ndim != 2 or M.shape[0] != M.shape[1]:
         raise ValueError(f"{name} must be square; got shape {M.shape}")
+    if np.issubdtype(M.dtype, np.complexfloating):
+        raise TypeError(f"{name} must be real; got dtype {M.dtype}")
     M = sp.csr_array(M, dtype=np.float64)
     if not np.all(np.isfinite(M.data)):
         raise ValueError(f"{name} holds NaN or inf entries")
+    if not M.has_canonical_format:
+        # Repeated (i, j) entries mean their sum in SciPy, but CHOLMOD keeps
+        # one of them; sum them here, on a copy (the arrays may be the caller's).
+        M = M.copy()
+        M.sum_duplicates()
     return M
