@@ -164,7 +164,15 @@ def geometric_ordering(indptr, indices, X):
     # One contiguous row per axis: reductions and passes along a column of a
     # C-ordered (n, 3) array are strided, 5 to 10x slower (0.1 s at 1.15M).
     Xt = np.ascontiguousarray(X.T)
-    if n < 2 or not np.all(np.isfinite(Xt)) or not (Xt.max(axis=1) - Xt.min(axis=1)).max() > 0:
+    if n < 2 or not np.all(np.isfinite(Xt)):
+        return np.arange(n, dtype=np.int64)
+    top = float(np.abs(Xt).max())
+    if not 2.0**-500 < top < 2.0**500:
+        # Extents could overflow (a span past 1.8e308) or their cells
+        # underflow: a power of two brings the positions to unit size,
+        # exactly, and leaves the order unchanged.
+        Xt = np.ldexp(Xt, -int(np.frexp(top)[1]))
+    if not (Xt.max(axis=1) - Xt.min(axis=1)).max() > 0:
         return np.arange(n, dtype=np.int64)
     indptr = np.asarray(indptr)
     indices = np.asarray(indices)

@@ -327,3 +327,16 @@ def test_mixed_precision_falls_back_to_float64(mixed):
                     options={"SymmetricMode": True}).solve(b)
     np.testing.assert_allclose(x, ref, rtol=1e-12, atol=0)
     np.testing.assert_array_equal(solve(b), ref)  # from then on, float64 only
+
+
+@pytest.mark.parametrize("scale", [1e-320, 1e-200, 1e200, 3e307])
+def test_extreme_coordinates_give_the_same_order(scale):
+    """Positions whose extents would overflow (a span past 1.8e308) or whose
+    cells would underflow are brought to unit size by a power of two; the
+    order is that of the unscaled positions (exactly, for normal numbers)."""
+    A, X = grid_graph(12)
+    X = X - X.mean(axis=0)  # -5.5 to 5.5: at 3e307, an extent of 3.3e308 (overflows)
+    order = geometric_ordering(A.indptr, A.indices, X * scale)
+    assert np.array_equal(np.sort(order), np.arange(len(X)))
+    if scale > 1e-300:  # not subnormal: the scaling is exact
+        np.testing.assert_array_equal(order, geometric_ordering(A.indptr, A.indices, X))
