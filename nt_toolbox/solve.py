@@ -207,13 +207,21 @@ class _MixedPrecision:
     def __init__(self, C):
         self.C = C
         self.norm = float(abs(C).sum(axis=0).max()) if C.nnz else 0.0  # symmetric: = inf-norm
-        self.lu32 = _splu_spd(C, np.float32)
+        # float32 holds magnitudes from 1e-38 to 3e38 only: the factored
+        # block and each right-hand side are scaled by powers of two (exact)
+        # to a largest entry in [0.5, 1).
+        top = float(np.abs(C.data).max()) if C.nnz else 1.0
+        self.scale = int(np.frexp(top)[1])
+        C32 = sp.csc_matrix((np.ldexp(C.data, -self.scale), C.indices, C.indptr), shape=C.shape)
+        self.lu32 = _splu_spd(C32, np.float32)
         self.lu64 = None
 
     def __call__(self, rhs):
+        if rhs.size == 0:
+            return np.zeros(rhs.shape)
         if self.lu64 is not None:
-            return self.lu64.solve(rhs)
-        x = self.lu32.solve(rhs.astype(np.float32)).astype(np.float64)
+            return self._solve64(rhs)
+        x = self._solve32(rhs)
         last = np.inf
         for _ in range(self.steps):
             r = rhs - self.C @ x
@@ -222,12 +230,25 @@ class _MixedPrecision:
             if err <= 1e-14 or not np.isfinite(err):
                 break
             if err > 0.5 * last:  # no longer converging
-                self.lu64 = _splu_spd(self.C)
                 self.lu32 = None
-                return self.lu64.solve(rhs)
+                return self._solve64(rhs)
             last = err
-            x += self.lu32.solve(r.astype(np.float32))
+            x += self._solve32(r)
         return x
+
+    def _solve32(self, rhs):
+        """``C^-1 rhs`` with the float32 factors of ``C / 2**scale``."""
+        top = float(np.abs(rhs).max())
+        if not top > 0:  # zero, or NaN (kept, for the caller's check)
+            return np.zeros(rhs.shape) if top == 0 else np.full(rhs.shape, np.nan)
+        e = int(np.frexp(top)[1])
+        y = self.lu32.solve(np.ldexp(rhs, -e).astype(np.float32))
+        return np.ldexp(y.astype(np.float64), e - self.scale)
+
+    def _solve64(self, rhs):
+        if self.lu64 is None:
+            self.lu64 = _splu_spd(self.C)
+        return self.lu64.solve(rhs)
 
 
 def _factor_superlu(A, spd, order=None, single=False):
@@ -377,10 +398,16 @@ def _factor_amg(A, tol, maxiter):
         out = np.empty_like(rhs)
         for c in range(rhs.shape[1]):
             b = rhs[:, c]
-            if not np.any(b):
-                out[:, c] = 0.0
+            top = float(np.abs(b).max())
+            if not top > 0:
+                out[:, c] = 0.0 if top == 0 else np.nan
                 continue
-            x, info = spla.cg(A, b, rtol=tol, atol=0.0, maxiter=maxiter, M=M)
+            # CG's inner products square the residual: b is scaled to a
+            # largest entry in [0.5, 1) (exact) so that they neither
+            # underflow nor overflow, and the solution scaled back.
+            e = int(np.frexp(top)[1])
+            x, info = spla.cg(A, np.ldexp(b, -e), rtol=tol, atol=0.0, maxiter=maxiter, M=M)
+            x = np.ldexp(x, e)
             if info != 0:
                 raise ValueError(
                     f"solver='amg': conjugate gradients did not reach tol={tol:g} "
@@ -552,9 +579,10 @@ class HarmonicSolver:
             empty = np.flatnonzero(np.diff(A.indptr) == 0)
             if empty.size:
                 raise ValueError(
-                    f"{empty.size} free vertices have no edges (e.g. vertex "
-                    f"{int(interior[empty[0]])}): they are not referenced by any "
-                    "face; remove unreferenced vertices first"
+                    f"{empty.size} free vertices have no edges of nonzero weight "
+                    f"(e.g. vertex {int(interior[empty[0]])}): they are in no face "
+                    "(remove unreferenced vertices first: remove_unreferenced) or only "
+                    "in faces of zero area (see check_mesh)"
                 )
             start = time.perf_counter()
             geometric = ordering == "geometric" or (
@@ -569,9 +597,15 @@ class HarmonicSolver:
 
     # -- factorization ---------------------------------------------------
 
-    def _factor(self, A, solver, X):
-        """Factor ``A``; ``X``: positions of its rows for a geometric order, or None."""
+    def _factor(self, A, solver, X, definite=None):
+        """Factor ``A``; ``X``: positions of its rows for a geometric order, or None.
+
+        ``definite=False``: CHOLMOD found the block indefinite; "auto" then
+        takes an LU."""
         spd_candidate = self.symmetric and bool(np.all(A.diagonal() > 0))
+        if definite is False:
+            spd_candidate = False
+        auto = solver == "auto"
         self.ordering, self.ordering_seconds = "solver", 0.0
         if solver in ("cholmod", "amg") and not self.symmetric:
             raise ValueError(
@@ -610,6 +644,8 @@ class HarmonicSolver:
             try:
                 solve = _factor_cholmod(A, order)
             except _NotPositiveDefinite:
+                if auto:  # symmetric but indefinite: an LU, as for mean-value weights
+                    return self._factor(A, "auto", X, definite=False)
                 raise ValueError(
                     "solver='cholmod': the interior block of L is not positive "
                     "definite (singular, or indefinite weights); use solver='superlu' "
@@ -671,7 +707,12 @@ class HarmonicSolver:
             ``Z`` of the wrong shape or not finite; a solve that produced
             non-finite values.
         """
-        Z = np.asarray(Z)
+        if sp.issparse(Z):
+            raise TypeError("Z must be a dense array; got a sparse matrix")
+        try:
+            Z = np.asarray(Z)
+        except Exception as exc:  # ragged lists and the like
+            raise TypeError(f"Z must be an array of shape ({len(self.B)}, d); {exc}") from None
         if Z.ndim != 2 or Z.shape[0] != len(self.B):
             shape = "(" + ", ".join(map(str, Z.shape)) + ")"
             raise ValueError(
@@ -681,9 +722,14 @@ class HarmonicSolver:
         Y = np.empty((self.n, Z.shape[1]))
         Y[self.B] = Z
         if self._solve is not None:
-            rhs = -(self._L_IB @ Z)
+            # The map is linear in Z: solve for Z / 2**e, whose largest entry
+            # is in [0.5, 1), and scale back (exact), so that positions of
+            # 1e-300 or 1e300 neither underflow nor overflow in L_IB @ Z.
+            top = float(np.abs(Z).max()) if Z.size else 0.0
+            e = int(np.frexp(top)[1]) if top > 0 else 0
+            rhs = -(self._L_IB @ np.ldexp(Z, -e))
             Y_I = self._solve(np.asfortranarray(rhs))
-            Y_I = np.asarray(Y_I).reshape(rhs.shape)
+            Y_I = np.ldexp(np.asarray(Y_I).reshape(rhs.shape), e)
             if not np.all(np.isfinite(Y_I)):
                 raise ValueError("the solve produced non-finite values: L is ill-conditioned")
             Y[self.interior] = Y_I

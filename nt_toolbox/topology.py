@@ -332,11 +332,14 @@ def boundary_loops(F):
     Raises
     ------
     ValueError
-        Faces that repeat a vertex, duplicate faces, non-manifold edges
-        (shared by more than two faces), inconsistent orientation, or a
-        non-manifold vertex (two or more fans of faces meeting only at that
-        vertex, whether on the boundary or not). :func:`check_mesh` lists all
-        such problems at once.
+        Faces that repeat a vertex, a face repeated with the same
+        orientation (in any rotation), non-manifold edges (shared by more
+        than two faces), inconsistent orientation, or a non-manifold vertex
+        (two or more fans of faces meeting only at that vertex, whether on
+        the boundary or not). :func:`check_mesh` lists all such problems at
+        once. A face and its reverse, ``[a, b, c]`` and ``[a, c, b]``, are a
+        valid closed surface (a sphere of two faces, no boundary), as far as
+        the topology goes; :func:`check_mesh` reports them as duplicates.
 
     See Also
     --------

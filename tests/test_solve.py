@@ -291,7 +291,7 @@ def test_unreferenced_vertex(solver):
     V, F = grid(5)
     V = np.vstack([V, [[5.0, 5.0, 0.0]]])  # referenced by no face
     L = nt.laplacian(nt.cotangent_weights(V, F))
-    with pytest.raises(ValueError, match=r"1 free vertices have no edges \(e.g. vertex 25\)"):
+    with pytest.raises(ValueError, match=r"1 free vertices have no edges of nonzero weight \(e.g. vertex 25\)"):
         nt.HarmonicSolver(L, nt.boundary_loop(F), solver=solver)
 
 
@@ -363,3 +363,86 @@ def test_is_symmetric():
     assert nt_solve._is_symmetric(sp.csc_array(S)) and not nt_solve._is_symmetric(sp.coo_array(P))
     big = S * 1e300  # the scale of the matrix does not matter
     assert nt_solve._is_symmetric(big) and not nt_solve._is_symmetric(P * 1e-300)
+
+
+def test_auto_takes_an_lu_for_an_indefinite_symmetric_block():
+    """Symmetric, positive diagonal, invertible but indefinite ([[1, 2], [2, 1]]):
+    CHOLMOD's Cholesky fails; "auto" goes on to an LU (as for mean-value weights)."""
+    L = sp.csr_array(np.array([[1.0, -1, 0, 0], [-1, 1, 2, 0], [0, 2, 1, -1], [0, 0, -1, 1]]))
+    B, Z = np.array([0, 3]), np.array([[0.0], [1.0]])
+    S = nt.HarmonicSolver(L, B)
+    np.testing.assert_allclose(S.solve(Z).ravel(), [0, 2 / 3, -1 / 3, 1], rtol=0, atol=1e-14)
+    assert S.solver in ("superlu", "pardiso")
+    if "cholmod" in nt.available_solvers():
+        with pytest.raises(ValueError, match="solver='cholmod'.*not positive definite"):
+            nt.HarmonicSolver(L, B, solver="cholmod")
+
+
+@pytest.mark.parametrize("solver", ALL)
+def test_duplicate_entries_are_summed(nefertiti, solver):
+    """A CSR L that stores each entry as two halves is the same matrix (SciPy
+    sums repeated entries; CHOLMOD alone would keep one of them)."""
+    require(solver)
+    V, F, B, L = nefertiti
+    L = sp.csr_array(L)
+    L.sort_indices()
+    k = np.diff(L.indptr)
+    rows = np.repeat(np.arange(L.shape[0]), k)
+    order = np.argsort(np.concatenate([rows, rows]), kind="stable")  # each row twice over
+    doubled = sp.csr_array(((np.concatenate([L.data, L.data]) / 2)[order],
+                            np.concatenate([L.indices, L.indices])[order],
+                            np.concatenate([[0], np.cumsum(2 * k)])), shape=L.shape)
+    assert not doubled.has_canonical_format and abs(doubled - L).max() == 0
+    Z = nt.map_to_circle(V, B)
+    before = doubled.data.copy()
+    np.testing.assert_allclose(nt.harmonic_map(doubled, B, Z, solver=solver),
+                               nt.harmonic_map(L, B, Z, solver=solver), rtol=0, atol=1e-12)
+    np.testing.assert_array_equal(doubled.data, before)  # the caller's matrix is untouched
+
+
+@pytest.mark.parametrize("solver", ALL)
+@pytest.mark.parametrize("sL, sZ", [(1.0, 1e-300), (1.0, 1e300), (1e-200, 1.0),
+                                    (1e200, 1e100), (1e-300, 1e-300)])
+def test_any_scale_of_L_and_Z(nefertiti, solver, sL, sZ):
+    """The map is linear in Z and unchanged when L is scaled: scales where
+    L_IB @ Z or CG's inner products would underflow or overflow give the
+    same map, scaled."""
+    require(solver)
+    V, F, B, L = nefertiti
+    Z = nt.map_to_circle(V, B)
+    ref = nt.harmonic_map(L, B, Z, solver=solver)
+    Y = nt.harmonic_map(L * sL, B, Z * sZ, solver=solver)
+    np.testing.assert_allclose(Y / sZ, ref, rtol=0, atol=1e-9)
+    assert np.array_equal(Y[B], Z * sZ)
+
+
+def test_solve_rejects_sparse_and_ragged_z(nefertiti):
+    V, F, B, L = nefertiti
+    S = nt.HarmonicSolver(L, B)
+    with pytest.raises(TypeError, match="Z must be a dense array; got a sparse matrix"):
+        S.solve(sp.csr_array(np.ones((len(B), 2))))
+    with pytest.raises(TypeError, match=rf"Z must be an array of shape \({len(B)}, d\)"):
+        S.solve([[0.0, 1.0]] * (len(B) - 1) + [[0.0]])
+
+
+def test_empty_list_b_and_complex_l(nefertiti):
+    V, F, B, L = nefertiti
+    with pytest.raises(ValueError, match="B must fix at least one vertex; got an empty array"):
+        nt.HarmonicSolver(L, [])
+    with pytest.raises(TypeError, match="L must be real; got dtype complex128"):
+        nt.HarmonicSolver(L * 1j, B)
+    with pytest.raises(TypeError, match="W must be real; got dtype complex128"):
+        nt.laplacian(sp.csr_array(L) * 1j)
+
+
+def test_vertex_only_in_zero_area_faces():
+    """Its row of L is empty: the message says why (not "unreferenced")."""
+    V, F = grid(5, jitter=0.0)
+    B = nt.boundary_loop(F)
+    V = np.vstack([V, V[6] + [0.01, 0.0, 0.0]])  # a new vertex on the edge 6 -> 7
+    F = np.vstack([F, [6, 7, len(V) - 1]])  # collinear: zero area
+    with pytest.warns(nt.DegenerateFaceWarning):
+        L = nt.laplacian(nt.cotangent_weights(V, F))
+    with pytest.raises(ValueError, match=rf"no edges of nonzero weight \(e.g. vertex {len(V) - 1}\)"
+                       r".*only in faces of zero area"):
+        nt.HarmonicSolver(L, B)
