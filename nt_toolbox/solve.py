@@ -209,11 +209,13 @@ class _MixedPrecision:
         self.norm = float(abs(C).sum(axis=0).max()) if C.nnz else 0.0  # symmetric: = inf-norm
         # float32 holds magnitudes from 1e-38 to 3e38 only: the factored
         # block and each right-hand side are scaled by powers of two (exact)
-        # to a largest entry in [0.5, 1).
-        top = float(np.abs(C.data).max()) if C.nnz else 1.0
-        self.scale = int(np.frexp(top)[1])
-        C32 = sp.csc_matrix((np.ldexp(C.data, -self.scale), C.indices, C.indptr), shape=C.shape)
-        self.lu32 = _splu_spd(C32, np.float32)
+        # to a largest entry in [0.5, 1); the block only when its entries
+        # are far from 1 (a copy of its values costs 0.05 s at 1.15M).
+        top = max(float(C.data.max()), -float(C.data.min())) if C.nnz else 1.0
+        self.scale = 0 if 2.0**-64 < top < 2.0**64 else int(np.frexp(top)[1])
+        if self.scale:
+            C = sp.csc_matrix((np.ldexp(C.data, -self.scale), C.indices, C.indptr), shape=C.shape)
+        self.lu32 = _splu_spd(C, np.float32)
         self.lu64 = None
 
     def __call__(self, rhs):
