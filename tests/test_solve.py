@@ -395,8 +395,9 @@ def test_duplicate_entries_are_summed(nefertiti, solver):
     assert not doubled.has_canonical_format and abs(doubled - L).max() == 0
     Z = nt.map_to_circle(V, B)
     before = doubled.data.copy()
+    atol = 1e-9 if solver == "amg" else 1e-12  # CG to 1e-10: not to the last bits
     np.testing.assert_allclose(nt.harmonic_map(doubled, B, Z, solver=solver),
-                               nt.harmonic_map(L, B, Z, solver=solver), rtol=0, atol=1e-12)
+                               nt.harmonic_map(L, B, Z, solver=solver), rtol=0, atol=atol)
     np.testing.assert_array_equal(doubled.data, before)  # the caller's matrix is untouched
 
 
