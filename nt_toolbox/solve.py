@@ -705,6 +705,8 @@ class HarmonicSolver:
 
         Raises
         ------
+        TypeError
+            ``Z`` sparse, ragged, or not of real numbers.
         ValueError
             ``Z`` of the wrong shape or not finite; a solve that produced
             non-finite values.
