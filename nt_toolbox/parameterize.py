@@ -17,7 +17,7 @@ from .distortion import distortion
 from .freeboundary import arap, lscm
 from .operators import DegenerateFaceWarning, cotangent_weights, laplacian
 from .solve import harmonic_map
-from .topology import boundary_loop, boundary_loops, euler_characteristic
+from .topology import _loops_and_euler
 from .weights import intrinsic_delaunay_cotangent_weights, mean_value_weights, uniform_weights
 
 __all__ = ["parameterize", "FlippedTrianglesError", "FlippedTrianglesWarning"]
@@ -223,8 +223,9 @@ def parameterize(V, F, *, method="harmonic", boundary=None, weights=None, on_fli
             f"unexpected options {sorted(unknown)} for method={method!r}; "
             f"it takes {sorted(allowed) or 'none'}"
         )
-    loops = boundary_loops(F)
-    chi = euler_characteristic(F)
+    # One pass gives the loops and the Euler characteristic (boundary_loops,
+    # euler_characteristic and boundary_loop took three: 0.8 s at 1.15M vertices).
+    loops, chi = _loops_and_euler(F)
     if len(loops) != 1 or chi != 1:
         raise ValueError(
             f"F must be a disk (one boundary loop, Euler characteristic 1); got "
@@ -235,7 +236,7 @@ def parameterize(V, F, *, method="harmonic", boundary=None, weights=None, on_fli
     # zero-area faces; warn about them once, here, instead of up to four times.
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", DegenerateFaceWarning)
-        UV, B, Z = _solve(V, F, method, boundary, weights, on_flip, options, info)
+        UV, B, Z = _solve(V, F, loops[0], method, boundary, weights, on_flip, options, info)
         flipped, collapsed, degenerate_3d = _folds(V, F, UV, method)
     if degenerate_3d.any():
         kind = _ANGLE_BASED.get(info["weights"])
@@ -275,8 +276,9 @@ def parameterize(V, F, *, method="harmonic", boundary=None, weights=None, on_fli
     return UV
 
 
-def _solve(V, F, method, boundary, weights, on_flip, options, info):
-    """The map of :func:`parameterize`, and the boundary ``B, Z`` it fixed (or None)."""
+def _solve(V, F, B, method, boundary, weights, on_flip, options, info):
+    """The map of :func:`parameterize`, and the boundary ``B, Z`` it fixed (or
+    None); ``B`` is the boundary loop of the disk ``F``."""
     if method in _FREE:
         if boundary is not None:
             raise ValueError(f"boundary does not apply to method={method!r} (free boundary)")
@@ -297,7 +299,6 @@ def _solve(V, F, method, boundary, weights, on_flip, options, info):
     elif weights is None:
         weights = "cotangent"
     bopts = {k: options[k] for k in _BOUNDARY_OPTIONS if k in options}
-    B = boundary_loop(F)
     Z = _boundary_positions(V, B, "circle" if boundary is None else boundary, bopts)
     W, info["weights"] = _weights(V, F, weights, options.get("clamp"))
     return harmonic_map(laplacian(W), B, Z, V=V), B, Z
