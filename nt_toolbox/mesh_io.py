@@ -35,10 +35,42 @@ def _read_text(path):
     data = path.read_bytes()
     if b"\x00" in data:
         raise ValueError(f"{path}: binary data (NUL bytes) found; expected a text mesh file")
+    if data.startswith(b"\xef\xbb\xbf"):  # a UTF-8 byte-order mark, not part of line 1
+        data = data[3:]
     try:
         return path, data.decode("utf-8")
     except UnicodeDecodeError:
         return path, data.decode("latin-1")
+
+
+def _lines(text):
+    """The lines of ``text``, ended by \\n, \\r\\n or \\r only.
+
+    ``str.splitlines`` also splits at form feeds, U+0085 (Windows-1252's
+    ellipsis read as Latin-1), U+2028 and others, which can sit in a comment:
+    the rest of the comment would become a data line.
+    """
+    lines = text.replace("\r\n", "\n").replace("\r", "\n").split("\n")
+    if lines and lines[-1] == "":
+        lines.pop()  # the newline that ends the last line
+    return lines
+
+
+def _strict(convert, token):
+    """``convert(token)`` for the plain ASCII numbers of mesh files: Python's
+    own ``1_000`` and non-ASCII digits (``float('\\u0661')`` is 1.0) are
+    ValueErrors, as in every other reader of these formats."""
+    if not token.isascii() or "_" in token:
+        raise ValueError(f"not a plain number: {token!r}")
+    return convert(token)
+
+
+def _float(token):
+    return _strict(float, token)
+
+
+def _int(token):
+    return _strict(int, token)
 
 
 def _fan(polygons):
@@ -97,7 +129,7 @@ def _off_header(path, raw):
     if len(counts) < 2:
         raise _line_error(path, number, f"expected 'n_vertices n_faces [n_edges]'; got {' '.join(counts)[:40]!r}")
     try:
-        n, m = int(counts[0]), int(counts[1])
+        n, m = _int(counts[0]), _int(counts[1])
     except ValueError:
         raise _line_error(
             path, number, f"vertex and face counts must be integers; got {' '.join(counts[:3])[:60]!r}"
@@ -153,7 +185,7 @@ def _read_off_fast(raw, n, m, start):
 
 
 def _read_off(path, text, *, want_uv=False, fast=True):
-    raw = text.splitlines()
+    raw = _lines(text)
     n, m, start, number = _off_header(path, raw)
     if fast:
         result = _read_off_fast(raw, n, m, start)
@@ -176,7 +208,7 @@ def _read_off(path, text, *, want_uv=False, fast=True):
         if len(parts) < 3:
             raise _line_error(path, vnum, f"vertex {i} needs 3 coordinates; got {vline[:60]!r}")
         try:
-            V[i] = [float(parts[0]), float(parts[1]), float(parts[2])]
+            V[i] = [_float(parts[0]), _float(parts[1]), _float(parts[2])]
         except ValueError:
             raise _line_error(path, vnum, f"vertex {i} has a non-numeric coordinate: {vline[:60]!r}") from None
         if not np.all(np.isfinite(V[i])):
@@ -187,8 +219,8 @@ def _read_off(path, text, *, want_uv=False, fast=True):
         fnum, fline = body[n + j]
         parts = fline.split()
         try:
-            k = int(parts[0])
-            idx = [int(t) for t in parts[1:1 + k]] if k >= 3 else []
+            k = _int(parts[0])
+            idx = [_int(t) for t in parts[1:1 + k]] if k >= 3 else []
         except ValueError:
             raise _line_error(path, fnum, f"face {j} has a non-integer entry: {fline[:60]!r}{hint}") from None
         if k < 3:
@@ -213,14 +245,14 @@ def _read_off(path, text, *, want_uv=False, fast=True):
 
 def _read_obj(path, text, *, want_uv=False):
     verts, uvs, polygons = [], [], []
-    for number, line in _meaningful(text.splitlines()):
+    for number, line in _meaningful(_lines(text)):
         parts = line.split()
         key = parts[0]
         if key == "v":
             if len(parts) < 4:
                 raise _line_error(path, number, f"a vertex needs 3 coordinates; got {line[:60]!r}")
             try:
-                xyz = [float(t) for t in parts[1:4]]
+                xyz = [_float(t) for t in parts[1:4]]
             except ValueError:
                 raise _line_error(path, number, f"non-numeric vertex coordinate: {line[:60]!r}") from None
             if not all(np.isfinite(xyz)):
@@ -228,7 +260,7 @@ def _read_obj(path, text, *, want_uv=False):
             verts.append(xyz)
         elif key == "vt":
             try:
-                uv = [float(t) for t in parts[1:3]]
+                uv = [_float(t) for t in parts[1:3]]
             except ValueError:
                 raise _line_error(path, number, f"non-numeric texture coordinate: {line[:60]!r}") from None
             if len(uv) < 2:
@@ -243,8 +275,8 @@ def _read_obj(path, text, *, want_uv=False):
             for token in parts[1:]:
                 fields = token.split("/")
                 try:
-                    i = int(fields[0])
-                    t = int(fields[1]) if len(fields) > 1 and fields[1] else None
+                    i = _int(fields[0])
+                    t = _int(fields[1]) if len(fields) > 1 and fields[1] else None
                 except ValueError:
                     raise _line_error(path, number, f"bad face entry {token[:40]!r}") from None
                 nv = len(verts)
@@ -282,6 +314,13 @@ def _read_obj(path, text, *, want_uv=False):
                     )
                 UV[i] = uvs[t]
         unset = np.flatnonzero(np.isnan(UV[:, 0]))
+        if unset.size and len(uvs) == len(verts) and all(
+            t == i for _, poly in polygons for i, t in poly
+        ):
+            # vt k belongs to v k (as write_mesh and write_textured_obj write
+            # them): the vertices in no face keep theirs
+            UV = np.array(uvs, dtype=np.float64)
+            unset = unset[:0]
         if unset.size:
             raise ValueError(
                 f"{path}: {unset.size} vertices (e.g. vertex {unset[0] + 1}) are in no "
@@ -427,8 +466,11 @@ def atomic_write_bytes(path, data):
 
     The temporary file lives in the same folder (so the rename is atomic) and
     is removed on any failure, leaving a previous file at ``path`` untouched.
+    A symbolic link is followed: its target is replaced, the link kept.
     """
     path = Path(path)
+    if path.is_symlink():
+        path = Path(os.path.realpath(path))
     mode = _new_file_mode(path)
     fd, tmp = tempfile.mkstemp(dir=path.parent if str(path.parent) else ".", prefix="." + path.name, suffix=".tmp")
     try:

@@ -510,3 +510,77 @@ def test_written_file_has_normal_permissions(tmp_path):
     path.chmod(0o640)
     nt.write_mesh(path, SQUARE_V, SQUARE_F)  # overwriting keeps the old mode
     assert stat.S_IMODE(path.stat().st_mode) == 0o640
+
+
+# --- encodings, line ends and numbers -------------------------------------------
+
+
+@pytest.mark.parametrize("name, text", [("bom.off", SQUARE_OFF), ("bom.obj", SQUARE_OBJ)])
+def test_utf8_byte_order_mark_is_not_part_of_line_1(tmp_path, name, text):
+    """A BOM made the OBJ reader skip its first vertex and shift every face."""
+    V, F = nt.read_mesh(write(tmp_path, name, b"\xef\xbb\xbf" + text.encode()))
+    V0, F0 = nt.read_mesh(write(tmp_path, "plain" + name[3:], text))
+    np.testing.assert_array_equal(V, V0)
+    np.testing.assert_array_equal(F, F0)
+
+
+@pytest.mark.parametrize("sep", ["\x0c", "\x0b", "\x1c", "\x85", "\u2028", "\u2029"])
+def test_only_newlines_end_lines(tmp_path, sep):
+    """str.splitlines also splits at these, which can sit in a comment: the
+    rest of the comment became a data line."""
+    off = SQUARE_OFF.replace("OFF\n", f"OFF\n# exported{sep} v2\n", 1)
+    V, F = nt.read_mesh(write(tmp_path, "c.off", off))
+    np.testing.assert_array_equal(F, SQUARE_F)
+    obj = f"# note{sep}v 9 9 9\n" + SQUARE_OBJ
+    V2, F2 = nt.read_mesh(write(tmp_path, "c.obj", obj))
+    assert len(V2) == 4 and not np.any(V2 == 9)
+
+
+def test_windows_1252_ellipsis_in_a_comment(tmp_path):
+    """Byte 0x85 (Windows-1252's ellipsis) is U+0085 once read as Latin-1."""
+    path = write(tmp_path, "w.off", b"OFF\n# exported\x85 by a tool\n" + SQUARE_OFF[4:].encode())
+    np.testing.assert_array_equal(nt.read_mesh(path)[1], SQUARE_F)
+
+
+@pytest.mark.parametrize("bad", ["1_0", "\u0661", "\u0661\u0662"])
+def test_python_only_number_syntax_is_rejected(tmp_path, bad):
+    """float('1_0') is 10.0 and float('\\u0661') 1.0 in Python, not in mesh files."""
+    off = "OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 " + bad + "\n0 1 0\n3 0 1 2\n3 0 2 3\n"
+    with raises_at(tmp_path / "n.off", 5):
+        nt.read_mesh(write(tmp_path, "n.off", off))
+    obj = "v 0 0 0\nv 1 0 0\nv 1 1 " + bad + "\nf 1 2 3\n"
+    with raises_at(tmp_path / "n.obj", 3):
+        nt.read_mesh(write(tmp_path, "n.obj", obj))
+    with raises_at(tmp_path / "f.obj", 4):
+        nt.read_mesh(write(tmp_path, "f.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 " + bad + "\n"))
+
+
+def test_uv_round_trip_with_a_vertex_in_no_face(tmp_path):
+    """write_mesh writes vt k for v k, unreferenced vertices too: read back."""
+    V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [5, 5, 5]])
+    F = np.array([[0, 1, 2]])
+    UV = np.array([[0.0, 0], [1, 0], [0, 1], [0.5, 0.5]])
+    path = tmp_path / "m.obj"
+    nt.write_mesh(path, V, F, UV=UV)
+    V2, F2, UV2 = nt.read_mesh(path, return_uv=True)
+    np.testing.assert_array_equal(V2, V)
+    np.testing.assert_array_equal(F2, F)
+    np.testing.assert_array_equal(UV2, UV)
+
+
+def test_a_vertex_in_no_face_without_its_own_vt_is_still_an_error(tmp_path):
+    text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 5 5 5\nvt 0 0\nvt 1 0\nvt 0 1\nf 1/1 2/2 3/3\n"
+    with pytest.raises(ValueError, match="1 vertices .* are in no face"):
+        nt.read_mesh(write(tmp_path, "u.obj", text), return_uv=True)
+
+
+@pytest.mark.skipif(not hasattr(os, "symlink"), reason="no symbolic links")
+def test_writing_through_a_symlink_replaces_its_target(tmp_path):
+    V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0]])
+    F = np.array([[0, 1, 2]])
+    nt.write_mesh(tmp_path / "target.off", V, F)
+    os.symlink(tmp_path / "target.off", tmp_path / "link.off")
+    nt.write_mesh(tmp_path / "link.off", 2 * V, F)
+    assert os.path.islink(tmp_path / "link.off")
+    np.testing.assert_array_equal(nt.read_mesh(tmp_path / "target.off")[0], 2 * V)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["link.off", "target.off"]
