@@ -85,8 +85,9 @@ class Distortion:
         ``degenerate`` faces.
     area : (m,) float array
         ``sigma1 * sigma2 / s**2`` with ``s**2 = total UV area / total 3D
-        area``: 1 where area is kept up to the global scale. Its mean
-        weighted by 3D area is exactly 1.
+        area`` (of the faces that are not degenerate, in 3D or in UV): 1
+        where area is kept up to the global scale. Its mean over those
+        faces, weighted by 3D area, is exactly 1.
     stretch_l2, stretch_linf : (m,) float arrays
         Texture stretch of Sander et al. (2001) of the normalised map,
         ``sqrt((1/sigma1**2 + 1/sigma2**2) / 2)`` and ``1/sigma2`` (with
@@ -112,7 +113,8 @@ class Distortion:
         (or underflow to 0) for coordinates beyond about 1e154 (1e-154);
         nothing else here depends on them.
     scale : float
-        ``s = sqrt(total UV area / total 3D area)`` (unsigned UV areas).
+        ``s = sqrt(total UV area / total 3D area)`` (unsigned UV areas),
+        over the faces that are not degenerate in 3D or in UV.
     stretch_l2_mesh : float
         Sander et al.'s L2 stretch of the whole map,
         ``sqrt(sum(area_3d * stretch_l2**2) / sum(area_3d))`` over the faces
@@ -423,14 +425,15 @@ def distortion(V, F, UV):
 
     area_3d = double_a3 / 2
     area_uv = double_auv / 2
-    ok3 = ~bad3
-    total_3d = area_3d[ok3].sum()
-    total_uv = np.abs(area_uv[ok3]).sum()
-    good = ok3 & ~bad_uv
+    good = ~bad3 & ~bad_uv
     if not good.any():
         raise ValueError(
             f"UV collapses every face to zero area ({len(F)} faces); its distortion is undefined"
         )
+    # Over the faces the statistics use: with collapsed faces' 3D area in
+    # the total, the mean of `area` would not be 1, nor stretch_l2_mesh >= 1.
+    total_3d = area_3d[good].sum()
+    total_uv = np.abs(area_uv[good]).sum()
     scale = float(np.sqrt(total_uv / total_3d))
 
     n1, n2 = s1 / scale, s2 / scale  # normalised singular values

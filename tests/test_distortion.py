@@ -384,3 +384,18 @@ def test_plot_checkerboard(plt, nefertiti):
     assert grey.min() < 0.3 and grey.max() > 0.6  # both kinds of squares are visible
     with pytest.raises(ValueError, match="UV must not put every vertex"):
         nt.plot_checkerboard(V, F, np.zeros_like(UV))
+
+
+def test_collapsed_uv_faces_leave_the_normalisation_exact():
+    """The global scale is over the faces the statistics use: with a UV face
+    collapsed, the mean of `area` is still 1 and the L2 stretch still >= 1."""
+    V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0]])
+    F = np.array([[0, 1, 2], [1, 3, 2]])
+    UV = np.array([[0.0, 0], [1, 0], [2, 0], [1, 1]])  # face 0 on a line
+    d = nt.distortion(V, F, UV)
+    assert d.degenerate.tolist() == [True, False]
+    s = d.summary()
+    assert s["area"]["mean"] == pytest.approx(1.0, abs=1e-15)
+    assert s["stretch_l2_mesh"] >= 1.0
+    assert d.area[1] == pytest.approx(1.0, abs=1e-15)  # the only good face sets the scale
+    assert d.scale == pytest.approx(np.sqrt(abs(d.area_uv[1]) / d.area_3d[1]))
