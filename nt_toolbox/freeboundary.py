@@ -42,6 +42,12 @@ def _local_frames(V, F):
     return X, cross / 2
 
 
+def _exponent(X):
+    """The integer e with ``max|X| * 2**-e`` in [0.5, 1) (0 for zeros)."""
+    top = float(np.max(np.abs(X))) if X.size else 0.0
+    return int(np.frexp(top)[1]) if top != 0.0 else 0
+
+
 def _check_degenerate(area, V, F):
     longest = np.max(np.linalg.norm(V[F] - V[np.roll(F, 1, axis=1)], axis=2), axis=1)
     bad = area <= 1e-12 * longest**2
@@ -174,11 +180,19 @@ def lscm(V, F, *, pins=None, pin_uv=None):
     V = as_vertices(V)
     F = as_faces(F, len(V))
     n = len(V)
+    # The map does not depend on the scale of V, and is linear in pin_uv:
+    # both are brought to unit size by powers of two (exact), so that areas
+    # of meshes of size 1e-200 or 1e200 neither underflow nor overflow, and
+    # the result is scaled back.
+    ev = _exponent(V)
+    V = np.ldexp(V, -ev)
+    out = 0  # the result is 2**out times the solve's
     if pins is None:
         if pin_uv is not None:
             raise ValueError("pin_uv needs pins: pass the vertex ids it positions")
         pins, d = _farthest_boundary_pair(V, F)
         pin_uv = np.array([[0.0, 0.0], [d, 0.0]])
+        out = ev
     else:
         pins = as_index_array(np.asarray(pins), n, "pins")
         if len(pins) < 2:
@@ -188,13 +202,18 @@ def lscm(V, F, *, pins=None, pin_uv=None):
                 raise ValueError(f"pin_uv is required with {len(pins)} pins")
             d = float(np.linalg.norm(V[pins[0]] - V[pins[1]]))
             pin_uv = np.array([[0.0, 0.0], [d, 0.0]])
+            out = ev
     pin_uv = as_vertices(pin_uv, "pin_uv", dim=2)
     if len(pin_uv) != len(pins):
         raise ValueError(
             f"pin_uv must have one row per pin, shape ({len(pins)}, 2); got {pin_uv.shape}"
         )
-    if len(pins) == 2 and np.allclose(pin_uv[0], pin_uv[1]):
+    if len(pins) == 2 and np.array_equal(pin_uv[0], pin_uv[1]):
+        # (exactly: a tolerance would reject a mesh of size 1e-9 and its pins)
         raise ValueError("the two rows of pin_uv must differ")
+    ep = _exponent(pin_uv)
+    pin_uv = np.ldexp(pin_uv, -ep)
+    out += ep
     A = _lscm_matrix(V, F)
     fixed = np.concatenate([pins, pins + n])
     free_mask = np.ones(2 * n, dtype=bool)
@@ -207,7 +226,7 @@ def lscm(V, F, *, pins=None, pin_uv=None):
     N = (Af.T @ Af).tocsc()
     rhs = -(Af.T @ (Ap @ x[fixed]))
     x[free] = _factor_spd(N)(rhs)
-    return np.column_stack([x[:n], x[n:]])
+    return np.ldexp(np.column_stack([x[:n], x[n:]]), out)
 
 
 def _edge_data(V, F):
@@ -347,6 +366,11 @@ def arap(V, F, *, init="lscm", iterations=100, tol=1e-6, return_energies=False):
         raise ValueError(f"iterations must be >= 0; got {iterations}")
     if not isinstance(tol, numbers.Real) or isinstance(tol, bool) or not tol >= 0:
         raise ValueError(f"tol must be a non-negative number; got {tol!r}")
+    # V and the initial map are brought to unit size by one power of two
+    # (exact): the iterations are the same, without areas that underflow or
+    # overflow; the map is scaled back, and the energies by its square.
+    ev = _exponent(V)
+    V = np.ldexp(V, -ev)
     cot, DX = _edge_data(V, F)
     if isinstance(init, str):
         if init == "lscm":
@@ -358,12 +382,14 @@ def arap(V, F, *, init="lscm", iterations=100, tol=1e-6, return_energies=False):
 
             B = boundary_loop(F)
             UV = harmonic_map(laplacian(uniform_weights(F, n=n)), B, map_to_circle(V, B), V=V)
+            UV = np.ldexp(UV, -ev)  # the unit circle, relative to the unscaled V
         else:
             raise ValueError(f"init must be 'lscm', 'tutte' or an (n, 2) array; got {init!r}")
     else:
-        UV = as_vertices(init, "init", dim=2).copy()
+        UV = as_vertices(init, "init", dim=2)
         if len(UV) != n:
             raise ValueError(f"init must have shape ({n}, 2); got {UV.shape}")
+        UV = np.ldexp(UV, -ev)
     # Global step: L UV = b, with vertex 0 pinned. L is the cotangent
     # Laplacian (the tour's weights, cot a + cot b), positive semi-definite.
     L = laplacian(cotangent_weights(V, F)).tocsr()
@@ -389,6 +415,7 @@ def arap(V, F, *, init="lscm", iterations=100, tol=1e-6, return_energies=False):
         energies.append(_energy(cot, DX, DU, R))
         if energies[-2] - energies[-1] <= tol * energies[-2]:
             break
+    UV = np.ldexp(UV, ev)
     if return_energies:
-        return UV, energies
+        return UV, [float(np.ldexp(E, 2 * ev)) for E in energies]
     return UV

@@ -203,3 +203,17 @@ def test_arap_rejects_bad_options():
         nt.arap(V, F, tol=-1.0)
     with pytest.raises(ValueError, match=r"UV must have one row per vertex"):
         nt.arap_energy(V, F, np.zeros((3, 2)))
+
+
+@pytest.mark.parametrize("method", ["lscm", "arap"])
+@pytest.mark.parametrize("scale", [1e-9, 1e-200])
+def test_tiny_meshes_keep_their_default_pins(method, scale):
+    """np.allclose's absolute 1e-8 took two distinct pins of a mesh of size
+    1e-9 for one point; only equal rows are rejected now."""
+    V, F = _grid()
+    ref = getattr(nt, method)(V, F)
+    UV = getattr(nt, method)(V * scale, F)
+    assert np.all(np.isfinite(UV))
+    np.testing.assert_allclose(UV / scale, ref, rtol=0, atol=1e-6)
+    with pytest.raises(ValueError, match="the two rows of pin_uv must differ"):
+        nt.lscm(V, F, pins=[0, 5], pin_uv=[[1e-12, 0.0], [1e-12, 0.0]])
