@@ -308,6 +308,7 @@ def map_to_polygon(V, B, corners, *, polygon=None, spacing="uniform", shift=0):
             f"corners are positions in B and must lie in [0, {p - 1}]; got "
             f"values in [{c.min()}, {c.max()}]"
         )
+    c = c.astype(np.int64)  # np.diff of unsigned integers wraps around
     if np.any(np.diff(c) <= 0):
         raise ValueError(f"corners must be strictly increasing; got {c.tolist()}")
     P = _check_polygon(polygon, len(c))

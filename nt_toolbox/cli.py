@@ -198,6 +198,13 @@ def _float(text):
     return value
 
 
+def _positive_float(text):
+    value = _float(text)
+    if not value > 0:
+        raise argparse.ArgumentTypeError(f"expected a number > 0; got {text!r}")
+    return value
+
+
 def _choices_help(table):
     return "; ".join(f"'{k}': {v}" for k, v in table.items())
 
@@ -249,8 +256,9 @@ def build_parser():
     p.add_argument("--weights", choices=list(WEIGHTS), default=None,
                    help="edge weights of the Laplacian of --method harmonic (default: cotan). "
                    f"{_choices(WEIGHTS)}")
-    p.add_argument("--clamp", type=_float, default=None, metavar="X",
-                   help="lower bound of each cotangent for --weights cotan-clamped (default: 0.01)")
+    p.add_argument("--clamp", type=_positive_float, default=None, metavar="X",
+                   help="lower bound (> 0) of each cotangent for --weights cotan-clamped "
+                   "(default: 0.01)")
     p.add_argument("--boundary", choices=list(BOUNDARIES), default=None,
                    help="convex curve the boundary loop is placed on (default: square). "
                    + "; ".join(f"'{k}': {v}" for k, v in BOUNDARIES.items()) + "." + free_note)

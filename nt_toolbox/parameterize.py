@@ -161,7 +161,8 @@ def parameterize(V, F, *, method="harmonic", boundary=None, weights=None, on_fli
         area in 3D are not checked. Raise :class:`FlippedTrianglesError`,
         warn (:class:`FlippedTrianglesWarning`), re-solve with mean-value
         weights on the same boundary (fixed-boundary methods only; mean-value
-        maps cannot flip), or nothing.
+        maps onto a convex boundary cannot flip, and a
+        :class:`FlippedTrianglesWarning` says when flips remain), or nothing.
     return_info : bool, optional
         Also return a dict: ``method``, ``weights``, ``flips`` (count of
         flipped or collapsed triangles in the returned map),
@@ -192,7 +193,8 @@ def parameterize(V, F, *, method="harmonic", boundary=None, weights=None, on_fli
     Warns
     -----
     FlippedTrianglesWarning
-        With ``on_flip='warn'``. (``'fallback'`` is silent: ``info`` records it.)
+        With ``on_flip='warn'``; with ``'fallback'``, only when the mean-value
+        map still flips triangles (``info`` records the fallback either way).
     DegenerateFaceWarning
         Once per call (instead of once per step that notices them), when
         faces of ``(V, F)`` have zero area: they get no cotangent or
@@ -269,6 +271,14 @@ def parameterize(V, F, *, method="harmonic", boundary=None, weights=None, on_fli
                 flips = int(sum(mask.sum() for mask in _folds(V, F, UV, method)[:2]))
             info["weights"] = "mean_value"
             info["fallback"] = True
+            if flips:  # e.g. a boundary that is not convex: nothing is guaranteed
+                warnings.warn(
+                    f"{flips} of {len(F)} triangles are still flipped after the "
+                    "mean-value fallback (mean-value maps are bijective onto a convex "
+                    "boundary; is this one convex?)",
+                    FlippedTrianglesWarning,
+                    stacklevel=2,
+                )
     info["flips"] = flips
     info["seconds"] = time.perf_counter() - start
     if return_info:

@@ -109,7 +109,15 @@ def image_similitude(image, src, dst, *, kind="affine", output_shape=None, mode=
     if abs(np.linalg.det(A)) < 1e-12:
         raise ValueError("the fitted map is singular (dst points collinear)")
     Ainv = np.linalg.inv(A)
+    if isinstance(order, bool) or not isinstance(order, (int, np.integer)) or not 0 <= order <= 5:
+        raise ValueError(f"order must be an integer spline order from 0 to 5; got {order!r}")
     out_shape = tuple(output_shape) if output_shape is not None else img.shape[:2]
+    if len(out_shape) != 2 or not all(
+        isinstance(k, (int, np.integer)) and not isinstance(k, bool) and k > 0 for k in out_shape
+    ):
+        raise ValueError(
+            f"output_shape must be (height, width), two positive integers; got {output_shape!r}"
+        )
     img = img.astype(np.float64)
     # ndimage maps output coordinate o to input Ainv @ o + offset
     offset = -Ainv @ t
@@ -237,6 +245,9 @@ def checkerboard(size=512, squares=16):
     (size, size, 3) float array in [0, 1] (light grey and dark grey, so that
     shading stays visible).
     """
+    for name, value in (("size", size), ("squares", squares)):
+        if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
+            raise TypeError(f"{name} must be an integer; got {value!r}")
     if size < 1 or squares < 1:
         raise ValueError(f"size and squares must be positive; got {size} and {squares}")
     k = (np.arange(size) * squares) // size

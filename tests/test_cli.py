@@ -239,6 +239,8 @@ def test_help_and_version(capsys):
         (["-o", "{tmp}", "--on-flip", "warn"], "argument --on-flip: invalid choice"),
         (["-o", "{tmp}", "--shift", "1.5"], "argument --shift: invalid int value"),
         (["-o", "{tmp}", "--clamp", "nan"], "argument --clamp: expected a finite number"),
+        (["-o", "{tmp}", "--clamp", "0"], "argument --clamp: expected a number > 0; got '0'"),
+        (["-o", "{tmp}", "--clamp", "-5"], "argument --clamp: expected a number > 0; got '-5'"),
         (["-o", "{tmp}", "--geometry-image", "1"], "argument --geometry-image: expected an integer >= 2"),
         (["-o", "{tmp}", "--geometry-image", "big"], "argument --geometry-image: expected a positive integer"),
         ([], "the following arguments are required: -o/--output"),
@@ -335,3 +337,4 @@ def test_warnings_are_one_line_each(tmp_path, small_mesh):
 def test_json_has_no_nan_or_infinity():
     assert cli._jsonable({"a": np.float64(np.inf), "b": [np.int64(2), np.nan], "c": np.bool_(True)}) == {
         "a": None, "b": [2, None], "c": True}
+

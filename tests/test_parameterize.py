@@ -248,3 +248,22 @@ def test_collapsed_triangles_count_as_flips():
         nt.parameterize(V, F, weights="intrinsic_delaunay")
     UV, info = nt.parameterize(V, F, weights="intrinsic_delaunay", on_flip="fallback", return_info=True)
     assert info["flips_before_fallback"] == 2 and info["fallback"] and info["flips"] == 0
+
+
+def test_fallback_warns_when_the_mean_value_map_still_flips():
+    """Mean-value maps are bijective onto convex boundaries only: with a
+    star-shaped boundary the fallback can still flip, and says so."""
+    from scipy.spatial import Delaunay
+
+    rng = np.random.default_rng(3)
+    P = rng.random((300, 2))
+    F = Delaunay(P).simplices
+    V = np.c_[P * [8, 0.5], np.zeros(len(P))]
+    B = nt.boundary_loop(F)
+    Z = nt.map_to_circle(V, B)
+    Z[::2] *= 0.3  # star-shaped, not convex
+    with pytest.warns(nt.FlippedTrianglesWarning, match="still flipped after the mean-value fallback"):
+        UV, info = nt.parameterize(V, F, boundary=Z, on_flip="fallback", return_info=True)
+    assert info["fallback"] and info["flips"] > 0
+    assert info["flips"] == int(nt.distortion(V, F, UV).flipped.sum()
+                                + nt.distortion(V, F, UV).degenerate.sum())

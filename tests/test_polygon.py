@@ -88,6 +88,7 @@ def test_rejects_a_pentagram():
     "corners, error, match",
     [
         ([0, 3, 2], ValueError, "strictly increasing"),
+        (np.array([0, 5, 3], dtype=np.uint8), ValueError, "strictly increasing"),  # diff wraps
         ([0, 3, 8], ValueError, r"positions in B and must lie in \[0, 7\]"),
         ([0, 3], ValueError, "at least 3 positions"),
         ([0.0, 2.0, 4.0], TypeError, "corners must be an integer array"),

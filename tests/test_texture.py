@@ -128,3 +128,15 @@ def test_bilinear_lookup_equals_map_coordinates(shape, monkeypatch):
     blocked = tx._bilinear_padded(tx._pad_edges(image), h, w, r.astype(np.float32),
                                   c.astype(np.float32))
     np.testing.assert_array_equal(blocked, got)
+
+
+def test_image_similitude_and_checkerboard_reject_bad_arguments():
+    im = np.zeros((8, 8, 3))
+    s = [[0, 0], [0, 4], [4, 0]]
+    with pytest.raises(ValueError, match=r"output_shape must be \(height, width\)"):
+        nt.image_similitude(im, s, s, output_shape=(8, 8, 3))
+    with pytest.raises(ValueError, match="order must be an integer spline order from 0 to 5; got 7"):
+        nt.image_similitude(im, s, s, order=7)
+    assert nt.image_similitude(im, s, s, output_shape=(5, 6)).shape == (5, 6, 3)
+    with pytest.raises(TypeError, match="size must be an integer; got 2.5"):
+        nt.checkerboard(2.5, 2)
