@@ -56,21 +56,13 @@ def _lines(text):
     return lines
 
 
-def _strict(convert, token):
-    """``convert(token)`` for the plain ASCII numbers of mesh files: Python's
-    own ``1_000`` and non-ASCII digits (``float('\\u0661')`` is 1.0) are
-    ValueErrors, as in every other reader of these formats."""
-    if not token.isascii() or "_" in token:
-        raise ValueError(f"not a plain number: {token!r}")
-    return convert(token)
-
-
-def _float(token):
-    return _strict(float, token)
-
-
-def _int(token):
-    return _strict(int, token)
+def _plain(line):
+    """Raise ValueError unless ``line`` can only hold plain ASCII numbers:
+    Python's ``float``/``int`` also take ``1_000`` and non-ASCII digits
+    (``float('\\u0661')`` is 1.0), which no other reader of these formats
+    does. (One test per line, not per number.)"""
+    if not line.isascii() or "_" in line:
+        raise ValueError(f"not plain numbers: {line!r}")
 
 
 def _fan(polygons):
@@ -129,7 +121,8 @@ def _off_header(path, raw):
     if len(counts) < 2:
         raise _line_error(path, number, f"expected 'n_vertices n_faces [n_edges]'; got {' '.join(counts)[:40]!r}")
     try:
-        n, m = _int(counts[0]), _int(counts[1])
+        _plain(line)
+        n, m = int(counts[0]), int(counts[1])
     except ValueError:
         raise _line_error(
             path, number, f"vertex and face counts must be integers; got {' '.join(counts[:3])[:60]!r}"
@@ -208,7 +201,8 @@ def _read_off(path, text, *, want_uv=False, fast=True):
         if len(parts) < 3:
             raise _line_error(path, vnum, f"vertex {i} needs 3 coordinates; got {vline[:60]!r}")
         try:
-            V[i] = [_float(parts[0]), _float(parts[1]), _float(parts[2])]
+            _plain(vline)
+            V[i] = [float(parts[0]), float(parts[1]), float(parts[2])]
         except ValueError:
             raise _line_error(path, vnum, f"vertex {i} has a non-numeric coordinate: {vline[:60]!r}") from None
         if not np.all(np.isfinite(V[i])):
@@ -219,8 +213,9 @@ def _read_off(path, text, *, want_uv=False, fast=True):
         fnum, fline = body[n + j]
         parts = fline.split()
         try:
-            k = _int(parts[0])
-            idx = [_int(t) for t in parts[1:1 + k]] if k >= 3 else []
+            _plain(fline)
+            k = int(parts[0])
+            idx = [int(t) for t in parts[1:1 + k]] if k >= 3 else []
         except ValueError:
             raise _line_error(path, fnum, f"face {j} has a non-integer entry: {fline[:60]!r}{hint}") from None
         if k < 3:
@@ -252,7 +247,8 @@ def _read_obj(path, text, *, want_uv=False):
             if len(parts) < 4:
                 raise _line_error(path, number, f"a vertex needs 3 coordinates; got {line[:60]!r}")
             try:
-                xyz = [_float(t) for t in parts[1:4]]
+                _plain(line)
+                xyz = [float(t) for t in parts[1:4]]
             except ValueError:
                 raise _line_error(path, number, f"non-numeric vertex coordinate: {line[:60]!r}") from None
             if not all(np.isfinite(xyz)):
@@ -260,7 +256,8 @@ def _read_obj(path, text, *, want_uv=False):
             verts.append(xyz)
         elif key == "vt":
             try:
-                uv = [_float(t) for t in parts[1:3]]
+                _plain(line)
+                uv = [float(t) for t in parts[1:3]]
             except ValueError:
                 raise _line_error(path, number, f"non-numeric texture coordinate: {line[:60]!r}") from None
             if len(uv) < 2:
@@ -275,8 +272,9 @@ def _read_obj(path, text, *, want_uv=False):
             for token in parts[1:]:
                 fields = token.split("/")
                 try:
-                    i = _int(fields[0])
-                    t = _int(fields[1]) if len(fields) > 1 and fields[1] else None
+                    _plain(token)
+                    i = int(fields[0])
+                    t = int(fields[1]) if len(fields) > 1 and fields[1] else None
                 except ValueError:
                     raise _line_error(path, number, f"bad face entry {token[:40]!r}") from None
                 nv = len(verts)
