@@ -246,7 +246,6 @@ def _loops_and_euler(F):
     m = len(F)
     H = 3 * m
     n = int(F.max()) + 1
-    a = F.reshape(-1)  # half-edge 3 f + k leaves corner 3 f + k, at vertex a[3 f + k]
     h, first = _edge_groups(F, n)
     # position p starts an edge of one half-edge (boundary), of two (p and
     # p + 1), or of three or more (p + 1 and p + 2 both continue it)
@@ -260,6 +259,10 @@ def _loops_and_euler(F):
     del cont, first
     h1, h2 = h[pairs], h[pairs + 1]
     del h, pairs
+    # half-edge 3 f + k leaves corner 3 f + k, at vertex a[3 f + k]; 32-bit
+    # when the vertex indices fit (the gathers below move half the memory:
+    # 0.03 instead of 0.06 s for the orientation test at 2.3M faces)
+    a = F.reshape(-1).astype(np.int32 if n < 2**31 else np.int64)
     if np.any(a[h1] == a[h2]):
         _boundary_half_edges(F)  # raises: duplicate face or orientation
         raise ValueError("F is not an edge-manifold, consistently oriented mesh")
@@ -283,8 +286,9 @@ def _loops_and_euler(F):
     # corner), else at any corner; -1 marks the vertices no face uses.
     start = np.full(n, -1, dtype=idx)
     corner = np.arange(0, H, 3, dtype=idx)
+    corner_vertex = a.reshape(m, 3)
     for k in range(3):
-        start[F[:, k]] = corner
+        start[corner_vertex[:, k]] = corner
         corner += 1
     del corner
     start[src] = boundary
