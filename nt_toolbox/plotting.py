@@ -4,7 +4,7 @@ this module except the widgets."""
 
 import numpy as np
 
-from ._validate import as_faces, as_vertices
+from ._validate import as_faces, as_index_array, as_vertices
 from .render import _edge_functions, _nearest_faces, view_matrix
 from .topology import edges
 from .texture import _BLOCK, _bilinear_block, _pad_edges, uv_to_pixel
@@ -29,13 +29,24 @@ TOUR_VIEW = {"elev": 90.0, "azim": -90.0, "roll": 0.0}
 _LIGHT = np.array([0.35, 0.45, 1.0])
 
 
-def _axes(ax, projection=None, figsize=(5, 5)):
+def _axes(ax, projection=None, figsize=(5, 5), name="ax"):
     if ax is not None:
+        _check_axes(ax, projection, name)
         return ax
     import matplotlib.pyplot as plt
 
     fig = plt.figure(figsize=figsize)
     return fig.add_subplot(projection=projection)
+
+
+def _check_axes(ax, projection, name):
+    """A 3D axes where one is drawn on in 3D, a 2D one otherwise: the wrong
+    kind fails only when the figure is drawn, or draws a wrong picture."""
+    is3d = getattr(ax, "name", None) == "3d"
+    if projection == "3d" and not is3d:
+        raise TypeError(f"{name} must be a 3D axes (projection='3d'); got a 2D {type(ax).__name__}")
+    if projection is None and is3d:
+        raise TypeError(f"{name} must be a 2D axes; got a 3D axes ({type(ax).__name__})")
 
 
 def _face_normals(V, F):
@@ -107,7 +118,17 @@ def plot_mesh(V, F, *, ax=None, elev=TOUR_VIEW["elev"], azim=TOUR_VIEW["azim"], 
     ax = _axes(ax, "3d")
     if face_values is not None:
         vals = np.asarray(face_values, dtype=np.float64)
-        rgb = colormaps[cmap](colors.Normalize()(vals))[:, :3]
+        if vals.shape != (len(F),):
+            raise ValueError(
+                f"face_values must have one value per face, shape ({len(F)},); got {vals.shape}"
+            )
+        ok = np.isfinite(vals)
+        if ok.any():  # the scale from the finite values; the others grey
+            norm = colors.Normalize(vmin=vals[ok].min(), vmax=vals[ok].max())
+            rgb = colormaps[cmap](norm(np.where(ok, vals, 0.0)))[:, :3]
+        else:
+            rgb = np.empty((len(F), 3))
+        rgb[~ok] = 0.6
     else:
         rgb = np.tile(colors.to_rgb(color), (len(F), 1))
     if shading:
@@ -131,7 +152,9 @@ def plot_boundary(V, B, *, ax=None, color="red", linewidth=3, **kwargs):
     list of mpl_toolkits.mplot3d.art3d.Line3D
     """
     V = as_vertices(V)
-    B = np.asarray(B)
+    B = as_index_array(B, len(V), "B")
+    if len(B) < 2:
+        raise ValueError(f"B must hold at least 2 vertices; got {len(B)}")
     ax = _axes(ax, "3d")
     P = V[np.append(B, B[0])]
     return ax.plot(P[:, 0], P[:, 1], P[:, 2], color=color, linewidth=linewidth, **kwargs)
@@ -167,7 +190,10 @@ def plot_parameterization(UV, F, *, ax=None, color="tab:blue", linewidth=0.6, te
     lines = LineCollection(UV[E], colors=color, linewidths=linewidth)
     ax.add_collection(lines)
     if boundary is not None:
-        Zb = UV[np.asarray(boundary)]
+        boundary = as_index_array(boundary, len(UV), "boundary")
+        if len(boundary) == 0:
+            raise ValueError("boundary must hold at least one vertex; got an empty array")
+        Zb = UV[boundary]
         ax.plot(Zb[:, 0], Zb[:, 1], ".", color=boundary_color, markersize=6)
         ax.plot(Zb[0, 0], Zb[0, 1], "o", color=boundary_color, markersize=9)
     if points:
@@ -223,6 +249,9 @@ class TexturedView:
         if (isinstance(supersample, bool) or not isinstance(supersample, (int, np.integer))
                 or supersample < 1):
             raise ValueError(f"supersample must be a positive integer; got {supersample!r}")
+        if isinstance(zoom, bool) or not isinstance(zoom, (int, float, np.integer, np.floating)) \
+                or not (np.isfinite(zoom) and zoom > 0):
+            raise ValueError(f"zoom must be a finite number > 0; got {zoom!r}")
         self.F, self.n = F, len(V)
         self.size, self.supersample = int(size), int(supersample)
         self.background = np.broadcast_to(np.asarray(background, dtype=np.float64), (3,))
@@ -231,6 +260,8 @@ class TexturedView:
         R = view_matrix(elev, azim, roll)
         C = (V - (V.min(0) + V.max(0)) / 2) @ R.T  # camera coords: right, up, toward
         half = np.abs(C[:, :2]).max() * 1.04 / zoom
+        if not half > 0:  # every vertex at one point: nothing to see, any scale
+            half = 1.0
         s = (big - 1) / (2 * half)
         P = np.column_stack([(C[:, 0] + half) * s, (half - C[:, 1]) * s, -C[:, 2]])
         face = _nearest_faces(P, F, big, big)
@@ -298,8 +329,10 @@ class TexturedView:
         ----------
         UV : (n, 2) float array
             Texture coordinates, OBJ convention (see :func:`nt_toolbox.uv_to_pixel`).
-        texture : (h, w) or (h, w, c) array with values in [0, 1]
-            Grey when ``c`` is 1, RGB from the first three channels otherwise.
+        texture : (h, w) or (h, w, c) array
+            Floats in [0, 1], or integers scaled to [0, 1] as
+            ``skimage.util.img_as_float`` does (uint8: 0 to 255). Grey when
+            ``c`` is 1, RGB from the first three channels otherwise.
         """
         return self._render(UV, texture, np.float64)
 
@@ -310,6 +343,13 @@ class TexturedView:
         if len(UV) != self.n:
             raise ValueError(f"UV must have one row per vertex ({self.n}); got {len(UV)}")
         tex = np.asarray(texture)
+        if tex.dtype == bool or np.issubdtype(tex.dtype, np.integer):
+            # 0..255 for uint8 (skimage's astronaut), as imshow reads them
+            from skimage.util import img_as_float
+
+            tex = img_as_float(tex)
+        elif not np.issubdtype(tex.dtype, np.floating):
+            raise TypeError(f"texture must hold numbers; got dtype {tex.dtype}")
         if tex.ndim == 2:
             tex = tex[..., None]
         if tex.ndim != 3 or tex.shape[0] < 1 or tex.shape[1] < 1 or tex.shape[2] == 2:
@@ -333,8 +373,8 @@ class TexturedView:
         out = np.empty((self.size**2, 4), dtype=dtype)
         for ch in range(3):
             sums = np.bincount(self._pixel, weights=cols[min(ch, len(cols) - 1)],
-                               minlength=self.size**2)
-            sums *= 1 / self.supersample**2
+                               minlength=self.size**2).astype(np.float64, copy=False)
+            sums *= 1 / self.supersample**2  # (bincount of no pixel is int64)
             sums += self._back[ch]
             out[:, ch] = sums
         out[:, 3] = self._alpha
@@ -397,8 +437,12 @@ def plot_image_landmarks(image, points, *, ax=None, color="tab:blue", labels=Non
     -------
     (AxesImage, list of Line2D)
     """
+    P = as_vertices(points, "points", dim=2)
+    if len(P) == 0:
+        raise ValueError("points must hold at least one (row, col) landmark; got none")
+    if labels is not None and len(labels) != len(P):
+        raise ValueError(f"labels must have one entry per point ({len(P)}); got {len(labels)}")
     ax = _axes(ax)
-    P = np.asarray(points, dtype=np.float64)
     im = ax.imshow(image, interpolation="bilinear")
     Q = np.vstack([P, P[:1]])
     lines = ax.plot(Q[:, 1], Q[:, 0], ".-", color=color, linewidth=2, markersize=12)
@@ -453,6 +497,13 @@ def _distortion_norm(finite, measure, vmax):
     from matplotlib import colormaps, colors
 
     _, kind, best = _DISTORTION_STYLE[measure]
+    if vmax is not None:
+        lower = 1.0 if kind.startswith("ratio") else best
+        if isinstance(vmax, bool) or not isinstance(vmax, (int, float, np.integer, np.floating)) \
+                or not (np.isfinite(vmax) and vmax > lower):
+            raise ValueError(
+                f"vmax must be a finite number > {lower:g} for measure={measure!r}; got {vmax!r}"
+            )
     if kind == "ratio":
         r = np.percentile(np.abs(np.log(finite)), 99) if vmax is None else abs(np.log(vmax))
         r = max(r, np.log(1.05))
@@ -464,7 +515,9 @@ def _distortion_norm(finite, measure, vmax):
         cmap = colors.ListedColormap(colormaps["RdBu_r"](np.linspace(0.5, 1.0, 128)))
     else:
         top = np.percentile(finite, 99) if vmax is None else vmax
-        norm = colors.Normalize(vmin=best, vmax=max(top, best + 1e-6))
+        # at least 5% above the optimum (1 degree of angle error): an exact
+        # map would otherwise get a scale of width 1e-6 and unreadable ticks
+        norm = colors.Normalize(vmin=best, vmax=max(top, best + (0.05 * best if best else 1.0)))
         cmap = colormaps["Reds"]
     return cmap.with_extremes(bad=(0.6, 0.6, 0.6)), norm
 
@@ -577,8 +630,8 @@ def plot_distortion(V, F, UV, *, measure="conformal", axes=None, elev=None, azim
             ax3, ax2 = axes
         except (TypeError, ValueError):
             raise TypeError("axes must be a pair (Axes3D, Axes) or None") from None
-        if getattr(ax3, "name", None) != "3d":
-            raise TypeError(f"axes[0] must be a 3D axes; got {type(ax3).__name__}")
+        _check_axes(ax3, "3d", "axes[0]")
+        _check_axes(ax2, None, "axes[1]")
     rgb3 = rgba[:, :3].copy()
     if shading:
         light = view_matrix(elev, azim).T @ (_LIGHT / np.linalg.norm(_LIGHT))
@@ -656,6 +709,10 @@ def plot_distortion_histogram(D, *, measure="conformal", ax=None, bins=40, color
     if not isinstance(maps, dict) or not maps or not all(
             isinstance(d, Distortion) for d in maps.values()):
         raise TypeError("D must be a Distortion or a non-empty dict of str to Distortion")
+    if isinstance(bins, bool) or not isinstance(bins, (int, np.integer)) or bins < 1:
+        raise ValueError(f"bins must be a positive integer; got {bins!r}")
+    if isinstance(colors, str):
+        colors = [colors]  # one colour, not its letters
     label, kind, best = _DISTORTION_STYLE[measure]
     vals = {k: _distortion_values(d, measure) for k, d in maps.items()}
     ok = {k: maps[k].valid for k in maps}

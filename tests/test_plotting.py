@@ -69,3 +69,73 @@ def test_importing_the_package_does_not_import_pyplot():
     code = "import sys, nt_toolbox; print('matplotlib.pyplot' in sys.modules, 'ipywidgets' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.split() == ["False", "False"]
+
+
+def test_axes_of_the_wrong_kind_are_rejected():
+    V, F = grid_mesh(4)
+    UV = V[:, :2]
+    fig = plt.figure()
+    ax2, ax3 = fig.add_subplot(1, 2, 1), fig.add_subplot(1, 2, 2, projection="3d")
+    with pytest.raises(TypeError, match="ax must be a 3D axes"):
+        nt.plot_mesh(V, F, ax=ax2)
+    with pytest.raises(TypeError, match="ax must be a 3D axes"):
+        nt.plot_boundary(V, nt.boundary_loop(F), ax=ax2)
+    with pytest.raises(TypeError, match="ax must be a 2D axes; got a 3D axes"):
+        nt.plot_parameterization(UV, F, ax=ax3)
+    with pytest.raises(TypeError, match="ax must be a 2D axes"):
+        nt.plot_textured_mesh(V, F, UV, np.ones((4, 4)), ax=ax3)
+    with pytest.raises(TypeError, match=r"axes\[1\] must be a 2D axes"):
+        nt.plot_distortion(V, F, UV, axes=(ax3, ax3))
+    with pytest.raises(TypeError, match="ax must be a 2D axes"):
+        nt.plot_distortion_histogram(nt.distortion(V, F, UV), ax=ax3)
+
+
+def test_indices_and_values_are_checked():
+    V, F = grid_mesh(4)
+    with pytest.raises(ValueError, match=r"B holds indices in \[-1, 5\], out of range"):
+        nt.plot_boundary(V, [0, -1, 5])
+    with pytest.raises(ValueError, match="B must hold at least 2 vertices; got 0"):
+        nt.plot_boundary(V, [])
+    with pytest.raises(TypeError, match="boundary must be an integer index array"):
+        nt.plot_parameterization(V[:, :2], F, boundary=[0.0, 1.0])
+    with pytest.raises(ValueError, match=r"face_values must have one value per face, shape \(18,\)"):
+        nt.plot_mesh(V, F, face_values=np.ones(16))
+    with pytest.raises(ValueError, match="labels must have one entry per point"):
+        nt.plot_image_landmarks(np.zeros((8, 8)), [[1, 1], [2, 2], [3, 1]], labels=["a"])
+    with pytest.raises(ValueError, match="bins must be a positive integer"):
+        nt.plot_distortion_histogram(nt.distortion(V, F, V[:, :2]), bins=0)
+    for measure, vmax, lower in [("area", 0.5, 1), ("conformal", -3, 1), ("angle_error", np.nan, 0)]:
+        with pytest.raises(ValueError, match=f"vmax must be a finite number > {lower}"):
+            nt.plot_distortion(V, F, V[:, :2], measure=measure, vmax=vmax)
+    with pytest.raises(ValueError, match="zoom must be a finite number > 0"):
+        nt.render_textured_mesh(V, F, V[:, :2], np.ones((4, 4)), zoom=-1)
+
+
+def test_nan_face_values_are_grey_and_leave_the_scale_alone():
+    V, F = grid_mesh(4)
+    vals = np.arange(len(F), dtype=float)
+    poly = nt.plot_mesh(V, F, face_values=vals, shading=False)
+    ref = poly.get_facecolor()[:, :3].copy()
+    vals[3] = np.nan
+    poly = nt.plot_mesh(V, F, face_values=vals, shading=False)
+    got = poly.get_facecolor()[:, :3]  # (a 3D collection may list them in depth order)
+    grey = np.all(np.abs(got - 0.6) < 1e-12, axis=1)
+    assert grey.sum() == 1
+    ref_rows = {tuple(np.round(r, 12)) for r in ref}
+    assert all(tuple(np.round(r, 12)) in ref_rows for r in got[~grey])
+
+
+def test_textures_of_integers_and_empty_views():
+    """uint8 is 0..255 (skimage's astronaut); a view where no face covers a
+    pixel (edge-on, or every vertex at one point) is transparent."""
+    V, F = grid_mesh(5)
+    grey8 = np.full((4, 4), 128, dtype=np.uint8)
+    a = nt.render_textured_mesh(V, F, V[:, :2], grey8, size=20, shading=False)
+    b = nt.render_textured_mesh(V, F, V[:, :2], np.full((4, 4), 128 / 255), size=20, shading=False)
+    np.testing.assert_allclose(a, b)
+    assert 0.49 < a[10, 10, 0] < 0.51
+    edge_on = V[:, [0, 2, 1]]  # the grid in the xz plane, seen from +z
+    img = nt.render_textured_mesh(edge_on, F, V[:, :2], grey8, size=20)
+    assert img.shape == (20, 20, 4) and not img[..., 3].any()
+    img = nt.render_textured_mesh(np.zeros_like(V), F, V[:, :2], grey8, size=20)
+    assert not img[..., 3].any()
