@@ -66,7 +66,15 @@ class ShiftExplorer:
 
         if not isinstance(solver, HarmonicSolver):
             raise TypeError(f"solver must be a HarmonicSolver; got {type(solver).__name__}")
-        self.V, self.F, self.B = V, F, np.asarray(B)
+        B = np.asarray(B)
+        if B.shape != solver.B.shape or not np.array_equal(B, solver.B):
+            # the placement's row k goes to solver.B[k]: another order of the
+            # same vertices would give a wrong map without any error
+            raise ValueError(
+                "B must be the boundary the solver was built with (the same vertices "
+                "in the same order): solver.B"
+            )
+        self.V, self.F, self.B = V, F, B
         self.solver, self.texture = solver, texture
         self.landmarks = None if landmarks is None else np.asarray(landmarks)
         self.placement, self.size = placement, size
@@ -86,8 +94,13 @@ class ShiftExplorer:
             P = self.UV[np.append(self.landmarks, self.landmarks[0])]
             (self._marks,) = self._ax_uv.plot(P[:, 0], P[:, 1], ".-", color="crimson",
                                               linewidth=2, markersize=10, label="eyes, mouth")
-        self._ax_uv.set_xlim(-0.03, 1.03)
-        self._ax_uv.set_ylim(-0.03, 1.03)
+        # the frame of the whole boundary curve: the placement's at shift 0
+        # (a shift moves the vertices along the same curve)
+        Z = self.UV[self.B]
+        lo, hi = Z.min(axis=0), Z.max(axis=0)
+        pad = 0.03 * float((hi - lo).max())
+        self._ax_uv.set_xlim(lo[0] - pad, hi[0] + pad)
+        self._ax_uv.set_ylim(lo[1] - pad, hi[1] + pad)
         self._ax_uv.legend(loc="upper center", bbox_to_anchor=(0.5, 0.0), ncol=2, fontsize=9,
                            frameon=False)
         self._image = self._ax_tex.imshow(self._render())
@@ -98,7 +111,9 @@ class ShiftExplorer:
         return self._view._render(self.UV, self.texture, np.float32)
 
     def _title(self):
-        text = f"square parameterization, shift δ = {self.shift}"
+        name = getattr(self.placement, "__name__", "")
+        kind = {"map_to_square": "square ", "map_to_circle": "circle "}.get(name, "")
+        text = f"{kind}parameterization, shift δ = {self.shift}"
         if self.landmarks is not None:
             text += f"\neye line at {eye_angle(self.UV, self.landmarks):+.1f}°"
         self._ax_uv.set_title(text, fontsize=11)
@@ -106,7 +121,7 @@ class ShiftExplorer:
 
     def update(self, shift):
         """Re-solve for a new shift (no refactorization) and update the artists."""
-        self.shift = int(shift)
+        self.shift = int(shift) % len(self.B)  # shifts p apart are the same placement
         self.UV = self.solver.solve(self.placement(self.V, self.B, shift=self.shift))
         self._lines.set_segments(self.UV[self._edges])
         self._first.set_data([self.UV[self.B[0], 0]], [self.UV[self.B[0], 1]])

@@ -63,3 +63,31 @@ def test_shift_explorer_box_carries_a_png_for_static_viewers(nefertiti):
     assert "application/vnd.jupyter.widget-view+json" in data
     assert "δ = 3" in data["text/plain"]
     plt.close("all")
+
+
+def test_b_must_be_the_solvers_boundary(nefertiti):
+    """The placement's row k is solved as solver.B[k]: B in another order
+    would give a wrong map silently."""
+    V, F = nefertiti
+    B = nt.boundary_loop(F)
+    solver = nt.HarmonicSolver(nt.laplacian(nt.cotangent_weights(V, F, clamp=1e-2)), B)
+    for other in (B[::-1], np.roll(B, 3), B[:-1]):
+        with pytest.raises(ValueError, match="B must be the boundary the solver was built with"):
+            nt.ShiftExplorer(V, F, other, solver, nt.checkerboard(16, 4), size=20)
+    plt.close("all")
+
+
+def test_any_placement_is_framed_and_shifts_wrap(nefertiti):
+    V, F = nefertiti
+    B = nt.boundary_loop(F)
+    solver = nt.HarmonicSolver(nt.laplacian(nt.cotangent_weights(V, F, clamp=1e-2)), B)
+    ex = nt.ShiftExplorer(V, F, B, solver, nt.checkerboard(16, 4), placement=nt.map_to_circle,
+                          size=20)
+    x0, x1 = ex._ax_uv.get_xlim()
+    y0, y1 = ex._ax_uv.get_ylim()
+    assert x0 < -1 < 1 < x1 and y0 < -1 < 1 < y1  # the whole unit circle shows
+    assert ex._ax_uv.get_title().startswith("circle parameterization")
+    ex.update(len(B) + 3)
+    assert ex.shift == 3 and "δ = 3" in ex._ax_uv.get_title()
+    np.testing.assert_allclose(ex.UV, solver.solve(nt.map_to_circle(V, B, shift=3)), atol=0)
+    plt.close("all")
