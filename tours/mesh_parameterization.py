@@ -596,7 +596,7 @@ fig, axes = plt.subplots(1, 2, figsize=(9, 4.5))
 nt.plot_textured_mesh(V, F, UV_shift, texture_aligned, ax=axes[0])
 axes[0].set_title("front")
 nt.plot_textured_mesh(V, F, UV_shift, texture_aligned, ax=axes[1], elev=60, azim=0, roll=90)
-axes[1].set_title("turned to her left (elev=60, azim=0, roll=90)")
+axes[1].set_title("seen from her left side (elev=60, azim=0, roll=90)")
 plt.show()
 
 # %% [markdown]
