@@ -7,7 +7,7 @@ import numpy as np
 from ._validate import as_faces, as_index_array, as_vertices
 from .render import _edge_functions, _nearest_faces, view_matrix
 from .topology import edges
-from .texture import _BLOCK, _bilinear_block, _pad_edges, uv_to_pixel
+from .texture import _BLOCK, _as_float_image, _bilinear_block, _pad_edges, uv_to_pixel
 
 __all__ = [
     "TOUR_VIEW",
@@ -330,8 +330,8 @@ class TexturedView:
         UV : (n, 2) float array
             Texture coordinates, OBJ convention (see :func:`nt_toolbox.uv_to_pixel`).
         texture : (h, w) or (h, w, c) array
-            Floats in [0, 1], or integers scaled to [0, 1] as
-            ``skimage.util.img_as_float`` does (uint8: 0 to 255). Grey when
+            Floats in [0, 1] (clipped), or integers in [0, 255] whatever
+            their dtype, divided by 255. Grey when
             ``c`` is 1, RGB from the first three channels otherwise.
         """
         return self._render(UV, texture, np.float64)
@@ -342,14 +342,7 @@ class TexturedView:
         UV = as_vertices(UV, "UV", dim=2)
         if len(UV) != self.n:
             raise ValueError(f"UV must have one row per vertex ({self.n}); got {len(UV)}")
-        tex = np.asarray(texture)
-        if tex.dtype == bool or np.issubdtype(tex.dtype, np.integer):
-            # 0..255 for uint8 (skimage's astronaut), as imshow reads them
-            from skimage.util import img_as_float
-
-            tex = img_as_float(tex)
-        elif not np.issubdtype(tex.dtype, np.floating):
-            raise TypeError(f"texture must hold numbers; got dtype {tex.dtype}")
+        tex = _as_float_image(texture)  # integers are 0..255 (uint8: skimage's astronaut)
         if tex.ndim == 2:
             tex = tex[..., None]
         if tex.ndim != 3 or tex.shape[0] < 1 or tex.shape[1] < 1 or tex.shape[2] == 2:

@@ -61,6 +61,29 @@ def fit_affine(src, dst, *, kind="affine"):
     return np.array([[a, -b], [b, a]]), np.array([c, d])
 
 
+def _as_float_image(image, name="texture"):
+    """An image as floats in [0, 1] (integers: 0 to 255, the package's rule).
+
+    Floats are returned as they are; booleans as 0 and 1; integers, which
+    must be in [0, 255] whatever their dtype (as ``write_textured_obj``
+    takes them), divided by 255.
+    """
+    A = np.asarray(image)
+    if A.dtype == bool:
+        return A.astype(np.float64)
+    if np.issubdtype(A.dtype, np.integer):
+        if A.size:
+            lo, hi = int(A.min()), int(A.max())
+            if lo < 0 or hi > 255:
+                raise ValueError(
+                    f"an integer {name} must have values in [0, 255]; got values in [{lo}, {hi}]"
+                )
+        return A / 255.0
+    if not np.issubdtype(A.dtype, np.floating):
+        raise TypeError(f"{name} must hold numbers; got dtype {A.dtype}")
+    return A
+
+
 def image_similitude(image, src, dst, *, kind="affine", output_shape=None, mode="edge", order=1):
     """Warp an image so that what was at ``src`` appears at ``dst``.
 
@@ -84,7 +107,10 @@ def image_similitude(image, src, dst, *, kind="affine", output_shape=None, mode=
     Returns
     -------
     warped : float array
-        ``warped[q] = image[T^-1(q)]`` with ``T`` the fitted map.
+        ``warped[q] = image[T^-1(q)]`` with ``T`` the fitted map. An integer
+        image (values 0 to 255, e.g. uint8) is first scaled to [0, 1], as
+        the renderers and ``write_textured_obj`` read integers; floats keep
+        their values.
 
     See Also
     --------
@@ -111,14 +137,15 @@ def image_similitude(image, src, dst, *, kind="affine", output_shape=None, mode=
     Ainv = np.linalg.inv(A)
     if isinstance(order, bool) or not isinstance(order, (int, np.integer)) or not 0 <= order <= 5:
         raise ValueError(f"order must be an integer spline order from 0 to 5; got {order!r}")
-    out_shape = tuple(output_shape) if output_shape is not None else img.shape[:2]
+    out_shape = img.shape[:2] if output_shape is None else (
+        tuple(output_shape) if np.ndim(output_shape) == 1 else (output_shape,))
     if len(out_shape) != 2 or not all(
         isinstance(k, (int, np.integer)) and not isinstance(k, bool) and k > 0 for k in out_shape
     ):
         raise ValueError(
             f"output_shape must be (height, width), two positive integers; got {output_shape!r}"
         )
-    img = img.astype(np.float64)
+    img = np.asarray(_as_float_image(img, "image"), dtype=np.float64)
     # ndimage maps output coordinate o to input Ainv @ o + offset
     offset = -Ainv @ t
     kwargs = dict(matrix=Ainv, offset=offset, output_shape=out_shape, order=order, mode=_MODES[mode])

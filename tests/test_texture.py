@@ -140,3 +140,26 @@ def test_image_similitude_and_checkerboard_reject_bad_arguments():
     assert nt.image_similitude(im, s, s, output_shape=(5, 6)).shape == (5, 6, 3)
     with pytest.raises(TypeError, match="size must be an integer; got 2.5"):
         nt.checkerboard(2.5, 2)
+
+
+def test_integer_images_are_0_to_255_whatever_their_dtype():
+    """As write_textured_obj reads them: uint8 and int64 of 200 are the same
+    grey, in image_similitude and in the renderer."""
+    s = [[0, 0], [0, 4], [4, 0]]
+    for dtype in (np.uint8, np.int16, np.int64, np.uint16):
+        im = np.full((8, 8, 3), 200, dtype=dtype)
+        out = nt.image_similitude(im, s, s)
+        assert out.dtype == np.float64
+        np.testing.assert_allclose(out, 200 / 255)
+    with pytest.raises(ValueError, match=r"an integer image must have values in \[0, 255\]"):
+        nt.image_similitude(np.full((8, 8), 300, dtype=np.int64), s, s)
+    with pytest.raises(ValueError, match=r"output_shape must be \(height, width\)"):
+        nt.image_similitude(np.zeros((8, 8)), s, s, output_shape=30)
+    from conftest import grid_mesh
+
+    V, F = grid_mesh(4)
+    a = nt.render_textured_mesh(V, F, V[:, :2], np.full((4, 4), 200, dtype=np.int64), size=16)
+    b = nt.render_textured_mesh(V, F, V[:, :2], np.full((4, 4), 200, dtype=np.uint8), size=16)
+    np.testing.assert_array_equal(a, b)
+    with pytest.raises(ValueError, match=r"an integer texture must have values in \[0, 255\]"):
+        nt.render_textured_mesh(V, F, V[:, :2], np.full((4, 4), 1000), size=16)
