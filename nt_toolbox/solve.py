@@ -227,8 +227,10 @@ class _MixedPrecision:
         last = np.inf
         for _ in range(self.steps):
             r = rhs - self.C @ x
-            err = float(np.abs(r).max()) / max(
-                self.norm * float(np.abs(x).max()) + float(np.abs(rhs).max()), 1e-300)
+            # the worst column's backward error (a small column is not
+            # judged by the scale of a large one)
+            err = float(np.max(np.abs(r).max(axis=0) / np.maximum(
+                self.norm * np.abs(x).max(axis=0) + np.abs(rhs).max(axis=0), 1e-300)))
             if err <= 1e-14 or not np.isfinite(err):
                 break
             if err > 0.5 * last:  # no longer converging
@@ -239,11 +241,10 @@ class _MixedPrecision:
         return x
 
     def _solve32(self, rhs):
-        """``C^-1 rhs`` with the float32 factors of ``C / 2**scale``."""
-        top = float(np.abs(rhs).max())
-        if not top > 0:  # zero, or NaN (kept, for the caller's check)
-            return np.zeros(rhs.shape) if top == 0 else np.full(rhs.shape, np.nan)
-        e = int(np.frexp(top)[1])
+        """``C^-1 rhs`` with the float32 factors of ``C / 2**scale``, each
+        column scaled to a largest entry in [0.5, 1) (NaN and inf pass
+        through, for the caller's check)."""
+        e = np.frexp(np.abs(rhs).max(axis=0, initial=0.0))[1]
         y = self.lu32.solve(np.ldexp(rhs, -e).astype(np.float32))
         return np.ldexp(y.astype(np.float64), e - self.scale)
 
@@ -726,11 +727,11 @@ class HarmonicSolver:
         Y = np.empty((self.n, Z.shape[1]))
         Y[self.B] = Z
         if self._solve is not None:
-            # The map is linear in Z: solve for Z / 2**e, whose largest entry
-            # is in [0.5, 1), and scale back (exact), so that positions of
-            # 1e-300 or 1e300 neither underflow nor overflow in L_IB @ Z.
-            top = float(np.abs(Z).max()) if Z.size else 0.0
-            e = int(np.frexp(top)[1]) if top > 0 else 0
+            # The map is linear in each column of Z: solve for Z[:, j] / 2**e_j,
+            # whose largest entry is in [0.5, 1), and scale back (exact), so
+            # that positions of 1e-300 or 1e300 neither underflow nor
+            # overflow in L_IB @ Z, whatever the other columns hold.
+            e = np.frexp(np.abs(Z).max(axis=0, initial=0.0))[1]  # 0 for a zero column
             rhs = -(self._L_IB @ np.ldexp(Z, -e))
             Y_I = self._solve(np.asfortranarray(rhs))
             Y_I = np.ldexp(np.asarray(Y_I).reshape(rhs.shape), e)

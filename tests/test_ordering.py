@@ -360,3 +360,15 @@ def test_extreme_coordinates_give_the_same_order(scale):
     assert np.array_equal(np.sort(order), np.arange(len(X)))
     if scale > 1e-300:  # not subnormal: the scaling is exact
         np.testing.assert_array_equal(order, geometric_ordering(A.indptr, A.indices, X))
+
+
+def test_mixed_precision_refines_each_column_to_its_own_scale(mixed):
+    A, X = grid_graph(20)
+    order = geometric_ordering(A.indptr, A.indices, X)
+    C = sp.csc_matrix(A[order][:, order])
+    b = np.random.default_rng(5).standard_normal((A.shape[0], 2))
+    ref = spla.splu(C, permc_spec="NATURAL", diag_pivot_thresh=0.0,
+                    options={"SymmetricMode": True}).solve(b)
+    x = nt_solve._MixedPrecision(C)(b * [1e30, 1e-30])
+    np.testing.assert_allclose(x[:, 0] / 1e30, ref[:, 0], rtol=1e-12, atol=0)
+    np.testing.assert_allclose(x[:, 1] / 1e-30, ref[:, 1], rtol=1e-12, atol=0)

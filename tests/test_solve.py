@@ -447,3 +447,17 @@ def test_vertex_only_in_zero_area_faces():
     with pytest.raises(ValueError, match=rf"no edges of nonzero weight \(e.g. vertex {len(V) - 1}\)"
                        r".*only in faces of zero area"):
         nt.HarmonicSolver(L, B)
+
+
+@pytest.mark.parametrize("solver", ALL)
+def test_columns_of_very_different_scales(nefertiti, solver):
+    """Each column of Z is scaled by its own power of two: one of 1e300
+    does not push another of 1e-20 into subnormals."""
+    require(solver)
+    V, F, B, L = nefertiti
+    Z = nt.map_to_circle(V, B)
+    ref = nt.harmonic_map(L, B, Z, solver=solver)
+    Y = nt.harmonic_map(L, B, Z * [1e300, 1e-20], solver=solver)
+    tol = 1e-9 if solver == "amg" else 1e-12
+    np.testing.assert_allclose(Y[:, 0] / 1e300, ref[:, 0], rtol=0, atol=tol)
+    np.testing.assert_allclose(Y[:, 1] / 1e-20, ref[:, 1], rtol=0, atol=tol)
