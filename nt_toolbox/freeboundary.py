@@ -194,7 +194,7 @@ def lscm(V, F, *, pins=None, pin_uv=None):
         pin_uv = np.array([[0.0, 0.0], [d, 0.0]])
         out = ev
     else:
-        pins = as_index_array(np.asarray(pins), n, "pins")
+        pins = as_index_array(pins, n, "pins")
         if len(pins) < 2:
             raise ValueError(f"pins must hold at least 2 vertices; got {len(pins)}")
         if pin_uv is None:

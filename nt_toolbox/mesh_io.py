@@ -50,7 +50,9 @@ def _lines(text):
     ellipsis read as Latin-1), U+2028 and others, which can sit in a comment:
     the rest of the comment would become a data line.
     """
-    lines = text.replace("\r\n", "\n").replace("\r", "\n").split("\n")
+    if "\r" in text:  # (two passes over the text otherwise spent for nothing)
+        text = text.replace("\r\n", "\n").replace("\r", "\n")
+    lines = text.split("\n")
     if lines and lines[-1] == "":
         lines.pop()  # the newline that ends the last line
     return lines
@@ -269,10 +271,12 @@ def _read_obj(path, text, *, want_uv=False):
             if len(parts) < 4:
                 raise _line_error(path, number, f"a face needs at least 3 vertices; got {line[:60]!r}")
             poly = []
+            plain = line.isascii() and "_" not in line  # else find the token
             for token in parts[1:]:
                 fields = token.split("/")
                 try:
-                    _plain(token)
+                    if not plain:
+                        _plain(token)
                     i = int(fields[0])
                     t = int(fields[1]) if len(fields) > 1 and fields[1] else None
                 except ValueError:
@@ -469,6 +473,9 @@ def atomic_write_bytes(path, data):
     path = Path(path)
     if path.is_symlink():
         path = Path(os.path.realpath(path))
+    folder = path.parent if str(path.parent) else Path(".")
+    if not folder.is_dir():
+        raise FileNotFoundError(f"cannot write {path}: no folder {folder}")
     mode = _new_file_mode(path)
     fd, tmp = tempfile.mkstemp(dir=path.parent if str(path.parent) else ".", prefix="." + path.name, suffix=".tmp")
     try:

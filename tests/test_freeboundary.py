@@ -217,3 +217,9 @@ def test_tiny_meshes_keep_their_default_pins(method, scale):
     np.testing.assert_allclose(UV / scale, ref, rtol=0, atol=1e-6)
     with pytest.raises(ValueError, match="the two rows of pin_uv must differ"):
         nt.lscm(V, F, pins=[0, 5], pin_uv=[[1e-12, 0.0], [1e-12, 0.0]])
+
+
+def test_empty_pins_message():
+    V, F = _grid()
+    with pytest.raises(ValueError, match="pins must hold at least 2 vertices; got 0"):
+        nt.lscm(V, F, pins=[], pin_uv=np.zeros((0, 2)))

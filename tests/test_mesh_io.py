@@ -584,3 +584,10 @@ def test_writing_through_a_symlink_replaces_its_target(tmp_path):
     assert os.path.islink(tmp_path / "link.off")
     np.testing.assert_array_equal(nt.read_mesh(tmp_path / "target.off")[0], 2 * V)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["link.off", "target.off"]
+
+
+def test_writing_into_a_missing_folder_names_the_target(tmp_path):
+    V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0]])
+    target = tmp_path / "no_such_dir" / "x.off"
+    with pytest.raises(FileNotFoundError, match=f"cannot write {re.escape(str(target))}: no folder"):
+        nt.write_mesh(target, V, np.array([[0, 1, 2]]))
