@@ -329,24 +329,31 @@ def test_mixed_precision_falls_back_to_float64(mixed):
     np.testing.assert_array_equal(solve(b), ref)  # from then on, float64 only
 
 
+def _ordered_grid_block(seed):
+    """A 20 x 20 grid Laplacian in its geometric order (CSC), two random
+    right-hand sides and their float64 SuperLU solution."""
+    A, X = grid_graph(20)
+    order = geometric_ordering(A.indptr, A.indices, X)
+    C = sp.csc_matrix(A[order][:, order])
+    b = np.random.default_rng(seed).standard_normal((A.shape[0], 2))
+    ref = spla.splu(C, permc_spec="NATURAL", diag_pivot_thresh=0.0,
+                    options={"SymmetricMode": True}).solve(b)
+    return C, b, ref
+
+
 def test_mixed_precision_scales_float32_out_of_range(mixed):
     """Blocks and right-hand sides beyond float32's range (3e38, 1e-38) are
     scaled by powers of two for the float32 factors: same answer; no columns,
     no solve."""
-    A, X = grid_graph(20)
-    order = geometric_ordering(A.indptr, A.indices, X)
-    C = sp.csc_matrix(A[order][:, order])
-    b = np.random.default_rng(4).standard_normal((A.shape[0], 2))
-    ref = spla.splu(C, permc_spec="NATURAL", diag_pivot_thresh=0.0,
-                    options={"SymmetricMode": True}).solve(b)
+    C, b, ref = _ordered_grid_block(4)
     for sC, sb in [(1.0, 1e39), (1.0, 1e-45), (1e60, 1.0), (1e-60, 1e-200), (1e200, 1e300)]:
         solve = nt_solve._MixedPrecision(C * sC)
         x = solve(b * sb)
         assert solve.lu64 is None  # the float32 factors served
         np.testing.assert_allclose(x, ref * (sb / sC), rtol=1e-12, atol=0)
-        assert solve(np.zeros((A.shape[0], 0))).shape == (A.shape[0], 0)
+        assert solve(np.zeros((C.shape[0], 0))).shape == (C.shape[0], 0)
         assert solve.lu64 is None
-    assert np.all(solve(np.zeros((A.shape[0], 1))) == 0)
+    assert np.all(solve(np.zeros((C.shape[0], 1))) == 0)
 
 
 @pytest.mark.parametrize("scale", [1e-320, 1e-200, 1e200, 3e307])
@@ -363,12 +370,7 @@ def test_extreme_coordinates_give_the_same_order(scale):
 
 
 def test_mixed_precision_refines_each_column_to_its_own_scale(mixed):
-    A, X = grid_graph(20)
-    order = geometric_ordering(A.indptr, A.indices, X)
-    C = sp.csc_matrix(A[order][:, order])
-    b = np.random.default_rng(5).standard_normal((A.shape[0], 2))
-    ref = spla.splu(C, permc_spec="NATURAL", diag_pivot_thresh=0.0,
-                    options={"SymmetricMode": True}).solve(b)
+    C, b, ref = _ordered_grid_block(5)
     x = nt_solve._MixedPrecision(C)(b * [1e30, 1e-30])
     np.testing.assert_allclose(x[:, 0] / 1e30, ref[:, 0], rtol=1e-12, atol=0)
     np.testing.assert_allclose(x[:, 1] / 1e-30, ref[:, 1], rtol=1e-12, atol=0)
