@@ -331,8 +331,8 @@ class TexturedView:
             Texture coordinates, OBJ convention (see :func:`nt_toolbox.uv_to_pixel`).
         texture : (h, w) or (h, w, c) array
             Floats in [0, 1] (clipped), or integers in [0, 255] whatever
-            their dtype, divided by 255. Grey when
-            ``c`` is 1, RGB from the first three channels otherwise.
+            their dtype, divided by 255. Grey when ``c`` is 1, RGB from the
+            first three channels otherwise.
         """
         return self._render(UV, texture, np.float64)
 
