@@ -402,11 +402,11 @@ def _figure_png(draw, size_inches=(6, 6), dpi=100):
 
 
 def _run(args, progress):
+    """The run itself, for options already checked by :func:`_resolve`."""
     from .export import encode_png, write_textured_obj
     from .mesh_io import atomic_write_bytes, atomic_write_text
     from .topology import boundary_loop
 
-    _resolve(args)
     out = Path(args.output)
     if out.exists() and not out.is_dir():
         raise CLIError(f"OUTDIR {out} exists and is not a folder")
@@ -531,6 +531,11 @@ def main(argv=None, *, stderr=None):
         args = parser.parse_args(argv)
     except SystemExit as exc:  # --help, --version, bad options
         return int(exc.code or 0)
+    try:
+        _resolve(args)  # options that do not go together are bad options too
+    except CLIError as exc:
+        print(f"{PROG}: error: {exc} (see {PROG} --help)", file=stream, flush=True)
+        return 2
     progress = _Progress(args.quiet, stream)
     try:
         with warnings.catch_warnings(record=True) as caught:

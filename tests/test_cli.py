@@ -152,13 +152,13 @@ def test_every_weight(tmp_path, small_mesh, weights):
                                     ["--on-flip", "fallback"]])
 def test_free_boundary_methods_reject_boundary_options(tmp_path, small_mesh, option):
     code, err = run([small_mesh, "-o", tmp_path / "out", "--method", "lscm", *option])
-    assert code == 1 and err.count("\n") == 1 and err.startswith("nt-param: error: --")
+    assert code == 2 and err.count("\n") == 1 and err.startswith("nt-param: error: --")
     assert not (tmp_path / "out").exists()
 
 
 def test_fixed_weights_methods_reject_weights(tmp_path, small_mesh):
     code, err = run([small_mesh, "-o", tmp_path / "out", "--method", "tutte", "--weights", "uniform"])
-    assert code == 1 and "--weights applies to --method harmonic only" in err
+    assert code == 2 and "--weights applies to --method harmonic only" in err
 
 
 def test_on_flip(tmp_path):
@@ -240,6 +240,11 @@ def test_help_and_version(capsys):
         (["-o", "{tmp}", "--shift", "1.5"], "argument --shift: invalid int value"),
         (["-o", "{tmp}", "--clamp", "nan"], "argument --clamp: expected a finite number"),
         (["-o", "{tmp}", "--clamp", "0"], "argument --clamp: expected a number > 0; got '0'"),
+        (["nefertiti", "-o", "{tmp}", "--boundary", "circle", "--geometry-image", "8"],
+         "--geometry-image needs --boundary square"),
+        (["nefertiti", "-o", "{tmp}", "--clamp", "0.1"], "--clamp applies to --weights cotan-clamped only"),
+        (["nefertiti", "-o", "{tmp}", "--method", "lscm", "--shift", "3"],
+         "--shift does not apply to --method lscm"),
         (["-o", "{tmp}", "--clamp", "-5"], "argument --clamp: expected a number > 0; got '-5'"),
         (["-o", "{tmp}", "--geometry-image", "1"], "argument --geometry-image: expected an integer >= 2"),
         (["-o", "{tmp}", "--geometry-image", "big"], "argument --geometry-image: expected a positive integer"),
@@ -263,12 +268,9 @@ def test_bad_options_exit_2(tmp_path, capsys, argv, match):
         (["missing.off", "-o", "{tmp}"], "no mesh file at missing.off"),
         (["{mesh}", "-o", "{tmp}", "--texture", "nosuch"], "--texture 'nosuch' is neither an image file"),
         (["{mesh}", "-o", "{tmp}", "--texture", "{bad_image}"], "cannot read the texture image"),
-        (["{mesh}", "-o", "{tmp}", "--boundary", "circle", "--geometry-image", "8"],
-         "--geometry-image needs --boundary square"),
         (["{mesh}", "-o", "{file}"], "exists and is not a folder"),
         (["{mesh}", "-o", "{tmp}", "--name", "a/b"], "--name must be a file stem"),
         (["{bad_mesh}", "-o", "{tmp}"], "line 2"),
-        (["{mesh}", "-o", "{tmp}", "--clamp", "0.1"], "--clamp applies to --weights cotan-clamped only"),
     ],
 )
 def test_errors_exit_1_with_one_line(tmp_path, small_mesh, argv, match):
