@@ -25,7 +25,7 @@ import warnings
 import numpy as np
 
 from ._validate import as_faces, as_vertices
-from .operators import DegenerateFaceWarning, _unit_scale
+from .operators import DegenerateFaceWarning, _exponent, _unit_scale
 
 __all__ = ["Distortion", "DistortionSummary", "distortion", "distortion_table"]
 
@@ -277,12 +277,6 @@ def distortion_table(maps):
             )
         out[str(name)] = d
     return out
-
-
-def _exponent(X):
-    """The integer e with ``X == ldexp(_unit_scale(X), e)``."""
-    top = float(np.max(np.abs(X))) if X.size else 0.0
-    return int(np.frexp(top)[1]) if top != 0.0 else 0
 
 
 def distortion(V, F, UV):

@@ -15,7 +15,7 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from ._validate import as_faces, as_index_array, as_vertices
-from .operators import cotangent_weights, laplacian
+from .operators import _exponent, cotangent_weights, laplacian
 from .topology import boundary_loop
 
 __all__ = ["lscm", "arap", "arap_energy"]
@@ -40,12 +40,6 @@ def _local_frames(V, F):
     X[:, 2, 0] = np.einsum("ij,ij->i", e1, e2) / safe
     X[:, 2, 1] = cross / safe
     return X, cross / 2
-
-
-def _exponent(X):
-    """The integer e with ``max|X| * 2**-e`` in [0.5, 1) (0 for zeros)."""
-    top = float(np.max(np.abs(X))) if X.size else 0.0
-    return int(np.frexp(top)[1]) if top != 0.0 else 0
 
 
 def _check_degenerate(area, V, F):

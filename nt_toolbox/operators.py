@@ -14,17 +14,22 @@ class DegenerateFaceWarning(UserWarning):
     """Some faces have zero area, so their angles (and cotangents) are undefined."""
 
 
+def _exponent(X):
+    """The integer e with ``max|X| * 2**-e`` in [0.5, 1) (0 for zeros)."""
+    top = float(np.max(np.abs(X))) if X.size else 0.0
+    return int(np.frexp(top)[1]) if top != 0.0 else 0
+
+
 def _unit_scale(V):
-    """V times a power of two that brings its largest coordinate into [0.5, 1).
+    """V times a power of two that brings its largest coordinate into [0.5, 1),
+    ``ldexp(V, -_exponent(V))``.
 
     Multiplying by a power of two is exact, so the cotangents (ratios of
     products of coordinates) are unchanged, while squares of coordinates
     of 1e200 or 1e-200 no longer overflow or underflow.
     """
-    top = float(np.max(np.abs(V))) if V.size else 0.0
-    if top == 0.0:
-        return V
-    return np.ldexp(V, -np.frexp(top)[1])
+    e = _exponent(V)
+    return np.ldexp(V, -e) if e else V
 
 
 def _double_areas(P):
