@@ -166,6 +166,12 @@ def _raise_non_manifold_vertex(F):
     )
 
 
+# Entries per block of the passes that need a temporary array (it stays in
+# the cache instead of being fresh memory, which costs more than the
+# arithmetic on this kind of machine).
+_BLOCK = 1 << 16
+
+
 def _edge_groups(F, n):
     """Half-edges sorted by undirected edge, from one sort.
 
@@ -185,28 +191,38 @@ def _edge_groups(F, n):
     first[0] = first[H] = True
     b = max(H - 1, 1).bit_length()
     if n * n << b <= 2**64:
-        s = np.empty((m, 3), dtype=np.uint64)
-        lo, hi = np.empty(m, dtype=np.int64), np.empty(m, dtype=np.int64)
-        key = lo.view(np.uint64)  # min * n + max < 2**63, then shifted unsigned
+        # Row k of the buffer: the keys of half-edges 3 f + k (the order
+        # before the sort does not matter), built in place.
+        s = np.empty((3, m), dtype=np.uint64)
+        hi = np.empty(m, dtype=np.int64)
         corner = np.arange(0, H, 3, dtype=np.uint64)
         shift = np.uint64(b)
         for k in range(3):
             x, y = F[:, k], F[:, (k + 1) % 3]
+            key = s[k]
+            lo = key.view(np.int64)  # min * n + max < 2**63, then shifted unsigned
             np.minimum(x, y, out=lo)
             np.maximum(x, y, out=hi)
             lo *= n
             lo += hi
             key <<= shift
             key |= corner
-            s[:, k] = key
             corner += np.uint64(1)
-        del lo, hi, key, corner
+        del hi, corner, key, lo
         s = s.reshape(-1)
         s.sort()
-        h = np.bitwise_and(s, np.uint64((1 << b) - 1))
-        s >>= shift  # min * n + max: equal within an edge
-        np.not_equal(s[1:], s[:-1], out=first[1:H])
-        return h.view(np.int64), first  # below 2**63
+        # An edge starts where the bits above the index change: where the xor
+        # of neighbours reaches 2**b; in blocks that stay in the cache.
+        step = _BLOCK
+        xor = np.empty(min(step, H), dtype=np.uint64)
+        top = np.uint64(1) << shift
+        for p in range(0, H - 1, step):
+            q = min(p + step, H - 1)
+            x = xor[: q - p]
+            np.bitwise_xor(s[p + 1 : q + 1], s[p:q], out=x)
+            np.greater_equal(x, top, out=first[p + 1 : q + 1])
+        s &= top - np.uint64(1)  # the half-edge indices, in place
+        return s.view(np.int64), first  # below 2**63
     b = np.empty_like(F)
     b[:, :2], b[:, 2] = F[:, 1:], F[:, 0]
     a, b = F.reshape(-1), b.reshape(-1)
@@ -254,11 +270,12 @@ def _loops_and_euler(F):
         _boundary_half_edges(F)  # raises: duplicate face or non-manifold edge
         raise ValueError("F is not an edge-manifold, consistently oriented mesh")
     n_edges = int(np.count_nonzero(first[:H]))
-    pairs = np.flatnonzero(first[:H] & cont[1:])
-    boundary = h[np.flatnonzero(first[:H] & first[1:])]
+    # boolean masks rather than index arrays: no (3m / 2,) int64 temporaries
+    boundary = h[first[:H] & first[1:]]
+    pair = first[: H - 1] & cont[1:H]  # p and p + 1: one edge (never p = 3m - 1)
     del cont, first
-    h1, h2 = h[pairs], h[pairs + 1]
-    del h, pairs
+    h1, h2 = h[: H - 1][pair], h[1:][pair]
+    del h, pair
     # half-edge 3 f + k leaves corner 3 f + k, at vertex a[3 f + k]; 32-bit
     # when the vertex indices fit (the gathers below move half the memory:
     # 0.03 instead of 0.06 s for the orientation test at 2.3M faces)
@@ -274,11 +291,13 @@ def _loops_and_euler(F):
     twin[h1] = h2
     twin[h2] = h1
     del h1, h2
-    t3 = twin.reshape(m, 3)
-    nxt = np.empty_like(t3)  # columns 2, 0, 1 of t3 (copies: a fancy index is 5x slower)
-    nxt[:, 0], nxt[:, 1:] = t3[:, 2], t3[:, :2]
-    nxt = nxt.reshape(-1)
-    del twin, t3
+    t3 = twin.reshape(m, 3)  # rolled in place to columns 2, 0, 1 (a fancy index is 5x slower)
+    last = t3[:, 2].copy()
+    t3[:, 2] = t3[:, 1]
+    t3[:, 1] = t3[:, 0]
+    t3[:, 0] = last
+    nxt = twin
+    del t3, last
     src = a[boundary]
     if len(src) and np.bincount(src, minlength=n).max() > 1:
         _raise_non_manifold_vertex(F)  # two open fans at one vertex
