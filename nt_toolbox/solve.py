@@ -10,8 +10,9 @@ Four sparse backends can factor ``L_II``; ``solver="auto"`` takes the fastest
 one installed for the size of the problem (see :class:`HarmonicSolver`):
 
 ``"pardiso"``
-    Intel MKL PARDISO through ``pypardiso`` (multithreaded; symmetric
-    positive definite or general LU).
+    Intel MKL PARDISO, found and loaded by ``pypardiso`` and called through
+    MKL's C interface (multithreaded; symmetric positive definite or general
+    LU).
 ``"cholmod"``
     SuiteSparse CHOLMOD through ``scikit-sparse`` (supernodal Cholesky with a
     METIS ordering); symmetric positive definite blocks only.
@@ -36,6 +37,7 @@ meshes the partitioner was most of the analysis, and the factorization with
 the cheaper order is 1.5 to 3 times faster (benchmarks/README.md).
 """
 
+import ctypes
 import importlib
 import os
 import time
@@ -363,32 +365,117 @@ def _pardiso_solver(mtype):
         del os.environ["PYPARDISO_MKL_RT"]
 
 
-def _factor_pardiso(A, spd, order=None):
-    pypardiso = _module("pardiso")
-    ps = _pardiso_solver(2 if spd else 11)
-    if order is not None:  # iparm(5) = 1: use this fill-reducing order
-        ps.set_iparm(5, 1)
-        ps.perm = (order + 1).astype(np.int32)
+def _pardiso_function(mtype):
+    """MKL's ``pardiso`` C function, from the library pypardiso loads."""
+    if not _PARDISO_FN:
+        fn = _pardiso_solver(mtype).libmkl.pardiso
+        i32 = ctypes.POINTER(ctypes.c_int32)
+        fn.argtypes = [ctypes.POINTER(ctypes.c_int64)] + [i32] * 5 + [ctypes.c_void_p] \
+            + [i32] * 6 + [ctypes.c_void_p] * 2 + [i32]
+        fn.restype = None
+        _PARDISO_FN.append(fn)
+    return _PARDISO_FN[0]
 
-    # User-set parameters: those are MKL's defaults for the matrix type,
-    # except iparm(8) = 0, which drops the two steps of iterative refinement
-    # MKL otherwise runs on every solve (they doubled the re-solve time and
-    # are only needed when pivots are perturbed, which MKL then still does).
-    # Not iparm(24) = 10 (the two-level factorization, whose solves are twice
-    # as fast): it crashes once SuiteSparse's CHOLMOD is loaded in the process.
-    settings = {1: 1, 2: 2, 8: 0, 10: 8 if spd else 13, 11: 0 if spd else 1,
-                13: 0 if spd else 1}
-    for key, value in settings.items():
-        ps.set_iparm(key, value)
+
+_PARDISO_FN = []
+
+
+def _pardiso_release(fn, pt, mtype, iparm, keep):
+    """PARDISO's phase -1: free all the memory of the factorization ``pt``."""
+    _pardiso_call(fn, pt, mtype, -1, iparm, *keep)
+
+
+def _pardiso_call(fn, pt, mtype, phase, iparm, data, ia, ja, perm, b, x):
+    i32 = ctypes.c_int32
+    error = i32(0)
+    nrhs = 1 if b.ndim == 1 else b.shape[1]
+    fn(pt.ctypes.data_as(ctypes.POINTER(ctypes.c_int64)), ctypes.byref(i32(1)),
+       ctypes.byref(i32(1)), ctypes.byref(i32(mtype)), ctypes.byref(i32(phase)),
+       ctypes.byref(i32(len(ia) - 1)), data.ctypes.data, ia.ctypes.data_as(ctypes.POINTER(i32)),
+       ja.ctypes.data_as(ctypes.POINTER(i32)), perm.ctypes.data_as(ctypes.POINTER(i32)),
+       ctypes.byref(i32(nrhs)), iparm.ctypes.data_as(ctypes.POINTER(i32)),
+       ctypes.byref(i32(0)), b.ctypes.data, x.ctypes.data, ctypes.byref(error))
+    return error.value
+
+
+class _Pardiso:
+    """A PARDISO factorization, called through MKL's C interface.
+
+    pypardiso finds and loads MKL, but its ``solve`` compares the matrix
+    with the one it factored and converts both index arrays to 1-based
+    int32 on every call: 3 of a 9 ms column at 72k vertices (the slider),
+    17 of 183 ms at 1.15M. Here the 1-based arrays are made once (the
+    factorization keeps them) and every solve is phase 33 alone. The memory
+    of the factorization is freed with the object.
+
+    ``M``: the upper triangle (``mtype`` 2, symmetric positive definite) or
+    the whole matrix (11, real general LU), canonical CSR.
+    """
+
+    def __init__(self, M, mtype, order=None):
+        fn = _pardiso_function(mtype)
+        # PARDISO's handle, 64 pointers (MKL's wheels are 64-bit): zeros
+        # before the first phase
+        pt = np.zeros(64, dtype=np.int64)
+        iparm = np.zeros(64, dtype=np.int32)
+        # User-set parameters (iparm(1) = 1): those are MKL's defaults for the
+        # matrix type, except iparm(8) = 0, which drops the two steps of
+        # iterative refinement MKL otherwise runs on every solve (they
+        # doubled the re-solve time and are only needed when pivots are
+        # perturbed, which MKL then still does). Not iparm(24) = 10 (the
+        # two-level factorization, whose solves are twice as fast): it
+        # crashes once SuiteSparse's CHOLMOD is loaded in the process, and
+        # with MKL's GNU threading layer.
+        spd = mtype == 2
+        settings = {1: 1, 2: 2, 8: 0, 10: 8 if spd else 13, 11: 0 if spd else 1,
+                    13: 0 if spd else 1}
+        perm = np.zeros(0, dtype=np.int32)
+        if order is not None:  # iparm(5) = 1: use this fill-reducing order
+            settings[5] = 1
+            perm = (order + 1).astype(np.int32)
+        for key, value in settings.items():
+            iparm[key - 1] = value
+        data = np.ascontiguousarray(M.data, dtype=np.float64)
+        ia = (M.indptr + 1).astype(np.int32)
+        ja = (M.indices + 1).astype(np.int32)
+        self._args = (fn, pt, mtype, iparm, (data, ia, ja, perm))
+        b = np.zeros(1)  # no right-hand side in phase 12
+        error = _pardiso_call(fn, pt, mtype, 12, iparm, data, ia, ja, perm, b, np.zeros(1))
+        self._release = weakref.finalize(self, _pardiso_release, fn, pt, mtype, iparm,
+                                         (data, ia, ja, perm, b, b))
+        if error == -4 and spd:  # zero or negative pivot
+            raise _NotPositiveDefinite
+        if error:
+            raise _singular(f"PARDISO error {error}")
+
+    def solve(self, rhs):
+        """``A^-1 rhs`` for an (n, k) array (any k, 0 included)."""
+        rhs = np.asarray(rhs, dtype=np.float64)
+        if rhs.shape[1] == 0:
+            return np.empty(rhs.shape)
+        if rhs.shape[1] > 2:
+            return self._solve(np.asfortranarray(rhs))
+        # PARDISO's solve of two right-hand sides at once takes 1.4x as long
+        # as two solves of one (0.52 s against 0.37 s at 1.15M vertices,
+        # 0.13 against 0.09 s at 288k)
+        out = np.empty(rhs.shape, order="F")
+        for c in range(rhs.shape[1]):
+            out[:, c] = self._solve(np.ascontiguousarray(rhs[:, c]))
+        return out
+
+    def _solve(self, b):
+        fn, pt, mtype, iparm, (data, ia, ja, perm) = self._args
+        x = np.empty_like(b, order="F")
+        error = _pardiso_call(fn, pt, mtype, 33, iparm, data, ia, ja, perm, b, x)
+        if error:
+            raise ValueError(f"PARDISO's solve failed (error {error})")
+        return x
+
+
+def _factor_pardiso(A, spd, order=None):
     M = _upper(A) if spd else sp.csr_matrix(A)
     M.sort_indices()
-    try:
-        ps.factorize(M)
-    except pypardiso.pardiso_wrapper.PyPardisoError as exc:  # not re-exported by the package
-        if spd and exc.value == -4:  # zero or negative pivot
-            raise _NotPositiveDefinite from None
-        raise _singular(f"PARDISO error {exc.value}") from None
-    return ps, M
+    return _Pardiso(M, 2 if spd else 11, order)
 
 
 def _factor_amg(A, tol, maxiter):
@@ -656,22 +743,10 @@ class HarmonicSolver:
                 ) from None
         elif solver == "pardiso":
             try:
-                ps, M = _factor_pardiso(A, spd_candidate, order)
+                solve = _factor_pardiso(A, spd_candidate, order).solve
             except _NotPositiveDefinite:
                 # Symmetric but not positive definite: general LU instead.
-                ps, M = _factor_pardiso(A, False, order)
-            weakref.finalize(self, ps.free_memory)
-
-            def solve(rhs, ps=ps, M=M):
-                rhs = np.asfortranarray(rhs)
-                if rhs.shape[1] == 0:
-                    return np.empty(rhs.shape)
-                if rhs.shape[1] > 2:
-                    return ps.solve(M, rhs)
-                # PARDISO's solve of two right-hand sides at once takes 1.4x
-                # as long as two solves of one (0.52 s against 0.37 s at
-                # 1.15M vertices, 0.13 against 0.09 s at 288k)
-                return np.column_stack([ps.solve(M, rhs[:, c]) for c in range(rhs.shape[1])])
+                solve = _factor_pardiso(A, False, order).solve
         else:
             solve = _factor_superlu(A, spd_candidate, order,
                                     single=A.shape[0] >= _SINGLE_MIN)

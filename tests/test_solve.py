@@ -317,6 +317,34 @@ def test_every_vertex_fixed():
 
 # -- helpers -------------------------------------------------------------------
 
+def test_pardiso_factorization_solves_and_frees_its_memory(nefertiti):
+    """The direct calls to MKL: Cholesky (upper triangle) and LU, 1 to 3
+    columns, against SciPy; PARDISO's memory is freed with the object; an
+    indefinite block is reported for the LU fallback."""
+    require("pardiso")
+    import gc
+
+    V, F, B, L = nefertiti
+    free = np.ones(len(V), dtype=bool)
+    free[B] = False
+    A = sp.csr_array(L[free][:, free])
+    rhs = np.random.default_rng(3).standard_normal((A.shape[0], 3))
+    ref = sp.linalg.spsolve(A.tocsc(), rhs)
+    for spd in (True, False):
+        P = nt_solve._factor_pardiso(A, spd, order=np.arange(A.shape[0])[::-1].copy())
+        for k in (1, 2, 3):
+            x = P.solve(rhs[:, :k])
+            assert x.shape == (A.shape[0], k)
+            np.testing.assert_allclose(x, ref[:, :k], rtol=0, atol=1e-10 * np.abs(ref).max())
+        release = P._release
+        assert release.alive
+        del P
+        gc.collect()
+        assert not release.alive
+    with pytest.raises(nt_solve._NotPositiveDefinite):
+        nt_solve._factor_pardiso(-A, True)
+
+
 def test_upper_triangle_equals_triu():
     rng = np.random.default_rng(7)
     A = sp.random_array((60, 60), density=0.15, rng=rng, format="csr")
