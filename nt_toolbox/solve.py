@@ -40,6 +40,7 @@ the cheaper order is 1.5 to 3 times faster (benchmarks/README.md).
 import ctypes
 import importlib
 import os
+import threading
 import time
 import weakref
 
@@ -406,7 +407,10 @@ class _Pardiso:
     int32 on every call: 3 of a 9 ms column at 72k vertices (the slider),
     17 of 183 ms at 1.15M. Here the 1-based arrays are made once (the
     factorization keeps them) and every solve is phase 33 alone. The memory
-    of the factorization is freed with the object.
+    of the factorization is freed with the object. Solves from several
+    threads take turns: PARDISO's handle is not safe to share (two threads
+    solving at once got wrong answers, with no error). A factorization
+    cannot be copied or pickled.
 
     ``M``: the upper triangle (``mtype`` 2, symmetric positive definite) or
     the whole matrix (11, real general LU), canonical CSR.
@@ -438,7 +442,9 @@ class _Pardiso:
         data = np.ascontiguousarray(M.data, dtype=np.float64)
         ia = (M.indptr + 1).astype(np.int32)
         ja = (M.indices + 1).astype(np.int32)
+        self.n = M.shape[0]
         self._args = (fn, pt, mtype, iparm, (data, ia, ja, perm))
+        self._lock = threading.Lock()
         b = np.zeros(1)  # no right-hand side in phase 12
         error = _pardiso_call(fn, pt, mtype, 12, iparm, data, ia, ja, perm, b, np.zeros(1))
         self._release = weakref.finalize(self, _pardiso_release, fn, pt, mtype, iparm,
@@ -451,6 +457,10 @@ class _Pardiso:
     def solve(self, rhs):
         """``A^-1 rhs`` for an (n, k) array (any k, 0 included)."""
         rhs = np.asarray(rhs, dtype=np.float64)
+        if rhs.ndim != 2 or rhs.shape[0] != self.n:  # MKL would read past the end
+            raise ValueError(
+                f"rhs must have shape ({self.n}, k); got {rhs.shape}"
+            )
         if rhs.shape[1] == 0:
             return np.empty(rhs.shape)
         if rhs.shape[1] > 2:
@@ -463,10 +473,17 @@ class _Pardiso:
             out[:, c] = self._solve(np.ascontiguousarray(rhs[:, c]))
         return out
 
+    def __reduce__(self):
+        raise TypeError(
+            "a PARDISO factorization cannot be copied or pickled (it lives in "
+            "MKL's memory): make a new HarmonicSolver"
+        )
+
     def _solve(self, b):
         fn, pt, mtype, iparm, (data, ia, ja, perm) = self._args
         x = np.empty_like(b, order="F")
-        error = _pardiso_call(fn, pt, mtype, 33, iparm, data, ia, ja, perm, b, x)
+        with self._lock:
+            error = _pardiso_call(fn, pt, mtype, 33, iparm, data, ia, ja, perm, b, x)
         if error:
             raise ValueError(f"PARDISO's solve failed (error {error})")
         return x
@@ -745,7 +762,8 @@ class HarmonicSolver:
             try:
                 solve = _factor_pardiso(A, spd_candidate, order).solve
             except _NotPositiveDefinite:
-                # Symmetric but not positive definite: general LU instead.
+                solve = None  # the failed Cholesky is freed before the LU
+            if solve is None:  # symmetric but not positive definite: general LU
                 solve = _factor_pardiso(A, False, order).solve
         else:
             solve = _factor_superlu(A, spd_candidate, order,

@@ -343,6 +343,42 @@ def test_pardiso_factorization_solves_and_frees_its_memory(nefertiti):
         assert not release.alive
     with pytest.raises(nt_solve._NotPositiveDefinite):
         nt_solve._factor_pardiso(-A, True)
+    P = nt_solve._factor_pardiso(A, True)
+    for bad in (rhs[:10], rhs[:, 0]):  # MKL would read and write past the ends
+        with pytest.raises(ValueError, match=r"rhs must have shape \(\d+, k\)"):
+            P.solve(bad)
+
+
+def test_pardiso_solver_copy_pickle_and_threads():
+    """A PARDISO factorization is not copied (two owners would free it
+    twice); two threads solving with one solver get the right answers
+    (unguarded, PARDISO's shared handle gave wrong ones, silently)."""
+    require("pardiso")
+    import copy
+    import pickle
+    import threading
+
+    V, F = grid(150)  # 22k vertices: solves long enough to overlap
+    B = nt.boundary_loop(F)
+    L = nt.laplacian(nt.cotangent_weights(V, F))
+    S = nt.HarmonicSolver(L, B, solver="pardiso")
+    for dup in (copy.deepcopy, pickle.dumps):
+        with pytest.raises(TypeError, match="cannot be copied or pickled"):
+            dup(S)
+    Z = np.random.default_rng(0).standard_normal((len(B), 2))
+    ref = S.solve(Z)
+    wrong = []
+
+    def work():
+        for _ in range(80):
+            wrong.append(np.abs(S.solve(Z) - ref).max() > 1e-12 * np.abs(ref).max())
+
+    threads = [threading.Thread(target=work) for _ in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert len(wrong) == 160 and not any(wrong)
 
 
 def test_upper_triangle_equals_triu():
