@@ -16,7 +16,7 @@ import scipy.sparse.linalg as spla
 
 from ._validate import as_faces, as_index_array, as_vertices
 from .operators import _exponent, cotangent_weights, laplacian
-from .topology import boundary_loop
+from .topology import boundary_loop, boundary_loops
 
 __all__ = ["lscm", "arap", "arap_energy"]
 
@@ -44,7 +44,7 @@ def _local_frames(V, F):
 
 def _check_degenerate(area, V, F):
     longest = np.max(np.linalg.norm(V[F] - V[np.roll(F, 1, axis=1)], axis=2), axis=1)
-    bad = area <= 1e-12 * longest**2
+    bad = 2 * area <= 1e-12 * longest**2  # as cotangent_weights and check_mesh
     if bad.any():
         raise ValueError(
             f"F holds {int(bad.sum())} faces of zero area (e.g. face "
@@ -53,12 +53,53 @@ def _check_degenerate(area, V, F):
         )
 
 
+def _farthest_pair(P):
+    """Indices ``(i, j)``, ``i < j``, of two rows of ``P`` farthest apart, and
+    their distance; the first such pair in row-major order.
+
+    Both ends of a farthest pair are vertices of the convex hull, so only
+    those are compared (all points when Qhull cannot build the hull, e.g.
+    coplanar ones), a block of rows at a time: memory stays linear in the
+    number of points (a (p, p, 3) array was 0.5 GB for 4,000 boundary
+    vertices).
+    """
+    from scipy.spatial import ConvexHull, QhullError
+
+    idx = np.arange(len(P))
+    if len(P) > 64:
+        try:
+            idx = np.sort(ConvexHull(P).vertices)
+        except (QhullError, ValueError):
+            pass
+    Q = P[idx]
+    best, pair = -1.0, (0, min(1, len(P) - 1))
+    rows = max(1, (1 << 20) // max(len(Q), 1))
+    for r0 in range(0, len(Q), rows):
+        D = np.sum((Q[r0:r0 + rows, None, :] - Q[None, :, :]) ** 2, axis=2)
+        k = int(np.argmax(D))
+        if D.flat[k] > best:
+            best = float(D.flat[k])
+            a, b = divmod(k, len(Q))
+            pair = (int(idx[r0 + a]), int(idx[b]))
+    i, j = sorted(pair)
+    return i, j, float(np.sqrt(max(best, 0.0)))
+
+
 def _farthest_boundary_pair(V, F):
     B = boundary_loop(F)
-    P = V[B]
-    D = np.sum((P[:, None, :] - P[None, :, :]) ** 2, axis=2)
-    i, j = np.unravel_index(np.argmax(D), D.shape)
-    return np.array([B[i], B[j]]), float(np.sqrt(D[i, j]))
+    i, j, d = _farthest_pair(V[B])
+    return np.array([B[i], B[j]]), d
+
+
+def _require_boundary(F):
+    """Check F as boundary_loops does (orientation, manifold edges and
+    vertices) and that it has a boundary: pins or an initial map given by
+    the caller skip :func:`boundary_loop`, which checks this otherwise."""
+    if not boundary_loops(F):
+        raise ValueError(
+            "F is a closed surface (no boundary loop): cut it open before a "
+            "free-boundary parameterization"
+        )
 
 
 def _lscm_matrix(V, F):
@@ -181,6 +222,7 @@ def lscm(V, F, *, pins=None, pin_uv=None):
     ev = _exponent(V)
     V = np.ldexp(V, -ev)
     out = 0  # the result is 2**out times the solve's
+    d = None  # the distance of two pins placed at (0, 0) and (d, 0)
     if pins is None:
         if pin_uv is not None:
             raise ValueError("pin_uv needs pins: pass the vertex ids it positions")
@@ -188,6 +230,7 @@ def lscm(V, F, *, pins=None, pin_uv=None):
         pin_uv = np.array([[0.0, 0.0], [d, 0.0]])
         out = ev
     else:
+        _require_boundary(F)
         pins = as_index_array(pins, n, "pins")
         if len(pins) < 2:
             raise ValueError(f"pins must hold at least 2 vertices; got {len(pins)}")
@@ -197,14 +240,22 @@ def lscm(V, F, *, pins=None, pin_uv=None):
             d = float(np.linalg.norm(V[pins[0]] - V[pins[1]]))
             pin_uv = np.array([[0.0, 0.0], [d, 0.0]])
             out = ev
+    if d is not None and not d > 0:
+        raise ValueError(
+            f"the pins {int(pins[0])} and {int(pins[1])} are at the same 3D position: "
+            "pass two distinct vertices (or pin_uv)"
+        )
     pin_uv = as_vertices(pin_uv, "pin_uv", dim=2)
     if len(pin_uv) != len(pins):
         raise ValueError(
             f"pin_uv must have one row per pin, shape ({len(pins)}, 2); got {pin_uv.shape}"
         )
-    if len(pins) == 2 and np.array_equal(pin_uv[0], pin_uv[1]):
+    if np.all(pin_uv == pin_uv[0]):
         # (exactly: a tolerance would reject a mesh of size 1e-9 and its pins)
-        raise ValueError("the two rows of pin_uv must differ")
+        raise ValueError(
+            f"the {len(pins)} rows of pin_uv are all equal, {pin_uv[0].tolist()}: "
+            "that would collapse the map to a point"
+        )
     ep = _exponent(pin_uv)
     pin_uv = np.ldexp(pin_uv, -ep)
     out += ep
@@ -287,9 +338,17 @@ def arap_energy(V, F, UV):
     UV = as_vertices(UV, "UV", dim=2)
     if len(UV) != len(V):
         raise ValueError(f"UV must have one row per vertex, shape ({len(V)}, 2); got {UV.shape}")
-    cot, DX = _edge_data(V, F)
-    DU = UV[F[:, [1, 2, 0]]] - UV[F[:, [2, 0, 1]]]
-    return _energy(cot, DX, DU, _best_rotations(cot, DX, DU))
+    # At any scale of V and UV: the cotangents and rotations do not depend
+    # on it, and E = 4**e * E(2**(ev - e) X, 2**(eu - e) U) with the larger
+    # exponent e, so that no term overflows (the smaller one may underflow,
+    # where it is negligible anyway).
+    ev, eu = _exponent(V), _exponent(UV)
+    e = max(ev, eu)
+    cot, DX = _edge_data(np.ldexp(V, -ev), F)
+    U = np.ldexp(UV, -e)
+    DU = U[F[:, [1, 2, 0]]] - U[F[:, [2, 0, 1]]]
+    R = _best_rotations(cot, DX, DU)
+    return float(np.ldexp(_energy(cot, np.ldexp(DX, ev - e), DU, R), 2 * e))
 
 
 def arap(V, F, *, init="lscm", iterations=100, tol=1e-6, return_energies=False):
@@ -308,7 +367,8 @@ def arap(V, F, *, init="lscm", iterations=100, tol=1e-6, return_energies=False):
         A connected mesh, no zero-area faces.
     init : {'lscm', 'tutte'} or (n, 2) float array, optional
         Starting map: the least-squares conformal map (default, as Liu et
-        al.), the Tutte embedding on the unit circle, or a given map.
+        al.), the Tutte embedding on a circle as long as the boundary, or a
+        given map.
     iterations : int, optional
         Maximum number of local/global iterations.
     tol : float, optional
@@ -376,13 +436,17 @@ def arap(V, F, *, init="lscm", iterations=100, tol=1e-6, return_energies=False):
 
             B = boundary_loop(F)
             UV = harmonic_map(laplacian(uniform_weights(F, n=n)), B, map_to_circle(V, B), V=V)
-            UV = np.ldexp(UV, -ev)  # the unit circle, relative to the unscaled V
+            # on the circle as long as the boundary, the size of the surface
+            # (a unit circle would leave a tiny or huge mesh's map to the
+            # rounding of vertex 0's position)
+            UV *= np.linalg.norm(V[B] - V[np.roll(B, -1)], axis=1).sum() / (2 * np.pi)
         else:
             raise ValueError(f"init must be 'lscm', 'tutte' or an (n, 2) array; got {init!r}")
     else:
         UV = as_vertices(init, "init", dim=2)
         if len(UV) != n:
             raise ValueError(f"init must have shape ({n}, 2); got {UV.shape}")
+        _require_boundary(F)
         UV = np.ldexp(UV, -ev)
     # Global step: L UV = b, with vertex 0 pinned. L is the cotangent
     # Laplacian (the tour's weights, cot a + cot b), positive semi-definite.

@@ -17,7 +17,7 @@ from .distortion import distortion
 from .freeboundary import arap, lscm
 from .operators import DegenerateFaceWarning, cotangent_weights, laplacian
 from .solve import harmonic_map
-from .topology import _loops_and_euler
+from .topology import _loops_and_euler, _pieces
 from .weights import intrinsic_delaunay_cotangent_weights, mean_value_weights, uniform_weights
 
 __all__ = ["parameterize", "FlippedTrianglesError", "FlippedTrianglesWarning"]
@@ -238,7 +238,19 @@ def parameterize(V, F, *, method="harmonic", boundary=None, weights=None, on_fli
     # zero-area faces; warn about them once, here, instead of up to four times.
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", DegenerateFaceWarning)
-        UV, B, Z = _solve(V, F, loops[0], method, boundary, weights, on_flip, options, info)
+        try:
+            UV, B, Z = _solve(V, F, loops[0], method, boundary, weights, on_flip, options, info)
+        except ValueError:
+            # One loop and characteristic 1 are a disk only when connected
+            # (a disk and a torus pass them); checked only on failure, as
+            # the pieces without the boundary make every system singular.
+            pieces = _pieces(F)
+            if pieces > 1:
+                raise ValueError(
+                    f"F must be a disk (one boundary loop, Euler characteristic 1, "
+                    f"connected); got {pieces} connected pieces (see check_mesh)"
+                ) from None
+            raise
         flipped, collapsed, degenerate_3d = _folds(V, F, UV, method)
     if degenerate_3d.any():
         kind = _ANGLE_BASED.get(info["weights"])

@@ -335,6 +335,15 @@ def _loops_and_euler(F):
     return loops, int(n_used - n_edges + m)
 
 
+def _pieces(F):
+    """Number of connected pieces of the faces (vertices in no face ignored)."""
+    n = int(F.max()) + 1
+    E = np.concatenate([F[:, [0, 1]], F[:, [1, 2]]])
+    G = sp.coo_array((np.ones(len(E), dtype=np.int8), (E[:, 0], E[:, 1])), shape=(n, n))
+    ncomp, labels = connected_components(G, directed=False)
+    return int(len(np.unique(labels[F[:, 0]])))
+
+
 def boundary_loops(F):
     """All boundary loops of a triangle mesh.
 

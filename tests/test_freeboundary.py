@@ -100,16 +100,75 @@ def test_lscm_rejects_bad_pins():
         nt.lscm(V, F, pins=[0, 1, 2])
     with pytest.raises(ValueError, match=r"one row per pin, shape \(2, 2\)"):
         nt.lscm(V, F, pins=[0, 1], pin_uv=[[0.0, 0], [1, 0], [2, 0]])
-    with pytest.raises(ValueError, match="must differ"):
+    with pytest.raises(ValueError, match="2 rows of pin_uv are all equal"):
         nt.lscm(V, F, pins=[0, 1], pin_uv=[[1.0, 0], [1, 0]])
+    with pytest.raises(ValueError, match="3 rows of pin_uv are all equal, .*to a point"):
+        nt.lscm(V, F, pins=[0, 1, 2], pin_uv=[[1.0, 1]] * 3)
     with pytest.raises(ValueError, match="must not repeat"):
         nt.lscm(V, F, pins=[0, 0])
+    W = V.copy()
+    W[1] = W[0]  # two vertices at one point, default pin_uv: the pins are blamed
+    with pytest.raises(ValueError, match="pins 0 and 1 are at the same 3D position"):
+        nt.lscm(W, F, pins=[0, 1])
+
+
+def test_given_pins_or_init_still_check_the_topology():
+    """Pins or an initial map given by the caller skip boundary_loop; the
+    orientation and the boundary are still checked."""
+    V, F = _grid()
+    G = F.copy()
+    G[0] = G[0, ::-1]  # one face against its neighbours
+    with pytest.raises(ValueError, match="not consistently oriented"):
+        nt.lscm(V, G, pins=[0, 1])
+    with pytest.raises(ValueError, match="not consistently oriented"):
+        nt.arap(V, G, init=V[:, :2])
+    S, T = nt.load_mesh("mushroom")  # closed
+    with pytest.raises(ValueError, match="closed surface"):
+        nt.lscm(S, T, pins=[0, 1])
+    with pytest.raises(ValueError, match="closed surface"):
+        nt.arap(S, T, init=S[:, :2])
+
+
+def test_lscm_default_pins_are_the_farthest_boundary_pair():
+    """The farthest pair, first in row-major order on ties, as the (p, p)
+    distance table would give it, without building that table."""
+    from nt_toolbox import freeboundary as fb
+
+    rng = np.random.default_rng(5)
+    for P in (rng.standard_normal((300, 3)), np.c_[rng.standard_normal((200, 2)), np.zeros(200)],
+              np.array([[0.0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]] * 30), rng.random((5, 3))):
+        D = np.sum((P[:, None] - P[None]) ** 2, axis=2)
+        i, j = np.unravel_index(np.argmax(D), D.shape)
+        assert fb._farthest_pair(P) == (i, j, pytest.approx(np.sqrt(D[i, j]), rel=1e-15))
+
+
+@pytest.mark.parametrize("s", [2.0**-700, 1e-15, 1e-12, 1e12, 2.0**700])
+def test_arap_tutte_start_at_any_scale(s):
+    """The Tutte start has the size of the surface: the map of a scaled mesh
+    is the scaled map (it was left to the rounding of vertex 0's position
+    on the unit circle, with flips from 1e-15 down)."""
+    V, F = nt.load_mesh("nefertiti")
+    UV = nt.arap(V, F, init="tutte", iterations=20)
+    UVs = nt.arap(V * s, F, init="tutte", iterations=20)
+    np.testing.assert_allclose(UVs / s, UV, rtol=0, atol=1e-9 * np.abs(UV).max())
+
+
+@pytest.mark.parametrize("s", [1e-150, 1e-80, 1.0, 1e80, 1e150])
+def test_arap_energy_at_any_scale(s):
+    """E(s V, s UV) = s**2 E(V, UV), and a map of another scale than V works."""
+    V, F = nt.load_mesh("nefertiti")
+    UV = nt.lscm(V, F)
+    E = nt.arap_energy(V, F, UV)
+    assert nt.arap_energy(V * s, F, UV * s) == pytest.approx(E * s * s, rel=1e-9)
+    # V tiny or huge, UV of unit size: the rigid part is negligible or dominant
+    Es = nt.arap_energy(V * s, F, UV)
+    assert np.isfinite(Es) and Es > 0
 
 
 def test_lscm_rejects_zero_area_faces():
     V = np.array([[0.0, 0, 0], [1, 0, 0], [2, 0, 0], [0, 1, 0]])
     with pytest.raises(ValueError, match="1 faces of zero area"):
-        nt.lscm(V, np.array([[0, 1, 2], [0, 1, 3]]), pins=[0, 3])
+        nt.lscm(V, np.array([[0, 1, 3], [1, 0, 2]]), pins=[0, 3])  # [1, 0, 2]: collinear
 
 
 def test_lscm_rejects_a_disconnected_mesh():
@@ -215,7 +274,7 @@ def test_tiny_meshes_keep_their_default_pins(method, scale):
     UV = getattr(nt, method)(V * scale, F)
     assert np.all(np.isfinite(UV))
     np.testing.assert_allclose(UV / scale, ref, rtol=0, atol=1e-6)
-    with pytest.raises(ValueError, match="the two rows of pin_uv must differ"):
+    with pytest.raises(ValueError, match="the 2 rows of pin_uv are all equal"):
         nt.lscm(V, F, pins=[0, 5], pin_uv=[[1e-12, 0.0], [1e-12, 0.0]])
 
 

@@ -148,6 +148,29 @@ def test_rejects_non_disks(name):
         nt.parameterize(V, F)
 
 
+def _torus(k=8, R=3.0, r=1.0):
+    """A closed torus of k x k vertices (Euler characteristic 0)."""
+    a, b = np.meshgrid(np.arange(k), np.arange(k), indexing="ij")
+    t, p = 2 * np.pi * a.ravel() / k, 2 * np.pi * b.ravel() / k
+    V = np.column_stack([(R + r * np.cos(p)) * np.cos(t), (R + r * np.cos(p)) * np.sin(t),
+                         r * np.sin(p)])
+    i = lambda x, y: (x % k) * k + (y % k)  # noqa: E731
+    F = [[i(x, y), i(x + 1, y), i(x + 1, y + 1)] for x in range(k) for y in range(k)]
+    F += [[i(x, y), i(x + 1, y + 1), i(x, y + 1)] for x in range(k) for y in range(k)]
+    return V, np.array(F)
+
+
+@pytest.mark.parametrize("method", ["harmonic", "tutte", "lscm"])
+def test_a_disk_and_a_torus_is_not_a_disk(method):
+    """One boundary loop and characteristic 1 + 0: only connectivity tells."""
+    V, F = _jittered_grid()
+    T, G = _torus()
+    assert nt.euler_characteristic(G) == 0 and not nt.boundary_loops(G)
+    V2, F2 = np.vstack([V, T + 10.0]), np.vstack([F, G + len(V)])
+    with pytest.raises(ValueError, match="must be a disk.*got 2 connected pieces"):
+        nt.parameterize(V2, F2, method=method)
+
+
 def _grid_with_a_sliver(seed=2):
     """The jittered grid plus one zero-area face glued on a boundary edge.
 
