@@ -172,18 +172,27 @@ def _nearest_faces(P, F, h, w):
     return best
 
 
-def _barycentric(P, F, f, px, py):
-    """Barycentric coordinates (k, 3) of the pixel centres (px, py) in faces f."""
-    T = P[F]
-    x, y = T[:, :, 0], T[:, :, 1]
-    xa, ya = np.take(x[:, 0], f), np.take(y[:, 0], f)
-    x1, y1 = np.take(x[:, 1] - x[:, 0], f), np.take(y[:, 1] - y[:, 0], f)
-    x2, y2 = np.take(x[:, 2] - x[:, 0], f), np.take(y[:, 2] - y[:, 0], f)
-    d = x1 * y2 - x2 * y1
-    dx, dy = px - xa, py - ya
-    l1 = (dx * y2 - x2 * dy) / d
-    l2 = (x1 * dy - dx * y1) / d
-    return np.stack([1.0 - l1 - l2, l1, l2], axis=1)
+def _barycentric(G, f, px, py):
+    """Barycentric coordinates (k, 3) of the pixel centres (px, py) in faces f.
+
+    From the same affine functions ``G`` as the inside test of
+    :func:`_nearest_faces`, so that the coordinates of a pixel it kept are
+    >= -1e-9 whatever the shape of the face; then clipped at 0 and divided
+    by their sum, which rounding takes away from 1 on a face that is
+    degenerate up to rounding (a formula of its own made such a face's
+    coordinates reach -1 and 2, a point off the surface); the centroid
+    where all three round to zero or below.
+    """
+    lam = np.empty((len(f), 3))
+    for k in range(3):
+        lam[:, k] = np.take(G[:, k, 0], f) * px + np.take(G[:, k, 1], f) * py
+        lam[:, k] += np.take(G[:, k, 2], f)
+    np.maximum(lam, 0.0, out=lam)
+    total = lam.sum(axis=1, keepdims=True)
+    lost = ~(total[:, 0] > 0)  # all three rounded to <= 0: the centroid
+    lam[lost], total[lost] = 1.0, 3.0
+    lam /= total
+    return lam
 
 
 def rasterize(P, F, shape):
@@ -220,7 +229,7 @@ def rasterize(P, F, shape):
     bary = np.zeros((h * w, 3))
     hit = np.flatnonzero(face >= 0)
     py, px = np.divmod(hit, w)
-    bary[hit] = _barycentric(P, F, face[hit], px, py)
+    bary[hit] = _barycentric(_edge_functions(P[F])[1], face[hit], px, py)
     return face.reshape(h, w), bary.reshape(h, w, 3)
 
 

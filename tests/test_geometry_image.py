@@ -174,3 +174,25 @@ def test_errors(call, error, match):
     V, F, UV = grid_mesh(3)
     with pytest.raises(error, match=match):
         call(V, F, UV)
+
+
+def test_uv_slivers_give_points_on_the_surface():
+    """A UV triangle degenerate up to rounding (corners on the diagonal of
+    the unit square): its pixels' barycentric coordinates stay in [0, 1]
+    (they reached -1 and 2 once in about 27 such meshes, points off the
+    surface)."""
+    from nt_toolbox.render import rasterize
+
+    rng = np.random.default_rng(1)
+    s = 16
+    F = np.array([[4, 5, 6], [0, 1, 2], [0, 2, 3]])
+    for _ in range(300):
+        t = np.sort(rng.random(3))
+        V = np.array([[0.0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0],
+                      [t[0], t[0], 0], [t[1], t[1], 0], [t[2], t[2], 0]])
+        G = nt.geometry_image(V, F, V[:, :2], s)
+        assert G[..., :2].min() >= -1e-12 and G[..., :2].max() <= 1 + 1e-12
+        P = np.column_stack([V[:, 0] * (s - 1), (1 - V[:, 1]) * (s - 1), np.zeros(len(V))])
+        face, bary = rasterize(P, F, (s, s))
+        hit = face >= 0
+        assert bary[hit].min() >= 0 and np.allclose(bary[hit].sum(axis=1), 1)
