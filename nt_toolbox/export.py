@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from ._validate import as_faces, as_vertices
-from .mesh_io import atomic_write_bytes, atomic_write_text
+from .mesh_io import atomic_write_files
 
 __all__ = ["write_textured_obj", "encode_png"]
 
@@ -129,7 +129,9 @@ def write_textured_obj(path, V, F, UV, texture, *, material="material0"):
 
     Notes
     -----
-    The texture is written first and the OBJ last, so an OBJ on disk always
+    The three files are written to temporary files first and renamed only
+    when all three are complete, texture first and OBJ last: a failure while
+    writing leaves a previous export as it was, and an OBJ on disk always
     has its material and image beside it.
 
     Examples
@@ -143,11 +145,20 @@ def write_textured_obj(path, V, F, UV, texture, *, material="material0"):
     ...                    nt.load_texture())             # doctest: +SKIP
     """
     p = Path(os.fspath(path))
+    folder = p.parent if str(p.parent) else Path(".")
+    if p.suffix.lower() == ".obj" and not folder.is_dir():
+        raise ValueError(f"path {str(p)!r}: the folder {str(folder)!r} does not exist")
+    items, paths = _textured_obj_items(path, V, F, UV, texture, material)
+    atomic_write_files(items)
+    return paths
+
+
+def _textured_obj_items(path, V, F, UV, texture, material="material0"):
+    """The checked contents of :func:`write_textured_obj`'s three files:
+    ``[(path, bytes), ...]`` in the order of writing, and the paths dict."""
+    p = Path(os.fspath(path))
     if p.suffix.lower() != ".obj":
         raise ValueError(f"path must end in '.obj'; got {str(p)!r}")
-    folder = p.parent if str(p.parent) else Path(".")
-    if not folder.is_dir():
-        raise ValueError(f"path {str(p)!r}: the folder {str(folder)!r} does not exist")
     if not isinstance(material, str) or not material or any(ch.isspace() for ch in material):
         raise ValueError(f"material must be a non-empty name without whitespace; got {material!r}")
     V = as_vertices(V)
@@ -178,7 +189,7 @@ def write_textured_obj(path, V, F, UV, texture, *, material="material0"):
         f"usemtl {material}\n",
         _rows(G, "f %d/%d %d/%d %d/%d"),
     ])
-    atomic_write_bytes(tex_path, png)
-    atomic_write_text(mtl_path, mtl)
-    atomic_write_text(p, obj)
-    return {"obj": p, "mtl": mtl_path, "texture": tex_path}
+    # the texture first and the OBJ last, all three renamed once all three
+    # are written
+    items = [(tex_path, png), (mtl_path, mtl.encode("utf-8")), (p, obj.encode("utf-8"))]
+    return items, {"obj": p, "mtl": mtl_path, "texture": tex_path}

@@ -463,6 +463,59 @@ def _new_file_mode(path):
         return 0o666 & ~umask
 
 
+def _temporary_prefix(name):
+    """A hidden name for the temporary file of ``name``: at most 200 bytes,
+    so that with mkstemp's 8 random characters and ``.tmp`` it stays within
+    the 255 bytes of a file name wherever ``name`` itself fits."""
+    raw = name.encode("utf-8", "surrogateescape")
+    if len(raw) > 199:
+        name = raw[:199].decode("utf-8", "ignore")
+    return "." + name
+
+
+def atomic_write_files(items):
+    """Write several files, each through a temporary file and a rename.
+
+    Every temporary file is written and synced before the first rename, so
+    a failure while writing (a full disk, an error in the data) leaves all
+    the previous files in place; the renames come last, together. A
+    symbolic link is followed: its target is replaced, the link kept.
+
+    Parameters
+    ----------
+    items : list of (path, bytes)
+    """
+    staged = []
+    try:
+        for path, data in items:
+            path = Path(path)
+            if path.is_symlink():
+                path = Path(os.path.realpath(path))
+            folder = path.parent if str(path.parent) else Path(".")
+            if not folder.is_dir():
+                raise FileNotFoundError(f"cannot write {path}: no folder {folder}")
+            mode = _new_file_mode(path)
+            fd, tmp = tempfile.mkstemp(dir=folder, prefix=_temporary_prefix(path.name),
+                                       suffix=".tmp")
+            staged.append((tmp, path))
+            with os.fdopen(fd, "wb") as fh:
+                fh.write(data)
+                fh.flush()
+                os.fsync(fh.fileno())
+            os.chmod(tmp, mode)  # mkstemp creates 0o600 files
+        while staged:
+            tmp, path = staged[0]
+            os.replace(tmp, path)
+            staged.pop(0)
+    except BaseException:
+        for tmp, _ in staged:
+            try:
+                os.unlink(tmp)
+            except OSError:
+                pass
+        raise
+
+
 def atomic_write_bytes(path, data):
     """Write bytes to ``path`` through a temporary file and an atomic rename.
 
@@ -470,27 +523,7 @@ def atomic_write_bytes(path, data):
     is removed on any failure, leaving a previous file at ``path`` untouched.
     A symbolic link is followed: its target is replaced, the link kept.
     """
-    path = Path(path)
-    if path.is_symlink():
-        path = Path(os.path.realpath(path))
-    folder = path.parent if str(path.parent) else Path(".")
-    if not folder.is_dir():
-        raise FileNotFoundError(f"cannot write {path}: no folder {folder}")
-    mode = _new_file_mode(path)
-    fd, tmp = tempfile.mkstemp(dir=path.parent if str(path.parent) else ".", prefix="." + path.name, suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.chmod(tmp, mode)  # mkstemp creates 0o600 files
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
+    atomic_write_files([(path, data)])
 
 
 def atomic_write_text(path, text):

@@ -591,3 +591,18 @@ def test_writing_into_a_missing_folder_names_the_target(tmp_path):
     target = tmp_path / "no_such_dir" / "x.off"
     with pytest.raises(FileNotFoundError, match=f"cannot write {re.escape(str(target))}: no folder"):
         nt.write_mesh(target, V, np.array([[0, 1, 2]]))
+
+
+def test_atomic_writes_of_long_file_names(tmp_path):
+    """A name that open() accepts (up to 255 bytes) is written atomically
+    too: the temporary name is cut to fit (it took the whole name plus 12
+    characters, past the limit from 243 bytes)."""
+    V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0]])
+    F = np.array([[0, 1, 2]])
+    for name in ("m" * 251 + ".obj", "é" * 125 + "x.off"):
+        path = tmp_path / name
+        assert len(path.name.encode()) <= 255
+        nt.write_mesh(path, V, F)
+        np.testing.assert_array_equal(nt.read_mesh(path)[1], F)
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(
+        ["m" * 251 + ".obj", "é" * 125 + "x.off"])
