@@ -20,8 +20,10 @@ the files written in OUTDIR are:
 ``NAME_render.png``
     With ``--render``: the textured mesh seen from the tour's view.
 
-The command returns 0 on success, 1 when the run fails (one line on stderr,
-``nt-param: error: ...``) and 2 for bad options.
+The files are written at the end, all together: a run that fails leaves
+a previous run's files as they were. The command returns 0 on success, 1
+when the run fails (one line on stderr, ``nt-param: error: ...``) and 2
+for bad options, which include outputs that would replace an input file.
 """
 
 import argparse
@@ -324,6 +326,40 @@ class _Step:
         return False
 
 
+_OUTPUTS = ("{}.obj", "{}.mtl", "{}.png", "{}_uv.png", "{}_distortion.json",
+            "{}_geometry_image.npy", "{}_geometry_image.png", "{}_render.png")
+
+
+def _output_name(args):
+    """The stem of the files written: --name, else the mesh's."""
+    return args.name or (Path(args.mesh).stem if Path(args.mesh).is_file() else args.mesh)
+
+
+def _check_paths(args):
+    """Bad --name, OUTDIR, or outputs that would replace an input file.
+
+    With ``-o`` the mesh's own folder, ``NAME.obj`` is the mesh itself
+    (``NAME`` defaults to its stem): the run would overwrite its input.
+    """
+    name = args.name
+    if name is not None and (not name or name in (".", "..") or os.sep in name
+                             or (os.altsep and os.altsep in name)):
+        raise CLIError(f"--name must be a file stem without folders; got {name!r}")
+    out = Path(args.output)
+    if out.exists() and not out.is_dir():
+        raise CLIError(f"OUTDIR {out} exists and is not a folder")
+    inputs = [Path(p) for p in (args.mesh, args.texture) if Path(p).is_file()]
+    stem = _output_name(args)
+    for pattern in _OUTPUTS:
+        target = out / pattern.format(stem)
+        for source in inputs:
+            if target.exists() and os.path.samefile(target, source):
+                raise CLIError(
+                    f"the output {target} would replace the input {source}: choose "
+                    "another OUTDIR (-o) or --name"
+                )
+
+
 def _load_mesh(spec):
     from .datasets import dataset_names, load_mesh
     from .mesh_io import read_mesh
@@ -353,9 +389,12 @@ def _load_texture(spec):
 
         try:
             with Image.open(path) as im:
+                im.load()
+                if im.mode in ("I", "F") or im.mode.startswith("I;16"):
+                    return _wide_texture(im, spec)
                 im = im.convert("RGBA" if "A" in im.getbands() else "RGB")
                 return np.asarray(im, dtype=np.float64) / 255.0
-        except (UnidentifiedImageError, OSError) as exc:
+        except (UnidentifiedImageError, OSError, Image.DecompressionBombError) as exc:
             raise CLIError(f"cannot read the texture image {spec}: {exc}") from None
     if spec in _texture_names():
         return load_texture(spec)
@@ -363,6 +402,32 @@ def _load_texture(spec):
         f"--texture {spec!r} is neither an image file nor one of "
         + ", ".join(repr(t) for t in _texture_names())
     )
+
+
+def _wide_texture(im, spec):
+    """A grey image of 16 or 32 bits or of floats, as RGB in [0, 1].
+
+    ``convert("RGB")`` clips such images to 0..255 (a 16-bit ramp came out
+    white, a float one black). 16-bit images are divided by 65535; 32-bit
+    integer ones by 65535 when they fit in 16 bits (PNG's 16-bit grey opens
+    as mode "I"); float ones must lie in [0, 1].
+    """
+    a = np.asarray(im, dtype=np.float64)
+    lo, hi = (float(a.min()), float(a.max())) if a.size else (0.0, 0.0)
+    if im.mode == "F":
+        if not (np.all(np.isfinite(a)) and lo >= 0 and hi <= 1):
+            raise CLIError(
+                f"the texture image {spec} holds floats in [{lo:g}, {hi:g}]; "
+                "expected values in [0, 1]"
+            )
+    elif lo >= 0 and hi <= 65535:
+        a /= 65535.0
+    else:
+        raise CLIError(
+            f"the texture image {spec} holds integers in [{lo:g}, {hi:g}]; expected "
+            "8 or 16 bits (0 to 65535)"
+        )
+    return np.repeat(a[..., None], 3, axis=2)
 
 
 def _distortion_summary(V, F, UV):
@@ -403,20 +468,15 @@ def _figure_png(draw, size_inches=(6, 6), dpi=100):
 
 def _run(args, progress):
     """The run itself, for options already checked by :func:`_resolve`."""
-    from .export import encode_png, write_textured_obj
-    from .mesh_io import atomic_write_bytes, atomic_write_text
+    from .export import _textured_obj_items, encode_png
+    from .mesh_io import atomic_write_files
     from .topology import boundary_loop
 
     out = Path(args.output)
-    if out.exists() and not out.is_dir():
-        raise CLIError(f"OUTDIR {out} exists and is not a folder")
-
+    name = _output_name(args)
     texture = _load_texture(args.texture)  # fail early, before the long steps
     with progress.step("read", f"reading {args.mesh}"):
-        (V, F), stem = _load_mesh(args.mesh)
-    name = args.name or stem
-    if not name or os.sep in name or (os.altsep and os.altsep in name):
-        raise CLIError(f"--name must be a file stem without folders; got {name!r}")
+        (V, F), _ = _load_mesh(args.mesh)
     progress.say(f"{len(V)} vertices, {len(F)} faces")
 
     what = args.method + (f", {args.weights} weights" if args.weights else "")
@@ -431,10 +491,13 @@ def _run(args, progress):
     with progress.step("distortion", "distortion"):
         summary = _distortion_summary(V, F, UV)
 
-    out.mkdir(parents=True, exist_ok=True)
+    # Every file is staged here and written at the end, all together: a run
+    # that fails leaves the files of a previous run as they were.
+    staged = []
     written = {}
-    with progress.step("write", f"writing {name}.obj, .mtl, .png"):
-        files = write_textured_obj(out / f"{name}.obj", V, F, UVt, texture)
+    with progress.step("write", f"encoding {name}.obj, .mtl, .png"):
+        items, files = _textured_obj_items(out / f"{name}.obj", V, F, UVt, texture)
+        staged += items
         written.update({k: str(v) for k, v in files.items()})
 
     with progress.step("plot", f"drawing {name}_uv.png"):
@@ -445,7 +508,7 @@ def _run(args, progress):
             plot_parameterization(UVt, F, ax=ax, texture=texture, boundary=B,
                                   linewidth=0.4, color=(0.1, 0.3, 0.9, 0.8))
 
-        atomic_write_bytes(out / f"{name}_uv.png", _figure_png(draw))
+        staged.append((out / f"{name}_uv.png", _figure_png(draw)))
         written["domain"] = str(out / f"{name}_uv.png")
 
     report = {
@@ -475,10 +538,10 @@ def _run(args, progress):
             G = geometry_image(V, F, UV, size)
             buf = io.BytesIO()
             np.save(buf, G)
-            atomic_write_bytes(out / f"{name}_geometry_image.npy", buf.getvalue())
+            staged.append((out / f"{name}_geometry_image.npy", buf.getvalue()))
             lo, hi = G.reshape(-1, 3).min(0), G.reshape(-1, 3).max(0)
             rgb = (G - lo) / np.where(hi > lo, hi - lo, 1.0)
-            atomic_write_bytes(out / f"{name}_geometry_image.png", encode_png(np.clip(rgb, 0, 1)))
+            staged.append((out / f"{name}_geometry_image.png", encode_png(np.clip(rgb, 0, 1))))
             written["geometry_image"] = str(out / f"{name}_geometry_image.npy")
             written["geometry_image_png"] = str(out / f"{name}_geometry_image.png")
         with progress.step("geometry_image_error", "geometry image reconstruction error"):
@@ -495,14 +558,17 @@ def _run(args, progress):
             from .plotting import render_textured_mesh
 
             img = render_textured_mesh(V, F, UVt, texture, size=600)
-            atomic_write_bytes(out / f"{name}_render.png", encode_png(img))
+            staged.append((out / f"{name}_render.png", encode_png(img)))
             written["render"] = str(out / f"{name}_render.png")
 
     written["report"] = str(out / f"{name}_distortion.json")
     report["files"] = written
     report["seconds"] = progress.timings
     text = json.dumps(_jsonable(report), indent=2, allow_nan=False)
-    atomic_write_text(out / f"{name}_distortion.json", text + "\n")
+    staged.append((out / f"{name}_distortion.json", (text + "\n").encode("utf-8")))
+    with progress.step("save", f"writing {len(staged)} files to {out}"):
+        out.mkdir(parents=True, exist_ok=True)
+        atomic_write_files(staged)
     progress.say(
         f"wrote {len(written)} files to {out} "
         f"({summary['flipped']} flipped of {summary['faces']} faces)"
@@ -533,6 +599,7 @@ def main(argv=None, *, stderr=None):
         return int(exc.code or 0)
     try:
         _resolve(args)  # options that do not go together are bad options too
+        _check_paths(args)
     except CLIError as exc:
         print(f"{PROG}: error: {exc} (see {PROG} --help)", file=stream, flush=True)
         return 2
@@ -551,6 +618,11 @@ def main(argv=None, *, stderr=None):
     except (CLIError, ValueError, TypeError, OSError, RuntimeError) as exc:
         text = str(exc).strip().splitlines()
         print(f"{PROG}: error: {text[0] if text else type(exc).__name__}", file=stream, flush=True)
+        return 1
+    except Exception as exc:  # anything else (MemoryError, an image library's own errors)
+        text = str(exc).strip().splitlines()
+        print(f"{PROG}: error: {type(exc).__name__}" + (f": {text[0]}" if text else ""),
+              file=stream, flush=True)
         return 1
     except KeyboardInterrupt:
         print(f"{PROG}: interrupted", file=stream, flush=True)

@@ -268,8 +268,6 @@ def test_bad_options_exit_2(tmp_path, capsys, argv, match):
         (["missing.off", "-o", "{tmp}"], "no mesh file at missing.off"),
         (["{mesh}", "-o", "{tmp}", "--texture", "nosuch"], "--texture 'nosuch' is neither an image file"),
         (["{mesh}", "-o", "{tmp}", "--texture", "{bad_image}"], "cannot read the texture image"),
-        (["{mesh}", "-o", "{file}"], "exists and is not a folder"),
-        (["{mesh}", "-o", "{tmp}", "--name", "a/b"], "--name must be a file stem"),
         (["{bad_mesh}", "-o", "{tmp}"], "line 2"),
     ],
 )
@@ -284,6 +282,95 @@ def test_errors_exit_1_with_one_line(tmp_path, small_mesh, argv, match):
     lines = err.splitlines()
     assert lines[-1].startswith("nt-param: error: ") and match in lines[-1]
     assert not (tmp_path / "out").exists()  # nothing written on failure
+
+
+@pytest.mark.parametrize(
+    "argv, match",
+    [
+        (["{mesh}", "-o", "{file}"], "exists and is not a folder"),
+        (["{mesh}", "-o", "{out}", "--name", "a/b"], "--name must be a file stem"),
+        (["{mesh}", "-o", "{out}", "--name", ""], "--name must be a file stem"),
+        (["{mesh}", "-o", "{out}", "--name", ".."], "--name must be a file stem"),
+        # -o the mesh's own folder: NAME.obj would be the mesh itself
+        (["{obj}", "-o", "{tmp}"], "would replace the input"),
+        (["{mesh}", "-o", "{tmp}", "--name", "tex", "--texture", "{png}"], "would replace the input"),
+    ],
+)
+def test_bad_paths_exit_2_before_anything_is_read(tmp_path, small_mesh, argv, match):
+    """Output names and folders are options: checked before the run, and an
+    input is never overwritten (it was, silently, with -o its own folder)."""
+    V, F = nt.read_mesh(small_mesh)
+    nt.write_mesh(tmp_path / "scan.obj", V, F)
+    (tmp_path / "afile").write_text("x")
+    nt.write_textured_obj(tmp_path / "tex.obj", V, F, V[:, :2], np.zeros((4, 4)))
+    before = {q.name: q.read_bytes() for q in tmp_path.iterdir()}
+    subs = {"tmp": tmp_path, "out": tmp_path / "out", "mesh": small_mesh, "file": tmp_path / "afile",
+            "obj": tmp_path / "scan.obj", "png": tmp_path / "tex.png"}
+    code, err = run([a.format(**subs) for a in argv])
+    assert code == 2
+    assert err.count("\n") == 1 and err.startswith("nt-param: error: ") and match in err
+    assert {q.name: q.read_bytes() for q in tmp_path.iterdir()} == before
+
+
+def test_a_failed_run_leaves_the_previous_files(tmp_path, small_mesh, monkeypatch):
+    """Every file is written at the end, together: a failure before or while
+    writing leaves the previous run's files as they were (a failed run used
+    to leave a new OBJ beside the old report)."""
+    import nt_toolbox.mesh_io as mesh_io
+
+    out = tmp_path / "out"
+    assert run([small_mesh, "-o", out, "-q"])[0] == 0
+    before = {q.name: q.read_bytes() for q in out.iterdir()}
+    calls = []
+    real = os.fsync
+
+    def full_disk(fd):
+        calls.append(fd)
+        if len(calls) == 4:  # the fourth file: the OBJ, MTL and PNG are staged
+            raise OSError(28, "No space left on device")
+        return real(fd)
+
+    monkeypatch.setattr(mesh_io.os, "fsync", full_disk)
+    code, err = run([small_mesh, "-o", out, "-q", "--method", "tutte"])
+    assert code == 1 and "No space left on device" in err
+    assert {q.name: q.read_bytes() for q in out.iterdir()} == before  # no temporaries either
+
+
+def test_any_failure_is_one_line(tmp_path, small_mesh, monkeypatch):
+    """Errors outside the expected kinds (MemoryError, an image library's
+    own) also print one line and exit 1, not a traceback."""
+    import nt_toolbox.cli as cli
+
+    def boom(*args, **kwargs):
+        raise MemoryError("Unable to allocate 74.5 GiB")
+
+    monkeypatch.setattr(cli, "_distortion_summary", boom)
+    code, err = run([small_mesh, "-o", tmp_path / "out", "-q"])
+    assert code == 1 and err == "nt-param: error: MemoryError: Unable to allocate 74.5 GiB\n"
+
+
+@pytest.mark.parametrize("mode", ["I;16", "I", "F"])
+def test_textures_of_16_bits_and_floats(tmp_path, small_mesh, mode):
+    """A grey ramp of 16 bits or floats keeps its values (Pillow's RGB
+    conversion clipped them to 0..255: white, or black)."""
+    from PIL import Image
+
+    ramp = np.linspace(0, 1, 64)[None, :].repeat(16, axis=0)
+    if mode == "F":
+        im = Image.fromarray(ramp.astype(np.float32), mode="F")
+        path = tmp_path / "ramp.tiff"
+    else:
+        im = Image.fromarray((ramp * 65535).round().astype(np.uint16 if mode == "I;16" else np.int32))
+        path = tmp_path / ("ramp.png" if mode == "I;16" else "ramp.tiff")
+    im.save(path)
+    out = tmp_path / "out"
+    assert run([small_mesh, "-o", out, "-q", "--texture", path])[0] == 0
+    written = np.asarray(Image.open(out / "bump.png").convert("L"), dtype=float) / 255
+    np.testing.assert_allclose(written.mean(axis=0), ramp[0], atol=1 / 255)
+    bad = tmp_path / "bad.tiff"
+    Image.fromarray((ramp * 3).astype(np.float32), mode="F").save(bad)
+    code, err = run([small_mesh, "-o", out, "-q", "--texture", bad])
+    assert code == 1 and "expected values in [0, 1]" in err
 
 
 def test_quiet_error_is_the_only_line(tmp_path):
