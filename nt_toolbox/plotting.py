@@ -160,6 +160,23 @@ def plot_boundary(V, B, *, ax=None, color="red", linewidth=3, **kwargs):
     return ax.plot(P[:, 0], P[:, 1], P[:, 2], color=color, linewidth=linewidth, **kwargs)
 
 
+def _display_image(image, name):
+    """An image for ``imshow`` as the renderers read it: RGB(A) floats in
+    [0, 1] (grey repeated: imshow would colour a 2-D array with a colour map
+    stretched to its own range), integers 0 to 255 divided by 255."""
+    A = _as_float_image(image, name)
+    if A.ndim == 3 and A.shape[2] == 1:
+        A = A[..., 0]
+    if A.ndim == 2:
+        A = np.repeat(A[..., None], 3, axis=2)
+    if A.ndim != 3 or A.shape[0] < 1 or A.shape[1] < 1 or A.shape[2] not in (3, 4):
+        raise ValueError(
+            f"{name} must have shape (h, w), (h, w, 1), (h, w, 3) or (h, w, 4); "
+            f"got {np.shape(image)}"
+        )
+    return np.clip(A, 0, 1)
+
+
 def plot_parameterization(UV, F, *, ax=None, color="tab:blue", linewidth=0.6, texture=None,
                           boundary=None, boundary_color="red", points=False):
     """2D wireframe of a parameterization.
@@ -185,7 +202,8 @@ def plot_parameterization(UV, F, *, ax=None, color="tab:blue", linewidth=0.6, te
     F = as_faces(F, len(UV))
     ax = _axes(ax)
     if texture is not None:
-        ax.imshow(texture, extent=(0, 1, 0, 1), origin="upper", interpolation="bilinear")
+        ax.imshow(_display_image(texture, "texture"), extent=(0, 1, 0, 1), origin="upper",
+                  interpolation="bilinear")
     E = edges(F)
     lines = LineCollection(UV[E], colors=color, linewidths=linewidth)
     ax.add_collection(lines)
@@ -200,6 +218,24 @@ def plot_parameterization(UV, F, *, ax=None, color="tab:blue", linewidth=0.6, te
         ax.plot(UV[:, 0], UV[:, 1], ".", color=color, markersize=2)
     _frame_2d(ax, UV)
     return lines
+
+
+def _background(background):
+    """RGB floats from a grey level in [0, 1] or any matplotlib colour."""
+    from matplotlib.colors import to_rgb
+
+    if isinstance(background, (int, float, np.integer, np.floating)) and not isinstance(
+            background, bool):
+        if not 0 <= background <= 1:
+            raise ValueError(f"background must be a grey level in [0, 1] or a colour; got {background!r}")
+        return np.full(3, float(background))
+    try:
+        return np.array(to_rgb(background), dtype=np.float64)  # alpha, if any, is dropped
+    except (ValueError, TypeError):
+        raise ValueError(
+            f"background must be a grey level in [0, 1] or a matplotlib colour "
+            f"('white', '#ff0000', (1, 0, 0)); got {background!r}"
+        ) from None
 
 
 class TexturedView:
@@ -221,7 +257,9 @@ class TexturedView:
     shading : bool
         Smooth Lambertian shading with a light fixed to the camera.
     background : float or colour
-        Colour where no face is seen (alpha 0 there).
+        Colour where no face is seen (alpha 0 there): a grey level in
+        [0, 1] or any matplotlib colour (``"white"``, ``"#ff0000"``, an RGB
+        or RGBA tuple, whose alpha is ignored).
     zoom : float
         > 1 enlarges the mesh in the frame.
     supersample : int
@@ -254,7 +292,7 @@ class TexturedView:
             raise ValueError(f"zoom must be a finite number > 0; got {zoom!r}")
         self.F, self.n = F, len(V)
         self.size, self.supersample = int(size), int(supersample)
-        self.background = np.broadcast_to(np.asarray(background, dtype=np.float64), (3,))
+        self.background = _background(background)
         k = self.supersample
         big = self.size * k
         R = view_matrix(elev, azim, roll)
@@ -349,6 +387,9 @@ class TexturedView:
             raise ValueError(f"texture must have shape (h, w), (h, w, 1) or (h, w, c >= 3); "
                              f"got {np.shape(texture)}")
         tex = tex[..., : min(tex.shape[2], 3)]
+        if not np.all(np.isfinite(tex)):
+            raise ValueError("texture must have finite values; got NaN or infinity")
+        tex = np.clip(tex, 0, 1)  # as documented: the texture, before interpolation
         h, w = tex.shape[:2]
         pad = _pad_edges(tex)
         # texture coordinates are affine over a face: interpolate (row, col) directly
@@ -436,7 +477,7 @@ def plot_image_landmarks(image, points, *, ax=None, color="tab:blue", labels=Non
     if labels is not None and len(labels) != len(P):
         raise ValueError(f"labels must have one entry per point ({len(P)}); got {len(labels)}")
     ax = _axes(ax)
-    im = ax.imshow(image, interpolation="bilinear")
+    im = ax.imshow(_display_image(image, "image"), interpolation="bilinear")
     Q = np.vstack([P, P[:1]])
     lines = ax.plot(Q[:, 1], Q[:, 0], ".-", color=color, linewidth=2, markersize=12)
     if labels is not None:
@@ -714,11 +755,16 @@ def plot_distortion_histogram(D, *, measure="conformal", ax=None, bins=40, color
     lo, hi = allv.min(), allv.max()
     if kind.startswith("ratio"):
         r = max(abs(np.log(lo)), abs(np.log(hi)), np.log(1.05))
-        lo, hi = (min(lo, 1.0), max(hi, 1.0)) if measure != "area" else (np.exp(-r), np.exp(r))
+        # at least 5% wide, as plot_distortion's colour scale: an exact map
+        # would otherwise get bins 1e-9 wide and unreadable ticks
+        lo, hi = ((min(lo, 1.0), max(hi, 1.05 * min(lo, 1.0))) if measure != "area"
+                  else (np.exp(-r), np.exp(r)))
         edges = np.geomspace(lo, hi * (1 + 1e-9), bins + 1)
         ax.set_xscale("log")
     else:
-        edges = np.linspace(min(lo, best), hi * (1 + 1e-9) + 1e-12, bins + 1)
+        lo = min(lo, best)
+        hi = max(hi, lo + (0.05 * abs(best) if best else 1.0))
+        edges = np.linspace(lo, hi * (1 + 1e-9) + 1e-12, bins + 1)
     out = []
     for i, (name, v) in enumerate(vals.items()):
         d = maps[name]

@@ -12,7 +12,7 @@ scatter-min of integer keys (depth, then face) into the depth buffer.
 
 import numpy as np
 
-from ._validate import as_faces
+from ._validate import as_faces, as_vertices
 
 __all__ = ["rasterize", "interpolate", "view_matrix"]
 
@@ -222,7 +222,7 @@ def rasterize(P, F, shape):
     the faces (a GPU's has 2**24); among faces at the same level the lowest
     index wins.
     """
-    P = np.asarray(P, dtype=np.float64)
+    P = as_vertices(P, "P")  # finite (n, 3): an infinite corner covered the whole image
     F = as_faces(F, len(P))
     h, w = int(shape[0]), int(shape[1])
     face = _nearest_faces(P, F, h, w)

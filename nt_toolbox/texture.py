@@ -9,11 +9,15 @@ _KINDS = {"affine", "similarity"}
 _MODES = {"edge": "nearest", "constant": "constant", "reflect": "mirror"}
 
 
-def _points(P, name):
-    A = np.asarray(P, dtype=np.float64) if not isinstance(P, np.ndarray) else P.astype(np.float64)
+def _points(P, name, what="(row, col) points", finite=True):
+    """A (k, 2) float array, or a TypeError/ValueError naming ``name``."""
+    try:
+        A = np.asarray(P, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise TypeError(f"{name} must be a (k, 2) array of numbers") from None
     if A.ndim != 2 or A.shape[1] != 2:
-        raise ValueError(f"pass {name} with shape (k, 2) of (row, col) points; got {A.shape}")
-    if not np.all(np.isfinite(A)):
+        raise ValueError(f"pass {name} with shape (k, 2) of {what}; got {A.shape}")
+    if finite and not np.all(np.isfinite(A)):
         raise ValueError(f"{name} must be finite")
     return A
 
@@ -125,14 +129,17 @@ def image_similitude(image, src, dst, *, kind="affine", output_shape=None, mode=
     [[2, 2]]
     """
     img = np.asarray(image)
-    if img.ndim not in (2, 3) or img.shape[0] < 2 or img.shape[1] < 2:
-        raise ValueError(f"image must have shape (h, w) or (h, w, c); got {img.shape}")
+    if img.ndim not in (2, 3) or img.shape[0] < 1 or img.shape[1] < 1:
+        raise ValueError(
+            f"image must have shape (h, w) or (h, w, c) with h, w >= 1; got {img.shape}"
+        )
     if not (np.issubdtype(img.dtype, np.number) or img.dtype == bool):
         raise TypeError(f"image must be numeric; got dtype {img.dtype}")
     if mode not in _MODES:
         raise ValueError(f"mode must be one of {sorted(_MODES)}; got {mode!r}")
     A, t = fit_affine(src, dst, kind=kind)
-    if abs(np.linalg.det(A)) < 1e-12:
+    # singular relative to its own scale (a map scaled by 1e-7 is fine)
+    if not abs(np.linalg.det(A)) > 1e-12 * np.sum(A * A):
         raise ValueError("the fitted map is singular (dst points collinear)")
     Ainv = np.linalg.inv(A)
     if isinstance(order, bool) or not isinstance(order, (int, np.integer)) or not 0 <= order <= 5:
@@ -171,9 +178,20 @@ def uv_to_pixel(UV, shape):
     -------
     (k, 2) float array of (row, col), pixel centres at integers.
     """
-    UV = np.asarray(UV, dtype=np.float64)
-    h, w = shape[0], shape[1]
+    UV = _points(UV, "UV", "(u, v) texture coordinates", finite=False)
+    h, w = _image_size(shape)
     return np.column_stack([(1.0 - UV[:, 1]) * h - 0.5, UV[:, 0] * w - 0.5])
+
+
+def _image_size(shape):
+    """(h, w) from an image shape ``(h, w, ...)``, positive integers."""
+    if np.ndim(shape) != 1 or len(shape) < 2:
+        raise TypeError(f"shape must be an image shape (h, w, ...); got {shape!r}")
+    h, w = shape[0], shape[1]
+    if not all(isinstance(k, (int, np.integer)) and not isinstance(k, bool) and k > 0
+               for k in (h, w)):
+        raise ValueError(f"shape must start with two positive integers (h, w); got {shape!r}")
+    return int(h), int(w)
 
 
 _BLOCK = 65536  # points per block: the temporaries of a block stay in cache
@@ -252,8 +270,8 @@ def _bilinear_block(pad, h, w, r, c, out):
 
 def pixel_to_uv(RC, shape):
     """Inverse of :func:`uv_to_pixel`."""
-    RC = np.asarray(RC, dtype=np.float64)
-    h, w = shape[0], shape[1]
+    RC = _points(RC, "RC", "(row, col) points", finite=False)
+    h, w = _image_size(shape)
     return np.column_stack([(RC[:, 1] + 0.5) / w, 1.0 - (RC[:, 0] + 0.5) / h])
 
 
@@ -277,6 +295,10 @@ def checkerboard(size=512, squares=16):
             raise TypeError(f"{name} must be an integer; got {value!r}")
     if size < 1 or squares < 1:
         raise ValueError(f"size and squares must be positive; got {size} and {squares}")
+    if squares > size:
+        raise ValueError(
+            f"squares must be at most size ({size}), one pixel per square at least; got {squares}"
+        )
     k = (np.arange(size) * squares) // size
     board = (k[:, None] + k[None, :]) % 2
     grey = np.where(board, 0.92, 0.25)

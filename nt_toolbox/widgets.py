@@ -45,8 +45,10 @@ class ShiftExplorer:
     solver : HarmonicSolver
         Factorization of the interior block, reused for every shift.
     texture : (h, w, 3) float array
-        Mapped on the mesh through the square parameterization (not re-aligned,
-        so the slider shows what the shift does to the texture).
+        Mapped on the mesh through the parameterization, its boundary's
+        bounding box at shift 0 fitted to the image (the unit square of
+        :func:`map_to_square` as it is; the circle's [-1, 1]^2 scaled), not
+        re-aligned, so the slider shows what the shift does to the texture.
     landmarks : (3,) int array, optional
         Vertex indices of the eyes and the mouth, drawn on the domain.
     placement : callable, optional
@@ -98,6 +100,9 @@ class ShiftExplorer:
         # (a shift moves the vertices along the same curve)
         Z = self.UV[self.B]
         lo, hi = Z.min(axis=0), Z.max(axis=0)
+        # the texture's square is that frame too, fitted (the identity for
+        # map_to_square; (UV + 1) / 2 for map_to_circle)
+        self._uv_lo, self._uv_span = lo, float((hi - lo).max()) or 1.0
         pad = 0.03 * float((hi - lo).max())
         self._ax_uv.set_xlim(lo[0] - pad, hi[0] + pad)
         self._ax_uv.set_ylim(lo[1] - pad, hi[1] + pad)
@@ -108,7 +113,8 @@ class ShiftExplorer:
         self._title()
 
     def _render(self):
-        return self._view._render(self.UV, self.texture, np.float32)
+        UVt = (self.UV - self._uv_lo) / self._uv_span
+        return self._view._render(UVt, self.texture, np.float32)
 
     def _title(self):
         name = getattr(self.placement, "__name__", "")

@@ -139,3 +139,46 @@ def test_textures_of_integers_and_empty_views():
     assert img.shape == (20, 20, 4) and not img[..., 3].any()
     img = nt.render_textured_mesh(np.zeros_like(V), F, V[:, :2], grey8, size=20)
     assert not img[..., 3].any()
+
+
+def test_grey_images_are_shown_grey():
+    """A 2-D texture under imshow was coloured by viridis, stretched to its
+    own range: two greys 120 and 140 came out purple and yellow."""
+    V, F = grid_mesh(3)
+    tex = np.where(np.arange(16)[None, :] < 8, 120, 140).repeat(16, axis=0).astype(np.uint8)
+    ax = plt.figure().add_subplot()
+    nt.plot_parameterization(V[:, :2], F, ax=ax, texture=tex)
+    im, _ = nt.plot_image_landmarks(tex, [[2, 2], [2, 12], [12, 7]], ax=plt.figure().add_subplot())
+    for shown in (ax.images[0].get_array(), im.get_array()):
+        assert shown.shape == (16, 16, 3)
+        np.testing.assert_allclose(shown, np.repeat(tex[..., None] / 255, 3, axis=2))
+
+
+def test_textured_view_background_and_texture_values():
+    V, F = grid_mesh(4)
+    UV = V[:, :2]
+    for colour, rgb in (("red", (1, 0, 0)), ("#00ff00", (0, 1, 0)), ((0, 0, 1, 1), (0, 0, 1)),
+                        (0.5, (0.5, 0.5, 0.5))):
+        view = nt.TexturedView(V, F, size=20, background=colour, zoom=0.5)
+        img = view.render(UV, np.ones((4, 4)))
+        np.testing.assert_allclose(img[0, 0, :3], rgb)  # a corner outside the mesh
+    for bad in ("nocolour", 2.0, (1, 0)):
+        with pytest.raises(ValueError, match="background must be a grey level in"):
+            nt.TexturedView(V, F, size=20, background=bad)
+    view = nt.TexturedView(V, F, size=20)
+    tex = np.random.default_rng(0).uniform(-0.5, 1.5, (8, 8, 3))
+    # "Floats in [0, 1] (clipped)": the texture, before its interpolation
+    np.testing.assert_array_equal(view.render(UV, tex), view.render(UV, np.clip(tex, 0, 1)))
+    tex[3, 3, 0] = np.nan
+    with pytest.raises(ValueError, match="texture must have finite values"):
+        view.render(UV, tex)
+
+
+def test_histogram_of_an_exact_map_has_readable_bins():
+    V, F = grid_mesh(4)
+    D = nt.distortion(V, F, V[:, :2])  # an isometry
+    for measure in ("conformal", "area", "angle_error"):
+        [(counts, edges)] = nt.plot_distortion_histogram(D, measure=measure,
+                                                          ax=plt.figure().add_subplot())
+        assert edges[-1] - edges[0] >= 0.049 * max(1.0, abs(edges[0])) or measure == "area"
+        assert counts.sum() == pytest.approx(1.0)

@@ -257,3 +257,16 @@ def test_render_checks_the_texture_channels():
     np.testing.assert_allclose(grey[seen, :3], 0.5, atol=1e-6)
     with pytest.raises(ValueError, match=r"texture must have shape .* got \(4, 4, 2\)"):
         nt.render_textured_mesh(V, F, V[:, :2], np.zeros((4, 4, 2)))
+
+
+def test_rasterize_checks_its_positions():
+    """An infinite corner covered most of the image; (n, 2) raised IndexError."""
+    P = np.array([[1.0, 1, 0], [5, 1, 0], [1, 5, 0]])
+    F = np.array([[0, 1, 2]])
+    assert (nt.render.rasterize(P, F, (8, 8))[0] == 0).sum() > 0
+    Q = P.copy()
+    Q[1, 0] = np.inf
+    with pytest.raises(ValueError, match="P"):
+        nt.render.rasterize(Q, F, (8, 8))
+    with pytest.raises(ValueError, match="P"):
+        nt.render.rasterize(P[:, :2], F, (8, 8))

@@ -163,3 +163,34 @@ def test_integer_images_are_0_to_255_whatever_their_dtype():
     np.testing.assert_array_equal(a, b)
     with pytest.raises(ValueError, match=r"an integer texture must have values in \[0, 255\]"):
         nt.render_textured_mesh(V, F, V[:, :2], np.full((4, 4), 1000), size=16)
+
+
+def test_uv_pixel_conversions_check_their_inputs():
+    UV = np.array([[0.25, 0.75]])
+    np.testing.assert_allclose(nt.pixel_to_uv(nt.uv_to_pixel(UV, (8, 4, 3)), (8, 4)), UV)
+    with pytest.raises(ValueError, match=r"pass UV with shape \(k, 2\) of \(u, v\)"):
+        nt.uv_to_pixel(np.zeros((3, 3)), (8, 8))
+    with pytest.raises(ValueError, match=r"pass RC with shape \(k, 2\)"):
+        nt.pixel_to_uv(np.zeros(2), (8, 8))
+    with pytest.raises(TypeError, match=r"shape must be an image shape \(h, w, ...\); got 4"):
+        nt.uv_to_pixel(UV, 4)
+    with pytest.raises(ValueError, match="shape must start with two positive integers"):
+        nt.uv_to_pixel(UV, (0, 4))
+
+
+def test_checkerboard_needs_a_pixel_per_square():
+    assert nt.checkerboard(8, 8).shape == (8, 8, 3)
+    with pytest.raises(ValueError, match=r"squares must be at most size \(4\)"):
+        nt.checkerboard(4, 8)  # was one uniform grey
+
+
+def test_image_similitude_small_images_and_small_scales():
+    """1 x N images are images; a map scaled by 1e-7 is not singular (the
+    test was absolute)."""
+    out = nt.image_similitude(np.arange(5.0)[None, :], [[0, 0], [0, 1], [1, 0]],
+                              [[0, 1], [0, 2], [1, 1]])
+    assert out.shape == (1, 5)
+    np.testing.assert_allclose(out[0, 1:], [0, 1, 2, 3], atol=1e-12)
+    src = np.array([[0.0, 0], [0, 1e7], [1e7, 0]])
+    out = nt.image_similitude(np.ones((4, 4)), src, src * 1e-7 * 1e-7)
+    assert out.shape == (4, 4)

@@ -91,3 +91,22 @@ def test_any_placement_is_framed_and_shifts_wrap(nefertiti):
     assert ex.shift == 3 and "δ = 3" in ex._ax_uv.get_title()
     np.testing.assert_allclose(ex.UV, solver.solve(nt.map_to_circle(V, B, shift=3)), atol=0)
     plt.close("all")
+
+
+def test_circle_placement_textures_through_the_unit_square(nefertiti):
+    """With map_to_circle the texture is mapped through (UV + 1) / 2, the
+    circle's frame fitted to the image (it was sampled through [-1, 1]^2:
+    three quarters of the face were smeared edge pixels)."""
+    V, F = nefertiti
+    B = nt.boundary_loop(F)
+    solver = nt.HarmonicSolver(nt.laplacian(nt.cotangent_weights(V, F, clamp=1e-2)), B)
+    tex = nt.checkerboard(64, 4)
+    ex = nt.ShiftExplorer(V, F, B, solver, tex, placement=nt.map_to_circle, size=60)
+    view = nt.TexturedView(V, F, size=60, **nt.TOUR_VIEW)
+    lo = ex.UV[B].min(axis=0)
+    span = (ex.UV[B].max(axis=0) - lo).max()
+    np.testing.assert_allclose(lo, -1, atol=1e-2)  # the circle: [-1, 1]^2
+    np.testing.assert_allclose(ex._image.get_array(), view._render((ex.UV - lo) / span, tex, np.float32))
+    ex.update(9)
+    np.testing.assert_allclose(ex._image.get_array(), view._render((ex.UV - lo) / span, tex, np.float32))
+    plt.close("all")
