@@ -13,6 +13,7 @@ import numbers
 import numpy as np
 
 from ._validate import as_index_array, as_vertices
+from .operators import _exponent
 
 __all__ = ["map_to_circle", "map_to_square", "map_to_polygon"]
 
@@ -28,6 +29,8 @@ def _check_loop(V, B):
 
 
 def _check_options(spacing, shift):
+    if not isinstance(spacing, str):
+        raise TypeError(f"spacing must be a string, one of {sorted(_SPACINGS)}; got {spacing!r}")
     if spacing not in _SPACINGS:
         raise ValueError(f"spacing must be one of {sorted(_SPACINGS)}; got {spacing!r}")
     if isinstance(shift, bool) or not isinstance(shift, numbers.Integral):
@@ -202,7 +205,10 @@ def _check_polygon(polygon, K):
     if polygon is None:
         t = 2 * np.pi * np.arange(K) / K
         return np.column_stack([np.cos(t), np.sin(t)])
-    P = np.asarray(polygon)
+    try:
+        P = np.asarray(polygon)
+    except ValueError as exc:  # ragged rows
+        raise ValueError(f"polygon must be a (K, 2) array of numbers; {exc}") from None
     if P.dtype == object or not (
         np.issubdtype(P.dtype, np.floating) or np.issubdtype(P.dtype, np.integer)
     ):
@@ -214,12 +220,16 @@ def _check_polygon(polygon, K):
     P = P.astype(np.float64)
     if not np.all(np.isfinite(P)):
         raise ValueError("polygon must be finite; it holds NaN or inf")
-    e = np.roll(P, -1, axis=0) - P
+    # the tests below square coordinates: on a copy brought to unit size by
+    # a power of two (exact), so that a polygon of size 1e-200 or 1e200 is
+    # judged as the same polygon of size 1
+    Q = np.ldexp(P, -_exponent(P))
+    e = np.roll(Q, -1, axis=0) - Q
     if np.any(np.linalg.norm(e, axis=1) == 0):
         raise ValueError("polygon has two consecutive equal vertices")
     turn = e[:, 0] * np.roll(e, -1, axis=0)[:, 1] - e[:, 1] * np.roll(e, -1, axis=0)[:, 0]
     scale = np.linalg.norm(e, axis=1) * np.linalg.norm(np.roll(e, -1, axis=0), axis=1)
-    area2 = np.sum(P[:, 0] * np.roll(P, -1, axis=0)[:, 1] - P[:, 1] * np.roll(P, -1, axis=0)[:, 0])
+    area2 = np.sum(Q[:, 0] * np.roll(Q, -1, axis=0)[:, 1] - Q[:, 1] * np.roll(Q, -1, axis=0)[:, 0])
     if area2 < 0:
         raise ValueError(
             "polygon must be counter-clockwise (positive signed area); got a "
@@ -299,6 +309,8 @@ def map_to_polygon(V, B, corners, *, polygon=None, spacing="uniform", shift=0):
     shift = _check_options(spacing, shift)
     p = len(B)
     c = np.asarray(corners)
+    if c.size == 0:
+        raise ValueError("corners must be a 1-D array of at least 3 positions in B; got none")
     if c.dtype == bool or not np.issubdtype(c.dtype, np.integer):
         raise TypeError(f"corners must be an integer array; got dtype {c.dtype}")
     if c.ndim != 1 or len(c) < 3:

@@ -720,6 +720,12 @@ class HarmonicSolver:
                 "symmetric (e.g. mean-value weights): use solver='auto', 'pardiso' "
                 "or 'superlu'"
             )
+        if solver == "amg" and not spd_candidate:
+            raise ValueError(
+                "solver='amg' needs a positive definite interior block (conjugate "
+                "gradients); this one has non-positive diagonal entries: use "
+                "solver='pardiso' or 'superlu'"
+            )
         if solver == "amg":
             floating, label = _floating_components(A, self._L_IB)
             if floating.size:
@@ -897,7 +903,12 @@ def harmonic_map(L, B, Z, *, solver="auto", tol=1e-10, V=None, ordering="auto"):
     >>> harmonic_map(L, np.arange(4), V[:4, :2])[4]
     array([1., 1.])
     """
-    Z = np.asarray(Z)
+    if sp.issparse(Z):
+        raise TypeError("Z must be a dense array; got a sparse matrix")
+    try:
+        Z = np.asarray(Z)
+    except Exception as exc:  # ragged lists and the like
+        raise TypeError(f"Z must be an array of shape (p, 2); {exc}") from None
     if Z.ndim != 2 or Z.shape[1] != 2:
         raise ValueError(f"pass Z with shape (p, 2); got {Z.shape}")
     return HarmonicSolver(L, B, solver=solver, tol=tol, V=V, ordering=ordering).solve(Z)

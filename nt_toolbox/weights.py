@@ -22,7 +22,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from ._validate import as_faces, as_vertices
-from .operators import DegenerateFaceWarning
+from .operators import DegenerateFaceWarning, _exponent
 
 __all__ = ["uniform_weights", "mean_value_weights", "intrinsic_delaunay_cotangent_weights"]
 
@@ -78,6 +78,8 @@ def uniform_weights(F, *, n=None):
         raise ValueError(f"n must exceed the largest index in F ({F.max()}); got {n}")
     i = np.concatenate([F[:, 0], F[:, 1], F[:, 2]])
     j = np.concatenate([F[:, 1], F[:, 2], F[:, 0]])
+    keep = i != j  # a face repeating a vertex has no edge from it to itself
+    i, j = i[keep], j[keep]
     W = _edge_matrix(np.concatenate([i, j]), np.concatenate([j, i]), np.ones(2 * len(i)), int(n))
     W.data[:] = 1.0  # an edge shared by two faces was counted twice
     return W
@@ -113,7 +115,10 @@ def mean_value_weights(V, F):
     -----
     The half-angle tangents are computed without trigonometry, as
     ``tan(a / 2) = |u x v| / (|u| |v| + u . v)`` for the two edges ``u, v``
-    leaving the corner, vectorised over faces. Every angle of a triangle lies
+    leaving the corner when the angle is acute, ``(|u| |v| - u . v) / |u x
+    v|`` when it is obtuse (no cancellation near pi), vectorised over faces,
+    on a copy of ``V`` brought to unit size by a power of two (the weights
+    scale as ``1 / |V|``, at any scale). Every angle of a triangle lies
     in (0, pi), so every weight is positive: with a convex boundary the
     harmonic map is a bijection (no flipped triangle) on every mesh. The
     weights have linear precision: a planar mesh whose boundary is placed at
@@ -138,18 +143,28 @@ def mean_value_weights(V, F):
     """
     V = as_vertices(V)
     F = as_faces(F, len(V))
-    P = V[F]  # (m, 3, 3)
+    # On a unit-size copy (a power of two, exact): W(2**e X) = W(X) / 2**e.
+    ev = _exponent(V)
+    P = np.ldexp(V, -ev)[F]  # (m, 3, 3)
     rows, cols, vals = [], [], []
-    bad = np.zeros(len(F), dtype=bool)
     half_tan = np.empty(F.shape)
+    longest2 = np.zeros(len(F))
+    cross = None
     for k in range(3):
         u = P[:, (k + 1) % 3] - P[:, k]
         v = P[:, (k + 2) % 3] - P[:, k]
         nu, nv = np.linalg.norm(u, axis=1), np.linalg.norm(v, axis=1)
-        cross = np.linalg.norm(np.cross(u, v), axis=1)
-        denom = nu * nv + np.einsum("ij,ij->i", u, v)
-        bad |= (cross <= 1e-12 * nu * nv) | (denom <= 0)
-        half_tan[:, k] = cross / np.where(denom > 0, denom, 1.0)
+        longest2 = np.maximum(longest2, nu * nu)
+        cr = np.linalg.norm(np.cross(u, v), axis=1)
+        cross = cr if cross is None else np.minimum(cross, cr)
+        dot = np.einsum("ij,ij->i", u, v)
+        # tan(a/2) = sin a / (1 + cos a) = (1 - cos a) / sin a: the first
+        # for acute corners, the second for obtuse ones (the first cancels
+        # as a nears pi: 80% off at a height of 1e-8)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            half_tan[:, k] = np.where(dot >= 0, cr / (nu * nv + dot), (nu * nv - dot) / cr)
+    # degenerate as for cotangent_weights: 2 area <= 1e-12 longest edge^2
+    bad = ~(cross > 1e-12 * longest2)
     if bad.any():
         warnings.warn(
             f"{int(bad.sum())} of {len(F)} faces have zero area; they "
@@ -167,7 +182,24 @@ def mean_value_weights(V, F):
             vals.append(half_tan[:, k] / np.where(length > 0, length, 1.0))
     W = _edge_matrix(np.concatenate(rows), np.concatenate(cols), np.concatenate(vals), len(V))
     W.eliminate_zeros()
+    if ev:
+        W.data = np.ldexp(W.data, -ev)
     return W
+
+
+def _sixteen_area_squared(lengths):
+    """(4 area)^2 of triangles from their edge lengths, rows (m, 3).
+
+    Kahan's arrangement of Heron's formula, on the lengths sorted
+    ``a >= b >= c``: ``(a + (b + c)) (c - (a - b)) (c + (a - b)) (a + (b - c))``.
+    Heron's own product cancels for a thin triangle (``b + c - a`` is lost to
+    rounding): a valid triangle of height 1e-9 came out of zero area, and
+    its edge was never flipped. Negative when the lengths break the
+    triangle inequality.
+    """
+    S = np.sort(lengths, axis=1)
+    c, b, a = S[:, 0], S[:, 1], S[:, 2]
+    return (a + (b + c)) * (c - (a - b)) * (c + (a - b)) * (a + (b - c))
 
 
 def _corner_cot_from_lengths(lengths):
@@ -176,10 +208,10 @@ def _corner_cot_from_lengths(lengths):
     ``lengths[f, k]`` is the length of the edge opposite corner ``k``.
     Returns ``cot`` (m, 3) and a mask of degenerate (zero-area) faces.
     """
-    a, b, c = lengths[:, 0], lengths[:, 1], lengths[:, 2]
-    s2 = (a + b + c) * (-a + b + c) * (a - b + c) * (a + b - c)  # (4 area)^2
+    s2 = _sixteen_area_squared(lengths)  # (4 area)^2
     longest = lengths.max(axis=1)
-    degenerate = s2 <= 1e-24 * longest**4
+    # 2 area <= 1e-12 longest^2, as cotangent_weights and check_mesh
+    degenerate = s2 <= 4e-24 * longest**4
     four_area = np.sqrt(np.where(degenerate, 1.0, s2))
     sq = lengths**2
     cot = np.empty_like(lengths)
@@ -278,6 +310,11 @@ def intrinsic_delaunay_cotangent_weights(V, F, *, return_triangulation=False):
     V = as_vertices(V)
     F = as_faces(F, len(V)).copy()
     n, m = len(V), len(F)
+    # Lengths of a unit-size copy (a power of two, exact): Heron's formula
+    # squares them twice, which overflowed or underflowed past 1e+-77; the
+    # cotangents do not depend on the scale, the lengths are scaled back.
+    ev = _exponent(V)
+    V = np.ldexp(V, -ev)
     # Halfedge h = 3 f + k is the edge of face f opposite its corner k,
     # running F[f, k+1] -> F[f, k+2].
     tail = F[:, [1, 2, 0]].ravel()
@@ -298,10 +335,17 @@ def intrinsic_delaunay_cotangent_weights(V, F, *, return_triangulation=False):
     found = sorted_key[pos] == rev
     twin[found] = order[pos[found]]
 
-    cot, _ = _corner_cot_from_lengths(lengths)
+    cot, flat = _corner_cot_from_lengths(lengths)
+    # A face flat to rounding (lengths alone cannot tell a height of 1e-9
+    # over a base of 0.25 from none) has an angle of pi opposite its longest
+    # edge, cotangent -inf: that edge is flipped first (as cot_at says).
+    if flat.any():
+        cot[flat] = np.where(lengths[flat] >= lengths[flat].max(axis=1, keepdims=True),
+                             -np.inf, np.inf)
     cotf = cot.ravel()
     interior = np.flatnonzero((twin > np.arange(3 * m)))
-    scale = np.abs(cotf).max() if cotf.size else 1.0
+    finite = np.abs(cotf[np.isfinite(cotf)])
+    scale = finite.max() if finite.size else 1.0
     tol = -1e-12 * max(scale, 1.0)
     bad = interior[cotf[interior] + cotf[twin[interior]] < tol]
 
@@ -313,9 +357,10 @@ def intrinsic_delaunay_cotangent_weights(V, F, *, return_triangulation=False):
         # cotangent of the corner opposite halfedge h, from its face's lengths
         f, k = divmod(h, 3)
         a, b, c = L[3 * f + k], L[3 * f + (k + 1) % 3], L[3 * f + (k + 2) % 3]
-        s2 = (a + b + c) * (-a + b + c) * (a - b + c) * (a + b - c)
-        if s2 <= 0:
-            return np.inf
+        z, y, x = sorted((a, b, c))  # Kahan's stable Heron, x >= y >= z
+        s2 = (x + (y + z)) * (z - (x - y)) * (z + (x - y)) * (x + (y - z))
+        if s2 <= 4e-24 * x**4:  # flat: pi opposite the longest edge, 0 at the others
+            return -np.inf if a >= x else np.inf
         return (b * b + c * c - a * a) / np.sqrt(s2)
 
     flips = 0
@@ -379,5 +424,5 @@ def intrinsic_delaunay_cotangent_weights(V, F, *, return_triangulation=False):
     i, j, w = i[keep], j[keep], w[keep]
     W = _edge_matrix(np.concatenate([i, j]), np.concatenate([j, i]), np.concatenate([w, w]), n)
     if return_triangulation:
-        return W, F_int, lengths
+        return W, F_int, np.ldexp(lengths, ev)
     return W

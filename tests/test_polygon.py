@@ -106,3 +106,23 @@ def test_rejects_bad_options():
         map_to_polygon(V, B, [0, 2, 4], spacing="even")
     with pytest.raises(TypeError, match="shift must be an integer"):
         map_to_polygon(V, B, [0, 2, 4], shift=1.5)
+
+
+@pytest.mark.parametrize("s", [1e-200, 1e-170, 1e160, 1e200])
+def test_a_polygon_at_any_scale(s):
+    """Its tests squared raw coordinates: the unit square of size 1e-170 had
+    'two consecutive equal vertices', of size 1e160 was 'not convex'."""
+    V, B = _loop(12)
+    square = np.array([[0.0, 0], [1, 0], [1, 1], [0, 1]])
+    Z = map_to_polygon(V, B, [0, 3, 6, 9], polygon=square * s)
+    np.testing.assert_allclose(Z / s, map_to_polygon(V, B, [0, 3, 6, 9], polygon=square), rtol=1e-12)
+
+
+def test_option_errors_name_the_option():
+    V, B = _loop(8)
+    with pytest.raises(TypeError, match="spacing must be a string"):
+        nt.map_to_square(V, B, spacing=["uniform"])
+    with pytest.raises(ValueError, match=r"polygon must be a \(K, 2\) array of numbers"):
+        map_to_polygon(V, B, [0, 2, 4], polygon=[[0, 0], [1, 0, 3], [0, 1]])
+    with pytest.raises(ValueError, match="corners must be .* at least 3 positions in B; got none"):
+        map_to_polygon(V, B, [])

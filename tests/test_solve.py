@@ -525,3 +525,12 @@ def test_columns_of_very_different_scales(nefertiti, solver):
     tol = 1e-9 if solver == "amg" else 1e-12
     np.testing.assert_allclose(Y[:, 0] / 1e300, ref[:, 0], rtol=0, atol=tol)
     np.testing.assert_allclose(Y[:, 1] / 1e-20, ref[:, 1], rtol=0, atol=tol)
+
+
+def test_harmonic_map_z_and_amg_errors(nefertiti):
+    V, F, B, L = nefertiti
+    with pytest.raises(TypeError, match="Z must be a dense array; got a sparse matrix"):
+        nt.harmonic_map(L, B, sp.csr_array(np.ones((len(B), 2))))
+    require("amg")
+    with pytest.raises(ValueError, match="solver='amg' needs a positive definite interior block"):
+        nt.HarmonicSolver(-L, B, solver="amg")

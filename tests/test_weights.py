@@ -1,5 +1,7 @@
 """Tests of nt_toolbox.weights: uniform, mean-value and intrinsic Delaunay weights."""
 
+import warnings
+
 import igl
 import numpy as np
 import pytest
@@ -168,3 +170,69 @@ def test_intrinsic_delaunay_rejects_inconsistent_orientation():
     F = np.array([[0, 1, 2], [1, 2, 3]])  # edge 1 -> 2 used twice
     with pytest.raises(ValueError, match="consistently oriented manifold"):
         nt.intrinsic_delaunay_cotangent_weights(V, F)
+
+
+def _grid_with_a_thin_triangle(d):
+    """A planar 5 x 5 grid whose vertex (2, 2) lies at about d from the
+    edge (2, 1)-(3, 2) of its link: every triangle keeps a positive area."""
+    N = 5
+    X, Y = np.meshgrid(np.arange(N), np.arange(N))
+    Q = np.column_stack([X.ravel(), Y.ravel()]).astype(float)
+    idx = lambda i, j: j * N + i  # noqa: E731
+    F = np.array([f for j in range(N - 1) for i in range(N - 1) for f in
+                  ([idx(i, j), idx(i + 1, j), idx(i + 1, j + 1)],
+                   [idx(i, j), idx(i + 1, j + 1), idx(i, j + 1)])])
+    Q[idx(2, 2)] = [2.5 - d, 1.5 + d]
+    return Q, F
+
+
+@pytest.mark.parametrize("d", [1e-9, 1e-10, 0.0])
+def test_intrinsic_delaunay_flips_faces_flat_to_rounding(d):
+    """A triangle of height 1e-9 over a base of 0.7 is flat for its edge
+    lengths (Heron's product lost it to rounding): its long edge is flipped
+    first, and the planar mesh is reproduced (it was off by 0.19, one face
+    reported of zero area); with d = 0 the face is flat and flipped away."""
+    Q, F = _grid_with_a_thin_triangle(d)
+    V = np.column_stack([Q, np.zeros(len(Q))])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        W = nt.intrinsic_delaunay_cotangent_weights(V, F)
+    B = nt.boundary_loop(F)
+    UV = nt.harmonic_map(nt.laplacian(W), B, Q[B])
+    np.testing.assert_allclose(UV, Q, atol=1e-8)
+    assert W.data.min() > -1e-12  # intrinsic Delaunay: no negative weight
+
+
+@pytest.mark.parametrize("s", [2.0**-700, 1e-150, 1e-80, 1e80, 1e150, 2.0**700])
+def test_intrinsic_delaunay_and_mean_value_weights_at_any_scale(s):
+    """Both squared lengths twice (Heron, norms) and broke past 1e+-77:
+    wrong weights with no warning at 1e-80, NaN at 1e200."""
+    V, F = nt.load_mesh("nefertiti")
+    W = nt.intrinsic_delaunay_cotangent_weights(V, F)
+    Ws = nt.intrinsic_delaunay_cotangent_weights(V * s, F)
+    np.testing.assert_allclose(Ws.toarray(), W.toarray(), rtol=0, atol=1e-10 * abs(W).max())
+    _, _, lengths = nt.intrinsic_delaunay_cotangent_weights(V * s, F, return_triangulation=True)
+    _, _, ref = nt.intrinsic_delaunay_cotangent_weights(V, F, return_triangulation=True)
+    np.testing.assert_allclose(lengths / s, ref, rtol=1e-12)
+    M = nt.mean_value_weights(V, F)
+    Ms = nt.mean_value_weights(V * s, F)  # scales as 1 / s
+    assert Ms.nnz == M.nnz
+    np.testing.assert_allclose((Ms * s).toarray(), M.toarray(), rtol=0, atol=1e-10 * abs(M).max())
+
+
+@pytest.mark.parametrize("h", [1e-6, 1e-8, 1e-10])
+def test_mean_value_weights_at_corners_near_pi(h):
+    """tan(a / 2) for a near pi: |u x v| / (|u||v| + u.v) cancelled (80% off
+    at h = 1e-8, the face dropped at 1e-10); the exact value is 1 / h."""
+    V = np.array([[-1.0, 0, 0], [1, 0, 0], [0, h, 0]])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        W = nt.mean_value_weights(V, np.array([[0, 1, 2]]))
+    assert W.nnz == 6
+    assert W[2, 0] == pytest.approx((1 / h) / np.sqrt(1 + h * h), rel=1e-12)
+
+
+def test_uniform_weights_of_a_face_repeating_a_vertex_have_no_diagonal():
+    W = nt.uniform_weights(np.array([[0, 1, 2], [1, 3, 2], [1, 1, 3]]))
+    assert not np.any(W.diagonal())
+    assert W[1, 3] == 1 and W[3, 1] == 1
