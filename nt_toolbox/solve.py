@@ -537,6 +537,16 @@ def _floating_components(A, L_IB):
     return np.flatnonzero(~touches & (rowsum <= 1e-12 * abs(A).max())), label
 
 
+def _dense_z(Z, shape):
+    """``Z`` as an ndarray; TypeError for a sparse matrix or ragged lists."""
+    if sp.issparse(Z):
+        raise TypeError("Z must be a dense array; got a sparse matrix")
+    try:
+        return np.asarray(Z)
+    except Exception as exc:  # ragged lists and the like
+        raise TypeError(f"Z must be an array of shape {shape}; {exc}") from None
+
+
 class HarmonicSolver:
     """Factor the interior block of a Laplacian once, solve for any boundary.
 
@@ -811,12 +821,7 @@ class HarmonicSolver:
             ``Z`` of the wrong shape or not finite; a solve that produced
             non-finite values.
         """
-        if sp.issparse(Z):
-            raise TypeError("Z must be a dense array; got a sparse matrix")
-        try:
-            Z = np.asarray(Z)
-        except Exception as exc:  # ragged lists and the like
-            raise TypeError(f"Z must be an array of shape ({len(self.B)}, d); {exc}") from None
+        Z = _dense_z(Z, f"({len(self.B)}, d)")
         if Z.ndim != 2 or Z.shape[0] != len(self.B):
             shape = "(" + ", ".join(map(str, Z.shape)) + ")"
             raise ValueError(
@@ -903,12 +908,7 @@ def harmonic_map(L, B, Z, *, solver="auto", tol=1e-10, V=None, ordering="auto"):
     >>> harmonic_map(L, np.arange(4), V[:4, :2])[4]
     array([1., 1.])
     """
-    if sp.issparse(Z):
-        raise TypeError("Z must be a dense array; got a sparse matrix")
-    try:
-        Z = np.asarray(Z)
-    except Exception as exc:  # ragged lists and the like
-        raise TypeError(f"Z must be an array of shape (p, 2); {exc}") from None
+    Z = _dense_z(Z, "(p, 2)")
     if Z.ndim != 2 or Z.shape[1] != 2:
         raise ValueError(f"pass Z with shape (p, 2); got {Z.shape}")
     return HarmonicSolver(L, B, solver=solver, tol=tol, V=V, ordering=ordering).solve(Z)
