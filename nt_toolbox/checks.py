@@ -227,7 +227,12 @@ def check_mesh(V, F, *, disk=True):
       - unreferenced_vertices: 1 vertex is in no face (e.g. 3)
     """
     V = as_vertices(V, finite=False)
-    F = as_faces(F, check_range=False)
+    A = np.asarray(F)
+    if A.dtype == np.uint64 and A.size and A.max() > np.iinfo(np.int64).max:
+        big = A > np.iinfo(np.int64).max  # beyond int64: out of range, reported below
+        A = A.astype(np.int64)
+        A[big] = -1
+    F = as_faces(A, check_range=False)
     n, m = len(V), len(F)
     problems = []
 
@@ -260,7 +265,7 @@ def check_mesh(V, F, *, disk=True):
 
         ok_geom = np.all(finite[H], axis=1)
         if ok_geom.any():
-            P = _unit_scale(np.where(finite[:, None], V, 0.0))[H[ok_geom]]
+            P = _unit_scale(np.where(finite[:, None], V, 0.0), H[ok_geom])[H[ok_geom]]
             _, zero = _double_areas(P)
             if zero.any():
                 ids = H_ids[ok_geom][zero]

@@ -25,7 +25,7 @@ import warnings
 import numpy as np
 
 from ._validate import as_faces, as_vertices
-from .operators import DegenerateFaceWarning, _exponent, _unit_scale
+from .operators import DegenerateFaceWarning, _exponent, _to_unit, _unit_scale
 
 __all__ = ["Distortion", "DistortionSummary", "distortion", "distortion_table"]
 
@@ -373,8 +373,7 @@ def distortion(V, F, UV):
             f"UV must have one row per vertex of V ({len(V)}); got {len(UV)} rows"
         )
     # Exact power-of-two rescaling: V = ldexp(Vs, ev), UV = ldexp(UVs, eu).
-    Vs, UVs = _unit_scale(V), _unit_scale(UV)
-    ev, eu = _exponent(V), _exponent(UV)
+    (Vs, ev), (UVs, eu) = _to_unit(V, F), _to_unit(UV, F)  # rows in no face do not count
     P = Vs[F]  # (m, 3, 3)
     T = UVs[F]  # (m, 3, 2)
 
@@ -415,7 +414,11 @@ def distortion(V, F, UV):
     conf_part = np.hypot((J00 + J11) / 2, (J10 - J01) / 2)
     anti_part = np.hypot((J00 - J11) / 2, (J10 + J01) / 2)
     s1 = conf_part + anti_part
-    s2 = np.where(bad_uv, 0.0, np.abs(conf_part - anti_part))
+    # sigma1 sigma2 = |det J| = |UV area| / 3-D area, from the two areas:
+    # |conf - anti| cancels on stretched faces (7.6e-6 off for
+    # diag(5e5, 2e-6), so that sigma1 sigma2 was not the area ratio)
+    ratio = np.abs(double_auv) / safe_a3
+    s2 = np.where(bad_uv, 0.0, ratio / np.where(s1 > 0, s1, 1.0))
 
     area_3d = double_a3 / 2
     area_uv = double_auv / 2

@@ -15,7 +15,7 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from ._validate import as_faces, as_index_array, as_vertices
-from .operators import _exponent, cotangent_weights, laplacian
+from .operators import _exponent, _to_unit, cotangent_weights, laplacian
 from .topology import boundary_loop, boundary_loops
 
 __all__ = ["lscm", "arap", "arap_energy"]
@@ -219,8 +219,7 @@ def lscm(V, F, *, pins=None, pin_uv=None):
     # both are brought to unit size by powers of two (exact), so that areas
     # of meshes of size 1e-200 or 1e200 neither underflow nor overflow, and
     # the result is scaled back.
-    ev = _exponent(V)
-    V = np.ldexp(V, -ev)
+    V, ev = _to_unit(V, F)
     out = 0  # the result is 2**out times the solve's
     d = None  # the distance of two pins placed at (0, 0) and (d, 0)
     if pins is None:
@@ -342,11 +341,12 @@ def arap_energy(V, F, UV):
     # on it, and E = 4**e * E(2**(ev - e) X, 2**(eu - e) U) with the larger
     # exponent e, so that no term overflows (the smaller one may underflow,
     # where it is negligible anyway).
-    ev, eu = _exponent(V), _exponent(UV)
+    Vs, ev = _to_unit(V, F)
+    eu = _exponent(UV, F)
     e = max(ev, eu)
-    cot, DX = _edge_data(np.ldexp(V, -ev), F)
-    U = np.ldexp(UV, -e)
-    DU = U[F[:, [1, 2, 0]]] - U[F[:, [2, 0, 1]]]
+    cot, DX = _edge_data(Vs, F)
+    U = np.ldexp(UV[F], -e)  # (m, 3, 2): the rows of the faces only
+    DU = U[:, [1, 2, 0]] - U[:, [2, 0, 1]]
     R = _best_rotations(cot, DX, DU)
     return float(np.ldexp(_energy(cot, np.ldexp(DX, ev - e), DU, R), 2 * e))
 
@@ -423,8 +423,7 @@ def arap(V, F, *, init="lscm", iterations=100, tol=1e-6, return_energies=False):
     # V and the initial map are brought to unit size by one power of two
     # (exact): the iterations are the same, without areas that underflow or
     # overflow; the map is scaled back, and the energies by its square.
-    ev = _exponent(V)
-    V = np.ldexp(V, -ev)
+    V, ev = _to_unit(V, F)
     cot, DX = _edge_data(V, F)
     if isinstance(init, str):
         if init == "lscm":

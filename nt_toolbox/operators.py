@@ -14,22 +14,46 @@ class DegenerateFaceWarning(UserWarning):
     """Some faces have zero area, so their angles (and cotangents) are undefined."""
 
 
-def _exponent(X):
-    """The integer e with ``max|X| * 2**-e`` in [0.5, 1) (0 for zeros)."""
+def _exponent(X, F=None):
+    """The integer e with ``max|X| * 2**-e`` in [0.5, 1) (0 for zeros);
+    over the rows that the faces ``F`` use, when given."""
+    if F is not None:
+        X = X[_used_rows(len(X), F)]
     top = float(np.max(np.abs(X))) if X.size else 0.0
     return int(np.frexp(top)[1]) if top != 0.0 else 0
 
 
-def _unit_scale(V):
-    """V times a power of two that brings its largest coordinate into [0.5, 1),
-    ``ldexp(V, -_exponent(V))``.
+def _used_rows(n, F):
+    used = np.zeros(n, dtype=bool)
+    used[F.ravel()] = True
+    return used
+
+
+def _to_unit(V, F=None):
+    """``(Vs, e)``: V times the power of two ``2**-e`` that brings its largest
+    coordinate into [0.5, 1), ``V == ldexp(Vs, e)``.
 
     Multiplying by a power of two is exact, so the cotangents (ratios of
     products of coordinates) are unchanged, while squares of coordinates
-    of 1e200 or 1e-200 no longer overflow or underflow.
+    of 1e200 or 1e-200 no longer overflow or underflow. With the faces
+    ``F``, only the rows they use count, and the others are 0 in ``Vs``: one
+    vertex in no face at 1e160 pushed every face into subnormal numbers.
     """
-    e = _exponent(V)
-    return np.ldexp(V, -e) if e else V
+    if F is None:
+        e = _exponent(V)
+        return (np.ldexp(V, -e) if e else V), e
+    used = _used_rows(len(V), F)
+    if used.all():
+        return _to_unit(V)
+    e = _exponent(V[used])
+    Vs = np.zeros_like(V, dtype=np.float64)
+    Vs[used] = np.ldexp(V[used], -e)
+    return Vs, e
+
+
+def _unit_scale(V, F=None):
+    """``ldexp(V, -e)`` of :func:`_to_unit` (rows in no face of F set to 0)."""
+    return _to_unit(V, F)[0]
 
 
 def _double_areas(P):
@@ -67,7 +91,7 @@ def _corner_cotangents(V, F):
     one coordinate (``V.T`` taken at ``F.T``), not on strided (m, 3) slices,
     one block of faces at a time.
     """
-    Vt = np.ascontiguousarray(_unit_scale(V).T)
+    Vt = np.ascontiguousarray(_unit_scale(V, F).T)
     Ft = np.ascontiguousarray(F.T)
     m = F.shape[0]
     cot = np.empty((3, m))

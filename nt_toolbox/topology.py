@@ -46,7 +46,10 @@ def edges(F):
     F = as_faces(F)
     H = _half_edges(F)
     n = int(F.max()) + 1
-    key = _unique(np.minimum(H[:, 0], H[:, 1]) * n + np.maximum(H[:, 0], H[:, 1]))
+    lo, hi = np.minimum(H[:, 0], H[:, 1]), np.maximum(H[:, 0], H[:, 1])
+    if n > 3_037_000_499:  # n * n would overflow int64: the pairs themselves
+        return np.unique(np.column_stack([lo, hi]), axis=0)
+    key = _unique(lo * n + hi)
     return np.column_stack(np.divmod(key, n))
 
 
@@ -422,8 +425,14 @@ def boundary_loop(F):
     Raises
     ------
     ValueError
-        The mesh is not a disk; the message gives the number of boundary
-        loops and the Euler characteristic.
+        The mesh has more than one boundary loop, or none, or an Euler
+        characteristic other than 1 (handles); the message gives both, and
+        the problems of :func:`boundary_loops`. Connectivity is not checked
+        (it would cost half as much as the rest): a disk together with a
+        separate closed piece of characteristic 0 (a torus) passes, and its
+        disk's loop is returned. :func:`check_mesh` reports the pieces, and
+        the solvers refuse the pieces that the boundary does not reach
+        (``parameterize`` then says the mesh is not a disk).
 
     Examples
     --------

@@ -22,7 +22,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from ._validate import as_faces, as_vertices
-from .operators import DegenerateFaceWarning, _exponent
+from .operators import DegenerateFaceWarning, _to_unit
 
 __all__ = ["uniform_weights", "mean_value_weights", "intrinsic_delaunay_cotangent_weights"]
 
@@ -144,8 +144,8 @@ def mean_value_weights(V, F):
     V = as_vertices(V)
     F = as_faces(F, len(V))
     # On a unit-size copy (a power of two, exact): W(2**e X) = W(X) / 2**e.
-    ev = _exponent(V)
-    P = np.ldexp(V, -ev)[F]  # (m, 3, 3)
+    Vs, ev = _to_unit(V, F)
+    P = Vs[F]  # (m, 3, 3)
     rows, cols, vals = [], [], []
     half_tan = np.empty(F.shape)
     longest2 = np.zeros(len(F))
@@ -313,8 +313,7 @@ def intrinsic_delaunay_cotangent_weights(V, F, *, return_triangulation=False):
     # Lengths of a unit-size copy (a power of two, exact): Heron's formula
     # squares them twice, which overflowed or underflowed past 1e+-77; the
     # cotangents do not depend on the scale, the lengths are scaled back.
-    ev = _exponent(V)
-    V = np.ldexp(V, -ev)
+    V, ev = _to_unit(V, F)
     # Halfedge h = 3 f + k is the edge of face f opposite its corner k,
     # running F[f, k+1] -> F[f, k+2].
     tail = F[:, [1, 2, 0]].ravel()

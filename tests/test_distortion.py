@@ -399,3 +399,38 @@ def test_collapsed_uv_faces_leave_the_normalisation_exact():
     assert s["stretch_l2_mesh"] >= 1.0
     assert d.area[1] == pytest.approx(1.0, abs=1e-15)  # the only good face sets the scale
     assert d.scale == pytest.approx(np.sqrt(abs(d.area_uv[1]) / d.area_3d[1]))
+
+
+@pytest.mark.parametrize("far", [1e160, 1e300])
+def test_a_far_vertex_in_no_face_changes_nothing(far):
+    """The power of two that brings V and UV to unit size came from every
+    row, unused ones too: one vertex in no face at 1e160 pushed every face
+    into subnormals (areas 0.998 instead of 1, or 'UV collapses every face',
+    'every face has zero area', every face of zero area in check_mesh,
+    wrong cotangents)."""
+    V, F = nt.load_mesh("nefertiti")
+    B = nt.boundary_loop(F)
+    UV = nt.harmonic_map(nt.laplacian(nt.cotangent_weights(V, F)), B, nt.map_to_square(V, B))
+    ref = nt.distortion(V, F, UV)
+    V2, UV2 = np.vstack([V, [far, 0, 0]]), np.vstack([UV, [far, 0]])
+    D = nt.distortion(V2, F, UV2)
+    np.testing.assert_allclose(D.area, ref.area, rtol=1e-12)
+    np.testing.assert_allclose(D.conformal, ref.conformal, rtol=1e-12)
+    assert "zero_area_faces" not in nt.check_mesh(V2, F, disk=False)
+    W = nt.cotangent_weights(V2, F)[: len(V), : len(V)]
+    np.testing.assert_allclose(W.toarray(), nt.cotangent_weights(V, F).toarray(), atol=1e-12)
+    for weights in (nt.mean_value_weights, nt.intrinsic_delaunay_cotangent_weights):
+        W = weights(V2, F)[: len(V), : len(V)]
+        np.testing.assert_allclose(W.toarray(), weights(V, F).toarray(), atol=1e-10)
+
+
+def test_stretched_faces_keep_sigma1_sigma2_equal_to_the_area_ratio():
+    """sigma2 = |conf - anti| cancelled: 7.6e-6 off for diag(5e5, 2e-6)."""
+    V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0]])
+    F = np.array([[0, 1, 2]])
+    c, s = np.cos(0.3), np.sin(0.3)
+    A = np.array([[c, -s], [s, c]]) @ np.diag([5e5, 2e-6])
+    D = nt.distortion(V, F, V[:, :2] @ A.T)
+    assert D.sigma1[0] == pytest.approx(5e5, rel=1e-12)
+    assert D.sigma2[0] == pytest.approx(2e-6, rel=1e-9)
+    assert D.area[0] == pytest.approx(1.0, rel=1e-12)  # one face: exactly the mean

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 import nt_toolbox as nt
+from conftest import grid_mesh
 from _meshes import fan, grid_disk, tetrahedron
 
 DATA = os.environ.get("NT_TOOLBOX_DATA")
@@ -275,3 +276,30 @@ def test_edge_groups_without_packing():
         k = key[h]
         assert np.all(np.diff(k) >= 0)  # sorted by edge ...
         np.testing.assert_array_equal(first[1:-1], k[1:] != k[:-1])  # ... and split by edge
+
+
+def test_edges_of_vertex_indices_past_3e9():
+    """min * n + max overflowed int64: negative indices, silently."""
+    F = np.array([[3_000_000_000, 3_000_000_001, 4_000_000_000]])
+    E = nt.edges(F)
+    assert E.tolist() == [[3_000_000_000, 3_000_000_001], [3_000_000_000, 4_000_000_000],
+                          [3_000_000_001, 4_000_000_000]]
+
+
+def test_boundary_loop_does_not_check_connectivity_as_documented():
+    """A disk plus a torus has one loop and characteristic 1: the disk's
+    loop comes back (connectivity would cost half the rest); check_mesh
+    and parameterize say it is not a disk."""
+    V, F = grid_mesh(4)
+    k = 6
+    a, b = np.meshgrid(np.arange(k), np.arange(k), indexing="ij")
+    t, p = 2 * np.pi * a.ravel() / k, 2 * np.pi * b.ravel() / k
+    T = np.column_stack([(3 + np.cos(p)) * np.cos(t), (3 + np.cos(p)) * np.sin(t), np.sin(p)])
+    i = lambda x, y: (x % k) * k + (y % k)  # noqa: E731
+    G = np.array([[i(x, y), i(x + 1, y), i(x + 1, y + 1)] for x in range(k) for y in range(k)]
+                 + [[i(x, y), i(x + 1, y + 1), i(x, y + 1)] for x in range(k) for y in range(k)])
+    V2, F2 = np.vstack([V, T + 20]), np.vstack([F, G + len(V)])
+    np.testing.assert_array_equal(nt.boundary_loop(F2), nt.boundary_loop(F))
+    assert nt.check_mesh(V2, F2)["several_components"].count == 2
+    with pytest.raises(ValueError, match="got 2 connected pieces"):
+        nt.parameterize(V2, F2)
