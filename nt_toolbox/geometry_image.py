@@ -56,6 +56,8 @@ def _check_size(size, name="size"):
 
 def vertex_normals(V, F):
     """Area-weighted unit vertex normals (zero for a vertex of degenerate faces only)."""
+    V = as_vertices(V)
+    F = as_faces(F, len(V))
     N = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])
     VN = np.zeros_like(V)
     for k in range(3):
@@ -106,8 +108,9 @@ def geometry_image(V, F, UV, size, *, normals=False, fill="nearest"):
     Raises
     ------
     ValueError
-        Bad arrays, ``size < 2``, an unknown ``fill``, or a ``UV`` that covers
-        no sample at all.
+        Bad arrays, ``size < 2``, an unknown ``fill``, a ``UV`` outside the
+        unit square (beyond rounding; rescale a disk map first), or one that
+        covers no sample at all.
     TypeError
         ``size`` not an integer.
 
@@ -121,8 +124,10 @@ def geometry_image(V, F, UV, size, *, normals=False, fill="nearest"):
     The triangles of ``UV`` are rasterized (:func:`nt_toolbox.render.rasterize`)
     at the sample points and the positions interpolated with the barycentric
     coordinates (:func:`nt_toolbox.render.interpolate`), vectorized over
-    faces. Where triangles of ``UV`` overlap (a fold-over), the one of lowest
-    index wins.
+    faces. Where triangles of ``UV`` overlap (a shared edge, a fold-over),
+    the best-shaped one wins (largest area over longest edge squared; the
+    lowest index among equals): a sliver's barycentric coordinates are
+    mostly rounding.
 
     References
     ----------
@@ -148,15 +153,35 @@ def geometry_image(V, F, UV, size, *, normals=False, fill="nearest"):
     size = _check_size(size)
     if fill not in _FILLS:
         raise ValueError(f"fill must be one of {sorted(_FILLS)}; got {fill!r}")
-    # all at depth 0: where triangles overlap, the rasterizer keeps the lowest index
+    used = np.unique(F)
+    lo, hi = UV[used].min(0), UV[used].max(0)
+    if lo.min() < -1e-9 or hi.max() > 1 + 1e-9:
+        # a disk map in [-1, 1]^2 gave a quarter of the surface, silently
+        raise ValueError(
+            "UV must lie in the unit square [0, 1]^2 (rescale it first, e.g. "
+            f"(UV + 1) / 2 for a disk map); got UV in [{lo[0]:g}, {hi[0]:g}] x "
+            f"[{lo[1]:g}, {hi[1]:g}]"
+        )
+    # All at depth 0: where triangles overlap (a shared edge, a fold), the
+    # rasterizer keeps the lowest index; the faces go in order of their
+    # shape, fattest first, so that a UV sliver (whose barycentric
+    # coordinates are rounding) never wins a sample that a well-shaped face
+    # also covers (it put samples 0.84 away from their parameter point).
     P = np.column_stack([_grid_pixels(UV, size), np.zeros(len(V))])
-    face, bary = rasterize(P, F, (size, size))
+    T = P[F, :2]
+    e1, e2 = T[:, 1] - T[:, 0], T[:, 2] - T[:, 0]
+    double_area = np.abs(e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0])
+    longest2 = np.max([np.einsum("ij,ij->i", e, e) for e in (e1, e2, T[:, 2] - T[:, 1])], axis=0)
+    shape = double_area / np.where(longest2 > 0, longest2, 1.0)
+    order = np.argsort(-shape, kind="stable")
+    face, bary = rasterize(P, F[order], (size, size))
+    face = np.where(face >= 0, order[np.maximum(face, 0)], -1)
     hit = face >= 0
     if not hit.any():
-        lo, hi = UV.min(0), UV.max(0)
         raise ValueError(
-            "UV covers no sample of the unit square; expected a parameterization "
-            f"onto [0, 1]^2, got UV in [{lo[0]:g}, {hi[0]:g}] x [{lo[1]:g}, {hi[1]:g}]"
+            f"UV covers no sample of the {size} x {size} grid: its triangles fall "
+            f"between the samples (UV in [{lo[0]:g}, {hi[0]:g}] x [{lo[1]:g}, {hi[1]:g}]); "
+            "take a larger size"
         )
     values = V if not normals else np.hstack([V, vertex_normals(V, F)])
     out = interpolate(face, bary, F, values)
@@ -183,6 +208,7 @@ def grid_faces(rows, cols):
     geometry image (``v`` up the rows), with the diagonal from top-left to
     bottom-right.
     """
+    rows, cols = _check_size(rows, "rows"), _check_size(cols, "cols")
     r, c = np.meshgrid(np.arange(rows - 1), np.arange(cols - 1), indexing="ij")
     a = (r * cols + c).ravel()
     b = a + 1

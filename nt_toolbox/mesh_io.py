@@ -486,6 +486,9 @@ def atomic_write_files(items):
     items : list of (path, bytes)
     """
     staged = []
+    for path, _ in items:  # what a rename would refuse, before anything is written
+        if Path(path).is_dir():
+            raise IsADirectoryError(f"cannot write {path}: it is a folder")
     try:
         for path, data in items:
             path = Path(path)

@@ -4,6 +4,7 @@ meshio and nt_toolbox.read_mesh."""
 import numpy as np
 import pytest
 
+import nt_toolbox as nt
 from nt_toolbox import read_mesh
 from nt_toolbox.export import encode_png, write_textured_obj
 
@@ -124,3 +125,18 @@ def test_errors(tmp_path, square, kwargs, error, match):
     with pytest.raises(error, match=match):
         write_textured_obj(args.pop("path"), args.pop("V"), args.pop("F"), args.pop("UV"),
                            args.pop("texture"), **args)
+
+
+def test_a_folder_in_the_way_changes_nothing(tmp_path):
+    """The renames come last: a destination that is a folder failed the OBJ's
+    rename after the PNG and MTL had replaced the previous ones."""
+    V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0]])
+    F = np.array([[0, 1, 2]])
+    nt.write_textured_obj(tmp_path / "m.obj", V, F, V[:, :2], np.zeros((2, 2)))
+    before = {p.name: p.read_bytes() for p in tmp_path.iterdir()}
+    (tmp_path / "m.obj").unlink()
+    (tmp_path / "m.obj").mkdir()
+    before.pop("m.obj")
+    with pytest.raises(IsADirectoryError, match="it is a folder"):
+        nt.write_textured_obj(tmp_path / "m.obj", V, F, V[:, :2], np.ones((2, 2)))
+    assert {p.name: p.read_bytes() for p in tmp_path.iterdir() if p.is_file()} == before

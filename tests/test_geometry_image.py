@@ -160,7 +160,9 @@ def test_surface_distance_is_symmetric_and_seeded():
         (lambda V, F, UV: geometry_image(V, F, UV, 4.0), TypeError, "size must be an integer; got float"),
         (lambda V, F, UV: geometry_image(V, F, UV, 4, fill="zero"), ValueError, "fill must be one of"),
         (lambda V, F, UV: geometry_image(V, F, UV[:-1], 4), ValueError, "UV must have one row per vertex"),
-        (lambda V, F, UV: geometry_image(V, F, UV + 5, 4), ValueError, "UV covers no sample"),
+        (lambda V, F, UV: geometry_image(V, F, UV + 5, 4), ValueError, "UV must lie in the unit square"),
+        (lambda V, F, UV: geometry_image(V, F, UV * 0.1 + 0.45, 2), ValueError,
+         "UV covers no sample of the 2 x 2 grid.*take a larger size"),
         (lambda V, F, UV: mesh_from_geometry_image(np.zeros((4, 4, 2))), ValueError, r"G must have shape \(h, w, 3\)"),
         (lambda V, F, UV: mesh_from_geometry_image(np.zeros((1, 4, 3))), ValueError, "h, w >= 2"),
         (lambda V, F, UV: mesh_from_geometry_image(np.zeros((2, 2, 3), dtype=object)), TypeError, "G must hold real numbers"),
@@ -196,3 +198,38 @@ def test_uv_slivers_give_points_on_the_surface():
         face, bary = rasterize(P, F, (s, s))
         hit = face >= 0
         assert bary[hit].min() >= 0 and np.allclose(bary[hit].sum(axis=1), 1)
+
+
+def test_slivers_never_win_a_sample_of_a_well_shaped_face():
+    """On the shared edge, the sliver's barycentric coordinates are rounding:
+    it won the samples (lowest index) and put them up to 0.84 away from
+    their parameter point. The best-shaped face wins now."""
+    rng = np.random.default_rng(1)
+    s = 16
+    F = np.array([[4, 5, 6], [0, 1, 2], [0, 2, 3]])
+    r, c = np.mgrid[0:s, 0:s]
+    expect = np.stack([c / (s - 1), 1 - r / (s - 1)], axis=-1)
+    for _ in range(100):
+        t = np.sort(rng.random(3))
+        V = np.array([[0.0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0],
+                      [t[0], t[0], 0], [t[1], t[1], 0], [t[2], t[2], 0]])
+        G = nt.geometry_image(V, F, V[:, :2], s)
+        np.testing.assert_allclose(G[..., :2], expect, atol=1e-12)
+
+
+def test_uv_outside_the_unit_square_is_refused():
+    """A disk map in [-1, 1]^2 gave a quarter of the surface, silently."""
+    V, F = nt.load_mesh("nefertiti")
+    UV = nt.parameterize(V, F, boundary="circle")
+    with pytest.raises(ValueError, match=r"UV must lie in the unit square .*\(UV \+ 1\) / 2"):
+        nt.geometry_image(V, F, UV, 16)
+    assert nt.geometry_image(V, F, (UV + 1) / 2, 16).shape == (16, 16, 3)
+
+
+def test_grid_faces_and_vertex_normals_check_their_arguments():
+    with pytest.raises(TypeError, match="rows must be an integer"):
+        grid_faces(2.5, 3)
+    with pytest.raises(ValueError, match="cols must be at least 2"):
+        grid_faces(3, -2)
+    with pytest.raises(ValueError, match="F"):
+        vertex_normals(np.zeros((3, 3)), np.array([[0, 1, 5]]))
