@@ -387,11 +387,13 @@ class TexturedView:
             raise ValueError(f"texture must have shape (h, w), (h, w, 1) or (h, w, c >= 3); "
                              f"got {np.shape(texture)}")
         tex = tex[..., : min(tex.shape[2], 3)]
-        if not np.all(np.isfinite(tex)):
-            raise ValueError("texture must have finite values; got NaN or infinity")
-        tex = np.clip(tex, 0, 1)  # as documented: the texture, before interpolation
         h, w = tex.shape[:2]
         pad = _pad_edges(tex)
+        # clipped as documented, the texture before its interpolation: on the
+        # float32 copy, in place (the slider re-renders with every move)
+        np.clip(pad, 0, 1, out=pad)
+        if np.isnan(pad.sum()):
+            raise ValueError("texture must not hold NaN")
         # texture coordinates are affine over a face: interpolate (row, col) directly
         RC = self._coefficients(uv_to_pixel(UV, tex.shape))
         cols = np.empty((len(pad), len(self._face)), dtype=np.float32)

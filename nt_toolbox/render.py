@@ -12,7 +12,7 @@ scatter-min of integer keys (depth, then face) into the depth buffer.
 
 import numpy as np
 
-from ._validate import as_faces, as_vertices
+from ._validate import as_faces
 
 __all__ = ["rasterize", "interpolate", "view_matrix"]
 
@@ -222,8 +222,12 @@ def rasterize(P, F, shape):
     the faces (a GPU's has 2**24); among faces at the same level the lowest
     index wins.
     """
-    P = as_vertices(P, "P")  # finite (n, 3): an infinite corner covered the whole image
+    P = np.asarray(P, dtype=np.float64)
+    if P.ndim != 2 or P.shape[1] != 3:
+        raise ValueError(f"P must have shape (n, 3) of (col, row, depth); got {P.shape}")
     F = as_faces(F, len(P))
+    if not np.all(np.isfinite(P[F])):  # an infinite corner covered the whole image
+        raise ValueError("P must be finite at the corners of the faces; got NaN or inf")
     h, w = int(shape[0]), int(shape[1])
     face = _nearest_faces(P, F, h, w)
     bary = np.zeros((h * w, 3))

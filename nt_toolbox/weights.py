@@ -338,9 +338,13 @@ def intrinsic_delaunay_cotangent_weights(V, F, *, return_triangulation=False):
     # A face flat to rounding (lengths alone cannot tell a height of 1e-9
     # over a base of 0.25 from none) has an angle of pi opposite its longest
     # edge, cotangent -inf: that edge is flipped first (as cot_at says).
+    # (Only with three edges of nonzero length: a face with coincident
+    # corners keeps weight 0, as its flip would need a base of length 0.)
+    flat &= lengths.min(axis=1) > 0
     if flat.any():
-        cot[flat] = np.where(lengths[flat] >= lengths[flat].max(axis=1, keepdims=True),
-                             -np.inf, np.inf)
+        rows = np.flatnonzero(flat)
+        cot[rows] = np.inf
+        cot[rows, np.argmax(lengths[rows], axis=1)] = -np.inf  # one edge, the first longest
     cotf = cot.ravel()
     interior = np.flatnonzero((twin > np.arange(3 * m)))
     finite = np.abs(cotf[np.isfinite(cotf)])
@@ -358,8 +362,10 @@ def intrinsic_delaunay_cotangent_weights(V, F, *, return_triangulation=False):
         a, b, c = L[3 * f + k], L[3 * f + (k + 1) % 3], L[3 * f + (k + 2) % 3]
         z, y, x = sorted((a, b, c))  # Kahan's stable Heron, x >= y >= z
         s2 = (x + (y + z)) * (z - (x - y)) * (z + (x - y)) * (x + (y - z))
-        if s2 <= 4e-24 * x**4:  # flat: pi opposite the longest edge, 0 at the others
-            return -np.inf if a >= x else np.inf
+        if s2 <= 4e-24 * x**4:  # flat: pi opposite the (first) longest edge, 0 at the others
+            if z > 0 and int(np.argmax(L[3 * f:3 * f + 3])) == k:
+                return -np.inf
+            return np.inf
         return (b * b + c * c - a * a) / np.sqrt(s2)
 
     flips = 0

@@ -170,7 +170,7 @@ def test_textured_view_background_and_texture_values():
     # "Floats in [0, 1] (clipped)": the texture, before its interpolation
     np.testing.assert_array_equal(view.render(UV, tex), view.render(UV, np.clip(tex, 0, 1)))
     tex[3, 3, 0] = np.nan
-    with pytest.raises(ValueError, match="texture must have finite values"):
+    with pytest.raises(ValueError, match="texture must not hold NaN"):
         view.render(UV, tex)
 
 

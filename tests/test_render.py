@@ -270,3 +270,5 @@ def test_rasterize_checks_its_positions():
         nt.render.rasterize(Q, F, (8, 8))
     with pytest.raises(ValueError, match="P"):
         nt.render.rasterize(P[:, :2], F, (8, 8))
+    # a row that no face uses may hold anything
+    assert (nt.render.rasterize(np.vstack([P, [np.nan] * 3]), F, (8, 8))[0] == 0).sum() > 0

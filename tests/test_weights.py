@@ -236,3 +236,24 @@ def test_uniform_weights_of_a_face_repeating_a_vertex_have_no_diagonal():
     W = nt.uniform_weights(np.array([[0, 1, 2], [1, 3, 2], [1, 1, 3]]))
     assert not np.any(W.diagonal())
     assert W[1, 3] == 1 and W[3, 1] == 1
+
+
+@pytest.mark.parametrize("case", ["point", "edge"])
+def test_intrinsic_delaunay_with_coincident_vertices(case):
+    """A face with coincident corners keeps weight 0, as before the flat-face
+    flips: marking all its longest edges flipped them onto a base of length
+    0 (NaN lengths, or a vertex left with no weight)."""
+    Q, F = _grid_with_a_thin_triangle(0.3)
+    V = np.column_stack([Q, np.zeros(len(Q))])
+    if case == "point":
+        f = F[8]
+        V[f[1]] = V[f[2]] = V[f[0]]
+    else:
+        V[6] = V[1]  # the edge (1, 6) of length 0
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", nt.DegenerateFaceWarning)
+        W = nt.intrinsic_delaunay_cotangent_weights(V, F)
+    assert np.all(np.isfinite(W.data))
+    B = nt.boundary_loop(F)
+    UV = nt.harmonic_map(nt.laplacian(W), B, nt.map_to_circle(V, B))
+    assert np.all(np.isfinite(UV))
