@@ -172,21 +172,28 @@ def _nearest_faces(P, F, h, w):
     return best
 
 
-def _barycentric(G, f, px, py):
+def _barycentric(G, corner0, f, px, py):
     """Barycentric coordinates (k, 3) of the pixel centres (px, py) in faces f.
 
-    From the same affine functions ``G`` as the inside test of
-    :func:`_nearest_faces`, so that the coordinates of a pixel it kept are
-    >= -1e-9 whatever the shape of the face; then clipped at 0 and divided
+    From the gradients of the same affine functions ``G`` as the inside
+    test of :func:`_nearest_faces` (taken from the face's corner 0, where the
+    coordinates are exactly (1, 0, 0)), so that the coordinates of a pixel
+    it kept are >= -1e-9 up to rounding whatever the shape of the face; then
+    clipped at 0 and divided
     by their sum, which rounding takes away from 1 on a face that is
     degenerate up to rounding (a formula of its own made such a face's
     coordinates reach -1 and 2, a point off the surface); the centroid
     where all three round to zero or below.
     """
+    # relative to the face's corner 0, where the coordinates are (1, 0, 0)
+    # exactly: the constant terms of G cancel for a small face far from
+    # pixel (0, 0) (2.8e-4 off for faces of 1e-3 pixel at (3000, 3000))
+    dx = px - np.take(corner0[:, 0], f)
+    dy = py - np.take(corner0[:, 1], f)
     lam = np.empty((len(f), 3))
     for k in range(3):
-        lam[:, k] = np.take(G[:, k, 0], f) * px + np.take(G[:, k, 1], f) * py
-        lam[:, k] += np.take(G[:, k, 2], f)
+        lam[:, k] = np.take(G[:, k, 0], f) * dx + np.take(G[:, k, 1], f) * dy
+    lam[:, 0] += 1.0
     np.maximum(lam, 0.0, out=lam)
     total = lam.sum(axis=1, keepdims=True)
     lost = ~(total[:, 0] > 0)  # all three rounded to <= 0: the centroid
@@ -233,7 +240,8 @@ def rasterize(P, F, shape):
     bary = np.zeros((h * w, 3))
     hit = np.flatnonzero(face >= 0)
     py, px = np.divmod(hit, w)
-    bary[hit] = _barycentric(_edge_functions(P[F])[1], face[hit], px, py)
+    T = P[F]
+    bary[hit] = _barycentric(_edge_functions(T)[1], T[:, 0, :2], face[hit], px, py)
     return face.reshape(h, w), bary.reshape(h, w, 3)
 
 

@@ -272,3 +272,18 @@ def test_rasterize_checks_its_positions():
         nt.render.rasterize(P[:, :2], F, (8, 8))
     # a row that no face uses may hold anything
     assert (nt.render.rasterize(np.vstack([P, [np.nan] * 3]), F, (8, 8))[0] == 0).sum() > 0
+
+
+def test_barycentric_coordinates_of_small_faces_far_from_the_origin():
+    """Taken from corner 0: the constant terms of the edge functions cancel
+    for a face of 1e-3 pixel at (3000, 3000) (coordinates 2.8e-4 off)."""
+    from nt_toolbox.render import _barycentric, _edge_functions
+
+    rng = np.random.default_rng(0)
+    T = 3000.0 + rng.random((50, 1, 2)) + 1e-3 * rng.random((50, 3, 2))
+    T3 = np.concatenate([T, np.zeros((50, 3, 1))], axis=2)
+    lam = rng.dirichlet([1, 1, 1], 50)
+    p = np.einsum("fk,fkd->fd", lam, T)
+    got = _barycentric(_edge_functions(T3)[1], T[:, 0], np.arange(50), p[:, 0], p[:, 1])
+    np.testing.assert_allclose(np.einsum("fk,fkd->fd", got, T), p, atol=1e-9)
+    np.testing.assert_allclose(got, lam, atol=1e-6)
