@@ -138,7 +138,7 @@ def _top_cut(indptr, indices, full, Xt, bins=1024, balance=(0.4, 0.6)):
     return None if best is None else best[1:]
 
 
-def geometric_ordering(indptr, indices, X):
+def geometric_ordering(indptr, indices, X, *, max_separator=None):
     """Nested-dissection order of a structurally symmetric sparse matrix.
 
     Parameters
@@ -148,12 +148,22 @@ def geometric_ordering(indptr, indices, X):
         symmetric; the diagonal is ignored.
     X : (n, d) float array
         A position for every row, e.g. the vertices of a mesh.
+    max_separator : int, optional
+        Return None instead of an order when the positions do not separate
+        the graph: all at one point, or no plane across an axis leaving 40 to
+        60% of the rows on each side with at most this many in its
+        separator. Positions on a line or at a few points, unrelated to the
+        graph, give separators of half the rows and a factorization that
+        fills like a dense one (13.8 s instead of 0.3 s for PARDISO at 18k
+        vertices, minutes for SuperLU and CHOLMOD); a surface mesh's best
+        plane cuts about ``sqrt(n)`` rows (548 at 288k vertices).
 
     Returns
     -------
-    order : (n,) int64 array
+    order : (n,) int64 array, or None
         A permutation: ``order[k]`` is the row eliminated ``k``-th
-        (``A[order][:, order]`` is the reordered matrix).
+        (``A[order][:, order]`` is the reordered matrix). None only with
+        ``max_separator``, as above.
     """
     n = len(X)
     X = np.asarray(X, dtype=np.float64)
@@ -165,7 +175,7 @@ def geometric_ordering(indptr, indices, X):
     # C-ordered (n, 3) array are strided, 5 to 10x slower (0.1 s at 1.15M).
     Xt = np.ascontiguousarray(X.T)
     if n < 2 or not np.all(np.isfinite(Xt)):
-        return np.arange(n, dtype=np.int64)
+        return np.arange(n, dtype=np.int64) if max_separator is None or n < 2 else None
     top = float(np.abs(Xt).max())
     if not 2.0**-500 < top < 2.0**500:
         # Extents could overflow (a span past 1.8e308) or their cells
@@ -173,7 +183,7 @@ def geometric_ordering(indptr, indices, X):
         # exactly, and leaves the order unchanged.
         Xt = np.ldexp(Xt, -int(np.frexp(top)[1]))
     if not (Xt.max(axis=1) - Xt.min(axis=1)).max() > 0:
-        return np.arange(n, dtype=np.int64)
+        return np.arange(n, dtype=np.int64) if max_separator is None else None
     indptr = np.asarray(indptr)
     indices = np.asarray(indices)
     counts = np.diff(indptr)
@@ -181,6 +191,8 @@ def geometric_ordering(indptr, indices, X):
     code = _morton_codes(Xt)
     bits = int(code.max()).bit_length()
     cut = _top_cut(indptr, indices, full, Xt)
+    if max_separator is not None and (cut is None or np.count_nonzero(cut[1]) > max_separator):
+        return None
     if cut is not None:
         # One more bit above the Morton code, the side of the cut; the cut's
         # separator gets the largest code, so that no edge to it counts below.

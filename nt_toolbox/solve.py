@@ -132,7 +132,12 @@ def available_solvers():
 
 
 def _is_symmetric(A, rtol=1e-12):
-    """Whether the CSR matrix ``A`` equals its transpose to ``rtol * max|A|``.
+    """Whether the CSR matrix ``A`` equals its transpose, entry by entry, to
+    ``rtol`` times the larger of ``|a_ij|`` and ``|a_ji|``.
+
+    (Relative to ``max|A|``, weights of 1e-5 that differ by 1e-7 of their
+    size beside weights of 1e8 passed for symmetric: a Cholesky then solved
+    another matrix, 4.7e-7 off, silently.)
 
     With sorted indices and the same pattern as its transpose (every mesh
     Laplacian), the two CSR structures are compared array to array, in
@@ -145,14 +150,18 @@ def _is_symmetric(A, rtol=1e-12):
         if np.array_equal(A.indptr, T.indptr) and np.array_equal(A.indices, T.indices):
             if not A.nnz:
                 return True
+            if np.array_equal(A.data, T.data):  # exactly (the package's Laplacians)
+                return True
+            bound = np.maximum(np.abs(A.data), np.abs(T.data))
+            bound *= rtol
             d = np.subtract(T.data, A.data, out=T.data)
-            scale = max(float(A.data.max()), -float(A.data.min()), 1e-300)
-            return max(float(d.max()), -float(d.min())) <= rtol * scale
+            np.abs(d, out=d)
+            return bool(np.all(d <= bound))
     D = A - A.T
     if D.nnz == 0:
         return True
-    scale = abs(A).max()
-    return abs(D).max() <= rtol * max(scale, 1e-300)
+    bound = abs(A).maximum(abs(A.T)) * rtol
+    return float((abs(D) - bound).max()) <= 0.0
 
 
 class _NotPositiveDefinite(Exception):
@@ -760,8 +769,12 @@ class HarmonicSolver:
         if X is not None and (spd_candidate or solver == "pardiso"):
             # SuperLU's LU of a non-symmetric block pivots: COLAMD stays.
             start = time.perf_counter()
-            order = geometric_ordering(A.indptr, A.indices, X)
-            self.ordering, self.ordering_seconds = "geometric", time.perf_counter() - start
+            # (None when the positions do not separate the graph: the
+            # backend's own order then)
+            order = geometric_ordering(A.indptr, A.indices, X,
+                                       max_separator=8 * int(np.sqrt(A.shape[0])) + 64)
+            if order is not None:
+                self.ordering, self.ordering_seconds = "geometric", time.perf_counter() - start
         self.solver = solver
         if solver == "cholmod":
             try:

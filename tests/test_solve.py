@@ -534,3 +534,44 @@ def test_harmonic_map_z_and_amg_errors(nefertiti):
     require("amg")
     with pytest.raises(ValueError, match="solver='amg' needs a positive definite interior block"):
         nt.HarmonicSolver(-L, B, solver="amg")
+
+
+def test_asymmetry_of_small_entries_beside_large_ones_is_seen():
+    """Symmetry was judged against max|A|: weights of 1e-5 differing by
+    1e-7 of their size beside weights of 1e8 passed, and a Cholesky solved
+    another matrix (4.7e-7 off, silently)."""
+    V, F = grid(12)
+    B = nt.boundary_loop(F)
+    E = nt.edges(F)
+    rng = np.random.default_rng(0)
+    w = np.where(rng.random(len(E)) < 0.5, 1e8, 1e-5)
+    back = np.where(w < 1, w * (1 + 1e-7 * rng.random(len(E))), w)  # w_ji != w_ij, slightly
+    W = sp.coo_array((np.r_[w, back], (np.r_[E[:, 0], E[:, 1]], np.r_[E[:, 1], E[:, 0]])),
+                     shape=(len(V), len(V))).tocsr()
+    L = nt.laplacian(W)
+    assert not nt_solve._is_symmetric(sp.csr_array(L))
+    Z = nt.map_to_circle(V, B)
+    free = np.setdiff1d(np.arange(len(V)), B)
+    ref = sp.linalg.spsolve(sp.csc_array(L[free][:, free]), -(L[free][:, B] @ Z))
+    for solver in ("auto", "superlu") + (("pardiso",) if "pardiso" in nt.available_solvers() else ()):
+        Y = nt.HarmonicSolver(L, B, solver=solver).solve(Z)
+        np.testing.assert_allclose(Y[free], ref, rtol=0, atol=1e-10)
+
+
+def test_positions_that_do_not_separate_the_graph_fall_back_to_the_solver_order():
+    """All at one point, or on a line unrelated to the graph: the geometric
+    order filled like a dense matrix (13.8 s instead of 0.3 s for PARDISO at
+    18k vertices); the backend's own order is taken instead."""
+    V, F = grid(30)
+    p = np.random.default_rng(0).permutation(len(V))
+    V, F = V[p], np.argsort(p)[F]
+    B = nt.boundary_loop(F)
+    L = nt.laplacian(nt.cotangent_weights(V, F))
+    Z = nt.map_to_circle(V, B)
+    ref = nt.HarmonicSolver(L, B, V=V, ordering="geometric").solve(Z)
+    line = np.c_[np.arange(len(V), dtype=float), np.zeros((len(V), 2))]
+    for X in (np.zeros_like(V), line):
+        S = nt.HarmonicSolver(L, B, V=X, ordering="geometric")
+        assert S.ordering == "solver"
+        np.testing.assert_allclose(S.solve(Z), ref, atol=1e-10)
+    assert nt.HarmonicSolver(L, B, V=V, ordering="geometric").ordering == "geometric"
