@@ -229,8 +229,15 @@ class _MixedPrecision:
             C = sp.csc_matrix((np.ldexp(C.data, -self.scale), C.indices, C.indptr), shape=C.shape)
         self.lu32 = _splu_spd(C, np.float32)
         self.lu64 = None
+        # solves from several threads take turns: the switch to float64
+        # replaces the factors one of them may be using
+        self._lock = threading.Lock()
 
     def __call__(self, rhs):
+        with self._lock:
+            return self._call(rhs)
+
+    def _call(self, rhs):
         if rhs.size == 0:
             return np.zeros(rhs.shape)
         if self.lu64 is not None:
