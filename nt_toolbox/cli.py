@@ -366,9 +366,9 @@ def _load_mesh(spec):
 
     path = Path(spec)
     if path.is_file():
-        return read_mesh(path), path.stem
+        return read_mesh(path)
     if spec in dataset_names()["meshes"]:
-        return load_mesh(spec), spec
+        return load_mesh(spec)
     if path.suffix.lower() in {".off", ".obj"} or os.sep in spec:
         raise CLIError(f"no mesh file at {spec}")
     raise CLIError(
@@ -476,7 +476,7 @@ def _run(args, progress):
     name = _output_name(args)
     texture = _load_texture(args.texture)  # fail early, before the long steps
     with progress.step("read", f"reading {args.mesh}"):
-        (V, F), _ = _load_mesh(args.mesh)
+        V, F = _load_mesh(args.mesh)
     progress.say(f"{len(V)} vertices, {len(F)} faces")
 
     what = args.method + (f", {args.weights} weights" if args.weights else "")

@@ -382,10 +382,10 @@ def _pardiso_solver(mtype):
         del os.environ["PYPARDISO_MKL_RT"]
 
 
-def _pardiso_function(mtype):
+def _pardiso_function():
     """MKL's ``pardiso`` C function, from the library pypardiso loads."""
     if not _PARDISO_FN:
-        fn = _pardiso_solver(mtype).libmkl.pardiso
+        fn = _pardiso_solver(11).libmkl.pardiso
         i32 = ctypes.POINTER(ctypes.c_int32)
         fn.argtypes = [ctypes.POINTER(ctypes.c_int64)] + [i32] * 5 + [ctypes.c_void_p] \
             + [i32] * 6 + [ctypes.c_void_p] * 2 + [i32]
@@ -433,7 +433,7 @@ class _Pardiso:
     """
 
     def __init__(self, M, mtype, order=None):
-        fn = _pardiso_function(mtype)
+        fn = _pardiso_function()
         # PARDISO's handle, 64 pointers (MKL's wheels are 64-bit): zeros
         # before the first phase
         pt = np.zeros(64, dtype=np.int64)

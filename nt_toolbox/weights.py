@@ -22,7 +22,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from ._validate import as_faces, as_vertices
-from .operators import DegenerateFaceWarning, _to_unit
+from .operators import DegenerateFaceWarning, _double_areas, _to_unit
 
 __all__ = ["uniform_weights", "mean_value_weights", "intrinsic_delaunay_cotangent_weights"]
 
@@ -148,23 +148,18 @@ def mean_value_weights(V, F):
     P = Vs[F]  # (m, 3, 3)
     rows, cols, vals = [], [], []
     half_tan = np.empty(F.shape)
-    longest2 = np.zeros(len(F))
-    cross = None
     for k in range(3):
         u = P[:, (k + 1) % 3] - P[:, k]
         v = P[:, (k + 2) % 3] - P[:, k]
         nu, nv = np.linalg.norm(u, axis=1), np.linalg.norm(v, axis=1)
-        longest2 = np.maximum(longest2, nu * nu)
         cr = np.linalg.norm(np.cross(u, v), axis=1)
-        cross = cr if cross is None else np.minimum(cross, cr)
         dot = np.einsum("ij,ij->i", u, v)
         # tan(a/2) = sin a / (1 + cos a) = (1 - cos a) / sin a: the first
         # for acute corners, the second for obtuse ones (the first cancels
         # as a nears pi: 80% off at a height of 1e-8)
         with np.errstate(divide="ignore", invalid="ignore"):
             half_tan[:, k] = np.where(dot >= 0, cr / (nu * nv + dot), (nu * nv - dot) / cr)
-    # degenerate as for cotangent_weights: 2 area <= 1e-12 longest edge^2
-    bad = ~(cross > 1e-12 * longest2)
+    _, bad = _double_areas(P)  # degenerate as cotangent_weights judges it
     if bad.any():
         warnings.warn(
             f"{int(bad.sum())} of {len(F)} faces have zero area; they "
