@@ -78,7 +78,8 @@ def as_faces(F, n=None, name="F", *, check_range=True):
         raise ValueError(f"pass {name} with shape (m, 3); got {_shape(A)}{hint}")
     if A.shape[0] == 0:
         raise ValueError(f"{name} must hold at least one face; got shape {_shape(A)}")
-    if A.dtype == np.uint64 and A.size and A.max() > np.iinfo(np.int64).max:
+    if A.dtype.kind == "u" and A.size and int(A.max()) > np.iinfo(np.int64).max:
+        # (any byte order: '>u8' too, which casting would wrap to negatives)
         raise ValueError(f"{name} holds vertex index {int(A.max())}, out of range")
     A = np.ascontiguousarray(A, dtype=np.int64)
     if not check_range:
@@ -105,16 +106,28 @@ def as_index_array(B, n=None, name="B"):
         raise TypeError(f"{name} must be an integer index array; got dtype {A.dtype}")
     if A.ndim != 1:
         raise ValueError(f"{name} must be 1-D; got shape {_shape(A)}")
-    A = A.astype(np.int64, copy=False)
     if A.size:
-        if A.min() < 0 or (n is not None and A.max() >= n):
+        # The range is checked before the cast to int64, which would wrap
+        # unsigned indices past 2**63 to negative numbers in the message.
+        lo, hi = int(A.min()), int(A.max())
+        if lo < 0 or (n is not None and hi >= n) or hi > np.iinfo(np.int64).max:
             raise ValueError(
-                f"{name} holds indices in [{A.min()}, {A.max()}], out of range "
+                f"{name} holds indices in [{lo}, {hi}], out of range "
                 f"for {n} vertices"
             )
+    A = A.astype(np.int64, copy=False)
+    if A.size:
         if np.unique(A).size != A.size:
             raise ValueError(f"{name} must not repeat a vertex")
     return A
+
+
+def check_bool(value, name):
+    """Raise TypeError unless ``value`` is a bool (or numpy bool): a string
+    such as ``"False"`` is truthy and would do the opposite of what it says."""
+    if not isinstance(value, (bool, np.bool_)):
+        raise TypeError(f"{name} must be True or False; got {type(value).__name__} {value!r}")
+    return bool(value)
 
 
 def as_square_sparse(M, name):

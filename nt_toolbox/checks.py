@@ -26,7 +26,7 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.csgraph import connected_components
 
-from ._validate import as_faces, as_vertices
+from ._validate import as_faces, as_vertices, check_bool
 from .operators import _double_areas, _unit_scale
 from .topology import (
     _duplicate_faces,
@@ -226,6 +226,7 @@ def check_mesh(V, F, *, disk=True):
       - duplicate_faces: 1 face repeats the vertices of an earlier face (e.g. (0, 1))
       - unreferenced_vertices: 1 vertex is in no face (e.g. 3)
     """
+    disk = check_bool(disk, "disk")
     V = as_vertices(V, finite=False)
     A = np.asarray(F)
     if A.dtype == np.uint64 and A.size and A.max() > np.iinfo(np.int64).max:

@@ -14,7 +14,7 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from ._validate import as_faces, as_index_array, as_vertices
+from ._validate import as_faces, as_index_array, as_vertices, check_bool
 from .operators import _exponent, _to_unit, cotangent_weights, laplacian
 from .topology import boundary_loop, boundary_loops
 
@@ -411,6 +411,7 @@ def arap(V, F, *, init="lscm", iterations=100, tol=1e-6, return_energies=False):
     >>> round(arap_energy(V, F, UV), 10)
     0.0
     """
+    return_energies = check_bool(return_energies, "return_energies")
     V = as_vertices(V)
     F = as_faces(F, len(V))
     n = len(V)

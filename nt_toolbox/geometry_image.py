@@ -31,7 +31,7 @@ import numpy as np
 from scipy import ndimage
 from scipy.spatial import cKDTree
 
-from ._validate import as_faces, as_vertices
+from ._validate import as_faces, as_vertices, check_bool
 from .render import interpolate, rasterize
 
 __all__ = [
@@ -145,13 +145,14 @@ def geometry_image(V, F, UV, size, *, normals=False, fill="nearest"):
     >>> G[:, 0, 0]      # column 0 is its left side: u = 0
     array([0., 0., 0.])
     """
+    normals = check_bool(normals, "normals")
     V = as_vertices(V)
     F = as_faces(F, len(V))
     UV = as_vertices(UV, "UV", dim=2)
     if len(UV) != len(V):
         raise ValueError(f"UV must have one row per vertex ({len(V)}); got {len(UV)} rows")
     size = _check_size(size)
-    if fill not in _FILLS:
+    if not isinstance(fill, str) or fill not in _FILLS:
         raise ValueError(f"fill must be one of {sorted(_FILLS)}; got {fill!r}")
     used = np.unique(F)
     lo, hi = UV[used].min(0), UV[used].max(0)
@@ -261,7 +262,7 @@ def mesh_from_geometry_image(G):
             "NaN or inf (use geometry_image(..., fill='nearest'))"
         )
     h, w = A.shape[:2]
-    V = np.ascontiguousarray(A.reshape(-1, 3), dtype=np.float64)
+    V = np.array(A.reshape(-1, 3), dtype=np.float64)  # a copy, never a view of G
     return V, grid_faces(h, w)
 
 

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ._validate import as_faces, as_vertices
+from ._validate import as_faces, as_vertices, check_bool
 
 __all__ = ["read_mesh", "write_mesh"]
 
@@ -386,6 +386,7 @@ def read_mesh(path, *, return_uv=False):
     >>> V.shape, F.shape                   # doctest: +SKIP
     ((299, 3), (562, 3))
     """
+    return_uv = check_bool(return_uv, "return_uv")
     p = Path(os.fspath(path))
     reader = _READERS.get(p.suffix.lower())
     if reader is None:

@@ -11,7 +11,7 @@ import warnings
 
 import scipy.sparse as sp
 
-from ._validate import as_faces, as_vertices
+from ._validate import as_faces, as_square_sparse, as_vertices, check_bool
 from .boundary import map_to_circle, map_to_polygon, map_to_square
 from .distortion import distortion
 from .freeboundary import arap, lscm
@@ -71,8 +71,14 @@ def _weights(V, F, weights, clamp):
             raise ValueError(f"weights must have shape ({n}, {n}); got {weights.shape}")
         if clamp is not None:
             raise ValueError("clamp applies to weights='cotangent' only, not to a given matrix")
-        return weights, "given"
-    if not isinstance(weights, str) or weights not in _WEIGHTS:
+        # checked here, so that the messages name weights, not laplacian's W
+        return as_square_sparse(weights, "weights"), "given"
+    if not isinstance(weights, str):
+        raise TypeError(
+            f"weights must be one of {sorted(_WEIGHTS)} or a sparse (n, n) matrix; "
+            f"got {type(weights).__name__}"
+        )
+    if weights not in _WEIGHTS:
         raise ValueError(
             f"weights must be one of {sorted(_WEIGHTS)} or a sparse (n, n) matrix; got {weights!r}"
         )
@@ -211,6 +217,7 @@ def parameterize(V, F, *, method="harmonic", boundary=None, weights=None, on_fli
     >>> UV = nt.parameterize(V, F, method="mean_value", boundary="square")  # doctest: +SKIP
     >>> UV, info = nt.parameterize(V, F, on_flip="fallback", return_info=True)  # doctest: +SKIP
     """
+    return_info = check_bool(return_info, "return_info")
     start = time.perf_counter()
     V = as_vertices(V)
     F = as_faces(F, len(V))

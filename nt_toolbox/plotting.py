@@ -117,7 +117,10 @@ def plot_mesh(V, F, *, ax=None, elev=TOUR_VIEW["elev"], azim=TOUR_VIEW["azim"], 
     F = as_faces(F, len(V))
     ax = _axes(ax, "3d")
     if face_values is not None:
-        vals = np.asarray(face_values, dtype=np.float64)
+        vals = np.asarray(face_values)
+        if vals.dtype.kind not in "biuf":  # complex would lose its imaginary part
+            raise TypeError(f"face_values must hold real numbers; got dtype {vals.dtype}")
+        vals = vals.astype(np.float64, copy=False)
         if vals.shape != (len(F),):
             raise ValueError(
                 f"face_values must have one value per face, shape ({len(F)},); got {vals.shape}"
@@ -290,7 +293,9 @@ class TexturedView:
         if isinstance(zoom, bool) or not isinstance(zoom, (int, float, np.integer, np.floating)) \
                 or not (np.isfinite(zoom) and zoom > 0):
             raise ValueError(f"zoom must be a finite number > 0; got {zoom!r}")
-        self.F, self.n = F, len(V)
+        # a copy: render() reads F again, and the caller's array changed in
+        # place would no longer match the raster made here
+        self.F, self.n = F.copy(), len(V)
         self.size, self.supersample = int(size), int(supersample)
         self.background = _background(background)
         k = self.supersample
@@ -518,7 +523,7 @@ def _view(elev, azim):
 
 def _distortion_values(d, measure):
     """Per-face values of ``measure`` (angle error: worst corner, in degrees)."""
-    if measure not in _DISTORTION_STYLE:
+    if not isinstance(measure, str) or measure not in _DISTORTION_STYLE:
         raise ValueError(
             f"measure must be one of {sorted(_DISTORTION_STYLE)}; got {measure!r}"
         )
@@ -641,7 +646,7 @@ def plot_distortion(V, F, UV, *, measure="conformal", axes=None, elev=None, azim
 
     from .distortion import distortion
 
-    if measure not in _DISTORTION_STYLE:
+    if not isinstance(measure, str) or measure not in _DISTORTION_STYLE:
         raise ValueError(
             f"measure must be one of {sorted(_DISTORTION_STYLE)}; got {measure!r}"
         )
@@ -737,7 +742,7 @@ def plot_distortion_histogram(D, *, measure="conformal", ax=None, bins=40, color
     """
     from .distortion import Distortion
 
-    if measure not in _DISTORTION_STYLE:
+    if not isinstance(measure, str) or measure not in _DISTORTION_STYLE:
         raise ValueError(
             f"measure must be one of {sorted(_DISTORTION_STYLE)}; got {measure!r}"
         )

@@ -681,7 +681,10 @@ class HarmonicSolver:
         L = as_square_sparse(L, "L")
         n = L.shape[0]
         if V is not None:
-            planar = np.ndim(V) == 2 and np.shape(V)[1] == 2
+            try:
+                planar = np.ndim(V) == 2 and np.shape(V)[1] == 2
+            except ValueError:  # ragged: as_vertices says so, naming V
+                planar = False
             V = as_vertices(V, "V", dim=2 if planar else 3)
             if len(V) != n:
                 raise ValueError(
@@ -696,7 +699,11 @@ class HarmonicSolver:
         free[B] = False
         interior = np.flatnonzero(free)
         self.n = n
-        self.B = B
+        # A copy, read-only: the caller's array changed in place after the
+        # factorization would put Z on other rows than the solve expects.
+        self.B = B.copy()
+        self.B.flags.writeable = False
+        interior.flags.writeable = False
         self.interior = interior
         self.tol = float(tol)
         if not L.has_sorted_indices:

@@ -12,9 +12,12 @@ _MODES = {"edge": "nearest", "constant": "constant", "reflect": "mirror"}
 def _points(P, name, what="(row, col) points", finite=True):
     """A (k, 2) float array, or a TypeError/ValueError naming ``name``."""
     try:
-        A = np.asarray(P, dtype=np.float64)
+        A = np.asarray(P)
     except (TypeError, ValueError):
         raise TypeError(f"{name} must be a (k, 2) array of numbers") from None
+    if A.dtype.kind not in "iuf":  # complex (its imaginary part dropped), strings, objects
+        raise TypeError(f"{name} must be a (k, 2) array of real numbers; got dtype {A.dtype}")
+    A = A.astype(np.float64, copy=False)
     if A.ndim != 2 or A.shape[1] != 2:
         raise ValueError(f"pass {name} with shape (k, 2) of {what}; got {A.shape}")
     if finite and not np.all(np.isfinite(A)):
@@ -39,7 +42,7 @@ def fit_affine(src, dst, *, kind="affine"):
     t : (2,) float array
         The map is ``x -> A @ x + t``.
     """
-    if kind not in _KINDS:
+    if not isinstance(kind, str) or kind not in _KINDS:
         raise ValueError(f"kind must be one of {sorted(_KINDS)}; got {kind!r}")
     src, dst = _points(src, "src"), _points(dst, "dst")
     if len(src) != len(dst):
@@ -135,7 +138,7 @@ def image_similitude(image, src, dst, *, kind="affine", output_shape=None, mode=
         )
     if not (np.issubdtype(img.dtype, np.number) or img.dtype == bool):
         raise TypeError(f"image must be numeric; got dtype {img.dtype}")
-    if mode not in _MODES:
+    if not isinstance(mode, str) or mode not in _MODES:
         raise ValueError(f"mode must be one of {sorted(_MODES)}; got {mode!r}")
     A, t = fit_affine(src, dst, kind=kind)
     # singular relative to its own scale (a map scaled by 1e-7 is fine)
@@ -185,7 +188,11 @@ def uv_to_pixel(UV, shape):
 
 def _image_size(shape):
     """(h, w) from an image shape ``(h, w, ...)``, positive integers."""
-    if np.ndim(shape) != 1 or len(shape) < 2:
+    try:
+        flat = np.ndim(shape) == 1
+    except ValueError:  # ragged: numpy cannot even count the dimensions
+        flat = False
+    if not flat or len(shape) < 2:
         raise TypeError(f"shape must be an image shape (h, w, ...); got {shape!r}")
     h, w = shape[0], shape[1]
     if not all(isinstance(k, (int, np.integer)) and not isinstance(k, bool) and k > 0

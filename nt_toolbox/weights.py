@@ -21,7 +21,7 @@ from collections import deque
 import numpy as np
 import scipy.sparse as sp
 
-from ._validate import as_faces, as_vertices
+from ._validate import as_faces, as_vertices, check_bool
 from .operators import DegenerateFaceWarning, _double_areas, _to_unit
 
 __all__ = ["uniform_weights", "mean_value_weights", "intrinsic_delaunay_cotangent_weights"]
@@ -302,6 +302,7 @@ def intrinsic_delaunay_cotangent_weights(V, F, *, return_triangulation=False):
     >>> float(W[0, 2]), bool(W[1, 3] > 0)       # flipped to the diagonal 1-3
     (0.0, True)
     """
+    return_triangulation = check_bool(return_triangulation, "return_triangulation")
     V = as_vertices(V)
     F = as_faces(F, len(V)).copy()
     n, m = len(V), len(F)

@@ -7,6 +7,7 @@ boundary placement and re-solves, then updates the artists of one figure.
 
 import numpy as np
 
+from ._validate import as_faces, as_index_array, as_vertices
 from .boundary import map_to_square
 from .plotting import TOUR_VIEW, TexturedView, plot_parameterization
 from .solve import HarmonicSolver
@@ -28,9 +29,30 @@ def eye_angle(UV, landmarks):
     -------
     float
         0 when the eyes are horizontal (left eye on the left).
+
+    Raises
+    ------
+    ValueError
+        ``UV`` not of shape (n, 2); ``landmarks`` with fewer than two
+        indices, repeated ones, or indices out of range.
+    TypeError
+        ``landmarks`` not integers.
     """
+    UV = as_vertices(UV, "UV", dim=2)
+    landmarks = _landmarks(landmarks, len(UV))
     d = UV[landmarks[1]] - UV[landmarks[0]]
     return float(np.degrees(np.arctan2(d[1], d[0])))
+
+
+def _landmarks(landmarks, n):
+    """Distinct vertex indices in [0, n), at least the two eyes."""
+    landmarks = as_index_array(landmarks, n, "landmarks")
+    if len(landmarks) < 2:
+        raise ValueError(
+            f"landmarks must hold at least the two eyes (left, right[, mouth]); "
+            f"got {len(landmarks)} indices"
+        )
+    return landmarks
 
 
 class ShiftExplorer:
@@ -68,6 +90,13 @@ class ShiftExplorer:
 
         if not isinstance(solver, HarmonicSolver):
             raise TypeError(f"solver must be a HarmonicSolver; got {type(solver).__name__}")
+        V = as_vertices(V)
+        F = as_faces(F, len(V))
+        if len(V) != solver.n:
+            raise ValueError(
+                f"V must have one row per vertex of the solver's Laplacian, {solver.n}; "
+                f"got {len(V)} rows"
+            )
         B = np.asarray(B)
         if B.shape != solver.B.shape or not np.array_equal(B, solver.B):
             # the placement's row k goes to solver.B[k]: another order of the
@@ -76,9 +105,11 @@ class ShiftExplorer:
                 "B must be the boundary the solver was built with (the same vertices "
                 "in the same order): solver.B"
             )
-        self.V, self.F, self.B = V, F, B
+        # Copies (solver.B is one, read-only): update() reads them again, and
+        # the caller's arrays changed in place would give another map.
+        self.V, self.F, self.B = V.copy(), F.copy(), solver.B
         self.solver, self.texture = solver, texture
-        self.landmarks = None if landmarks is None else np.asarray(landmarks)
+        self.landmarks = None if landmarks is None else _landmarks(landmarks, len(V))
         self.placement, self.size = placement, size
         # A bare Figure (not pyplot): no global state, nothing shown twice inline.
         self.figure = Figure(figsize=figsize, dpi=dpi, layout="constrained")

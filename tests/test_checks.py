@@ -254,3 +254,17 @@ def test_uint64_indices_past_int64_are_reported():
     F = np.array([[0, 1, 2], [0, 1, 2**63 + 1]], dtype=np.uint64)
     report = nt.check_mesh(V, F, disk=False)
     assert report["out_of_range_indices"].count == 1
+
+
+def test_unsigned_indices_are_reported_as_given():
+    """Casting to int64 before the range check wrapped 2**64 - 1 to -1 in the
+    message, and a big-endian uint64 F past 2**63 was called negative."""
+    V, F = grid_disk(3)
+    L = nt.laplacian(nt.cotangent_weights(V, F))
+    with pytest.raises(ValueError, match=r"B holds indices in \[3, 18446744073709551615\]"):
+        nt.HarmonicSolver(L, np.array([2**64 - 1, 3], dtype=np.uint64))
+    big = F.astype(">u8")
+    big[0, 0] = 2**63 + 5
+    with pytest.raises(ValueError, match=f"F holds vertex index {2**63 + 5}, out of range"):
+        nt.cotangent_weights(V, big)
+    np.testing.assert_array_equal(nt.boundary_loop(F.astype(">u8")), nt.boundary_loop(F))

@@ -233,3 +233,17 @@ def test_grid_faces_and_vertex_normals_check_their_arguments():
         grid_faces(3, -2)
     with pytest.raises(ValueError, match="F"):
         vertex_normals(np.zeros((3, 3)), np.array([[0, 1, 5]]))
+
+
+def test_mesh_from_geometry_image_returns_a_copy_and_fill_is_checked():
+    G = np.random.default_rng(0).random((4, 5, 3))
+    kept = G.copy()
+    V, F = nt.mesh_from_geometry_image(G)
+    V -= V.mean(axis=0)  # centring the rebuilt mesh must leave G alone
+    np.testing.assert_array_equal(G, kept)
+    V, F = nt.load_mesh("nefertiti")
+    B = nt.boundary_loop(F)
+    UV = nt.harmonic_map(nt.laplacian(nt.cotangent_weights(V, F, clamp=1e-2)), B,
+                         nt.map_to_square(V, B))
+    with pytest.raises(ValueError, match="fill must be one of"):
+        nt.geometry_image(V, F, UV, 8, fill=["nearest"])

@@ -290,3 +290,30 @@ def test_fallback_warns_when_the_mean_value_map_still_flips():
     assert info["fallback"] and info["flips"] > 0
     assert info["flips"] == int(nt.distortion(V, F, UV).flipped.sum()
                                 + nt.distortion(V, F, UV).degenerate.sum())
+
+
+def test_a_given_weight_matrix_is_checked_under_its_own_name():
+    V, F = _jittered_grid(5)
+    W = nt.cotangent_weights(V, F)
+    with pytest.raises(TypeError, match="weights must be real"):
+        nt.parameterize(V, F, weights=W.astype(complex))
+    bad = W.copy()
+    bad.data[0] = np.nan
+    with pytest.raises(ValueError, match="weights holds NaN or inf entries"):
+        nt.parameterize(V, F, weights=bad)
+    with pytest.raises(TypeError, match="weights must be one of .* got ndarray"):
+        nt.parameterize(V, F, weights=W.toarray())
+
+
+@pytest.mark.parametrize("call", [
+    lambda V, F: nt.parameterize(V, F, return_info="False"),
+    lambda V, F: nt.check_mesh(V, F, disk="False"),
+    lambda V, F: nt.intrinsic_delaunay_cotangent_weights(V, F, return_triangulation=1),
+    lambda V, F: nt.arap(V, F, return_energies="no"),
+    lambda V, F: nt.geometry_image(V, F, V[:, :2], 4, normals="False"),
+])
+def test_flags_must_be_booleans(call):
+    """A string such as "False" is truthy: it would do the opposite of what it says."""
+    V, F = _jittered_grid(5)
+    with pytest.raises(TypeError, match="must be True or False"):
+        call(V, F)

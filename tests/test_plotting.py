@@ -182,3 +182,14 @@ def test_histogram_of_an_exact_map_has_readable_bins():
                                                           ax=plt.figure().add_subplot())
         assert edges[-1] - edges[0] >= 0.049 * max(1.0, abs(edges[0])) or measure == "area"
         assert counts.sum() == pytest.approx(1.0)
+
+
+def test_face_values_and_measures_are_checked():
+    V, F = grid_mesh(4)
+    with pytest.raises(TypeError, match="face_values must hold real numbers; got dtype complex128"):
+        nt.plot_mesh(V, F, face_values=np.ones(len(F)) + 1j)
+    nt.plot_mesh(V, F, face_values=np.arange(len(F)) % 2 == 0)  # a mask is fine
+    UV = V[:, :2]
+    with pytest.raises(ValueError, match="measure must be one of"):
+        nt.plot_distortion(V, F, UV, measure=["area"])
+    plt.close("all")

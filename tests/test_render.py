@@ -287,3 +287,17 @@ def test_barycentric_coordinates_of_small_faces_far_from_the_origin():
     got = _barycentric(_edge_functions(T3)[1], T[:, 0], np.arange(50), p[:, 0], p[:, 1])
     np.testing.assert_allclose(np.einsum("fk,fkd->fd", got, T), p, atol=1e-9)
     np.testing.assert_allclose(got, lam, atol=1e-6)
+
+
+def test_textured_view_keeps_its_own_faces():
+    """render() reads F again: the caller's F changed in place (here the
+    same triangles, reoriented) must not change the picture made from the
+    raster of construction time."""
+    V, F = grid_mesh(5, jitter=0.2)
+    F = F.copy()
+    board = nt.checkerboard(16, 2)
+    view = nt.TexturedView(V, F, size=32, supersample=1, shading=False)
+    expected = view.render(V[:, :2], board)
+    F[:, [1, 2]] = F[:, [2, 1]]
+    F[0, 0] = 10**6
+    np.testing.assert_array_equal(view.render(V[:, :2], board), expected)

@@ -11,6 +11,7 @@ import scipy.sparse as sp
 
 import nt_toolbox as nt
 from nt_toolbox import solve as nt_solve
+from conftest import grid_mesh
 
 igl = pytest.importorskip("igl")
 
@@ -575,3 +576,26 @@ def test_positions_that_do_not_separate_the_graph_fall_back_to_the_solver_order(
         assert S.ordering == "solver"
         np.testing.assert_allclose(S.solve(Z), ref, atol=1e-10)
     assert nt.HarmonicSolver(L, B, V=V, ordering="geometric").ordering == "geometric"
+
+
+def test_solver_keeps_a_read_only_copy_of_B():
+    """The caller's B changed in place after the factorization put Z on other
+    rows than the ones solved for: a silent wrong map."""
+    V, F = grid_mesh(8, jitter=0.2)
+    L = nt.laplacian(nt.cotangent_weights(V, F))
+    B = nt.boundary_loop(F)
+    solver = nt.HarmonicSolver(L, B)
+    Z = nt.map_to_circle(V, B)
+    expected = solver.solve(Z)
+    B[:] = np.roll(B, 3)
+    np.testing.assert_array_equal(solver.solve(Z), expected)
+    assert not solver.B.flags.writeable and not solver.interior.flags.writeable
+    with pytest.raises(ValueError, match="read-only"):
+        solver.B[0] = 0
+
+
+def test_ragged_positions_are_named():
+    V, F = grid_mesh(4)
+    L = nt.laplacian(nt.cotangent_weights(V, F))
+    with pytest.raises(TypeError, match="V must be an array of shape"):
+        nt.HarmonicSolver(L, nt.boundary_loop(F), V=[[0.0, 1.0], [1.0]])

@@ -194,3 +194,19 @@ def test_image_similitude_small_images_and_small_scales():
     src = np.array([[0.0, 0], [0, 1e7], [1e7, 0]])
     out = nt.image_similitude(np.ones((4, 4)), src, src * 1e-7 * 1e-7)
     assert out.shape == (4, 4)
+
+
+def test_points_options_and_shapes_are_checked_before_use():
+    src = np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]])
+    for bad in (src + 1j, src.astype(str)):  # complex lost its imaginary part; digits passed
+        with pytest.raises(TypeError, match="src must be a \\(k, 2\\) array of real numbers"):
+            nt.fit_affine(bad, src)
+    with pytest.raises(TypeError, match="UV must be a \\(k, 2\\) array of real numbers"):
+        nt.uv_to_pixel(src + 1j, (4, 4))
+    with pytest.raises(ValueError, match="kind must be one of"):
+        nt.fit_affine(src, src, kind=["affine"])  # unhashable: no bare TypeError
+    with pytest.raises(ValueError, match="mode must be one of"):
+        nt.image_similitude(np.zeros((4, 4)), src, src, mode={"edge": 1})
+    with pytest.raises(TypeError, match="shape must be an image shape"):
+        nt.uv_to_pixel(src, [4, [4, 3]])  # ragged
+    np.testing.assert_allclose(nt.fit_affine(src.astype(np.int32), src)[0], np.eye(2), atol=1e-15)

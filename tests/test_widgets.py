@@ -110,3 +110,47 @@ def test_circle_placement_textures_through_the_unit_square(nefertiti):
     ex.update(9)
     np.testing.assert_allclose(ex._image.get_array(), view._render((ex.UV - lo) / span, tex, np.float32))
     plt.close("all")
+
+
+def test_eye_angle_and_the_explorer_check_their_landmarks(nefertiti):
+    UV = np.array([[0.0, 0.0], [1.0, 1.0], [0.5, -1.0]])
+    for bad, error, match in [
+        ([-1, 1, 2], ValueError, r"landmarks holds indices in \[-1, 2\]"),  # wrapped before
+        ([0, 7, 2], ValueError, r"landmarks holds indices in \[0, 7\]"),
+        ([0], ValueError, "landmarks must hold at least the two eyes"),
+        ([0.0, 1.0, 2.0], TypeError, "landmarks must be an integer index array"),
+        ([[0, 1, 2]], ValueError, "landmarks must be 1-D"),
+    ]:
+        with pytest.raises(error, match=match):
+            nt.eye_angle(UV, bad)
+    with pytest.raises(ValueError, match=r"pass UV with shape \(n, 2\)"):
+        nt.eye_angle(np.zeros((3, 3)), [0, 1, 2])
+    assert nt.eye_angle(UV.tolist(), np.array([0, 1, 2], dtype=np.uint8)) == pytest.approx(45.0)
+    V, F = nefertiti
+    B = nt.boundary_loop(F)
+    solver = nt.HarmonicSolver(nt.laplacian(nt.cotangent_weights(V, F, clamp=1e-2)), B)
+    with pytest.raises(ValueError, match="landmarks holds indices"):
+        nt.ShiftExplorer(V, F, B, solver, nt.checkerboard(16, 4), landmarks=[0, 1, len(V)],
+                         size=20)
+    with pytest.raises(ValueError, match="V must have one row per vertex of the solver"):
+        nt.ShiftExplorer(np.vstack([V, V[:1]]), F, B, solver, nt.checkerboard(16, 4), size=20)
+    plt.close("all")
+
+
+def test_explorer_keeps_its_own_copies(nefertiti):
+    """update() reads V, F and B again: the caller's arrays changed in place
+    afterwards must not change the map."""
+    V, F = nefertiti
+    V, F = V.copy(), F.copy()
+    B = nt.boundary_loop(F)
+    solver = nt.HarmonicSolver(nt.laplacian(nt.cotangent_weights(V, F, clamp=1e-2)), B)
+    explorer = nt.ShiftExplorer(V, F, B, solver, nt.checkerboard(16, 4), size=20)
+    explorer.update(4)
+    expected = explorer.UV.copy()
+    V *= 2.0
+    F[:, [1, 2]] = F[:, [2, 1]]
+    B[:] = np.roll(B, 3)
+    explorer.update(0)
+    explorer.update(4)
+    np.testing.assert_array_equal(explorer.UV, expected)
+    plt.close("all")
