@@ -282,8 +282,13 @@ def intrinsic_delaunay_cotangent_weights(V, F, *, return_triangulation=False):
     It can also collapse: the flips can leave a vertex with only two
     neighbours (inside two intrinsic triangles that share both its edges,
     between two parallel edges joining the same pair of vertices), and the
-    harmonic map then puts it on the segment between them.
-    ``parameterize`` counts such triangles as flips.
+    harmonic map then puts it on the segment between them; or, when one of
+    those edges is not Delaunay either, flip it into a self-folded triangle
+    (a face that repeats a vertex, as in libigl's
+    ``intrinsic_delaunay_cotmatrix``), which leaves the vertex one
+    neighbour, and the map puts it there. ``parameterize`` counts such
+    triangles as flips. The Delaunay test of each edge is relative to its
+    own two cotangents (``cot a + cot b < -1e-12 max(1, |cot a|, |cot b|)``).
 
     References
     ----------
@@ -343,10 +348,15 @@ def intrinsic_delaunay_cotangent_weights(V, F, *, return_triangulation=False):
         cot[rows, np.argmax(lengths[rows], axis=1)] = -np.inf  # one edge, the first longest
     cotf = cot.ravel()
     interior = np.flatnonzero((twin > np.arange(3 * m)))
-    finite = np.abs(cotf[np.isfinite(cotf)])
-    scale = finite.max() if finite.size else 1.0
-    tol = -1e-12 * max(scale, 1.0)
-    bad = interior[cotf[interior] + cotf[twin[interior]] < tol]
+    # Delaunay test per edge, relative to its own two cotangents: a global
+    # scale let one needle face anywhere (cot 3e11) excuse cot a + cot b =
+    # -0.2 on every other edge. Infinite cotangents (flat faces) count as 0
+    # in the scale, so that their -inf still flips.
+    ca, cb = cotf[interior], cotf[twin[interior]]
+    big = np.maximum(np.abs(np.where(np.isfinite(ca), ca, 0.0)),
+                     np.abs(np.where(np.isfinite(cb), cb, 0.0)))
+    with np.errstate(invalid="ignore"):  # inf - inf on two flat faces: not flipped
+        bad = interior[ca + cb < -1e-12 * np.maximum(1.0, big)]
 
     L = lengths.ravel()
     Fr = F.ravel()
@@ -369,7 +379,11 @@ def intrinsic_delaunay_cotangent_weights(V, F, *, return_triangulation=False):
     while queue:
         h0 = queue.popleft()
         h1 = int(twin[h0])
-        if h1 < 0 or cot_at(h0) + cot_at(h1) >= tol:
+        if h1 < 0:
+            continue
+        c0, c1 = cot_at(h0), cot_at(h1)
+        big = max(abs(c) if np.isfinite(c) else 0.0 for c in (c0, c1))
+        if not c0 + c1 < -1e-12 * max(1.0, big):
             continue
         f0, k0 = divmod(h0, 3)
         f1, k1 = divmod(h1, 3)
@@ -380,9 +394,13 @@ def intrinsic_delaunay_cotangent_weights(V, F, *, return_triangulation=False):
         h_ab, h_ca = 3 * f0 + (k0 + 2) % 3, 3 * f0 + (k0 + 1) % 3
         h_bd, h_dc = 3 * f1 + (k1 + 1) % 3, 3 * f1 + (k1 + 2) % 3
         outer = (h_bd, h_ab, h_ca, h_dc)
-        t = [int(twin[h]) for h in outer]
-        if any(x >= 0 and x // 3 in (f0, f1) for x in t):
-            continue  # the two faces share another edge: not flippable
+        new = (3 * f0 + 0, 3 * f0 + 2, 3 * f1 + 0, 3 * f1 + 2)  # bd, ab, ca, dc
+        # An outer edge whose twin is another outer edge (the two faces share
+        # a second edge: a vertex of degree 2 between them) keeps that twin
+        # in its new slot: the flip gives a self-folded triangle, as in a
+        # Delta-complex (Fisher et al. 2007).
+        moved = dict(zip(outer, new))
+        t = [moved.get(int(twin[h]), int(twin[h])) for h in outer]
         l_bc, l_ab, l_ca = L[h0], L[h_ab], L[h_ca]
         l_bd, l_dc = L[h_bd], L[h_dc]
         # Lay the quad a, b, d, c out in the plane: b at 0, c on the x axis,
@@ -394,7 +412,6 @@ def intrinsic_delaunay_cotangent_weights(V, F, *, return_triangulation=False):
         # opposite corner k.
         Fr[3 * f0 : 3 * f0 + 3] = (a, b, d)
         Fr[3 * f1 : 3 * f1 + 3] = (d, c, a)
-        new = (3 * f0 + 0, 3 * f0 + 2, 3 * f1 + 0, 3 * f1 + 2)  # bd, ab, ca, dc
         new_len = (l_bd, l_ab, l_ca, l_dc)
         for hn, ln, tw in zip(new, new_len, t):
             L[hn] = ln

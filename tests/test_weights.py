@@ -257,3 +257,59 @@ def test_intrinsic_delaunay_with_coincident_vertices(case):
     B = nt.boundary_loop(F)
     UV = nt.harmonic_map(nt.laplacian(W), B, nt.map_to_circle(V, B))
     assert np.all(np.isfinite(UV))
+
+
+def _rough_grid(k, seed):
+    """A k x k grid of the unit square with random heights: intrinsic flips
+    on it reach digons and self-folded triangles."""
+    x, y = np.meshgrid(np.linspace(0, 1, k), np.linspace(0, 1, k))
+    V = np.c_[x.ravel(), y.ravel(), np.zeros(k * k)]
+    F = np.array([f for j in range(k - 1) for i in range(k - 1) for a in [j * k + i]
+                  for f in ([a, a + 1, a + k + 1], [a, a + k + 1, a + k])])
+    rng = np.random.default_rng(seed)
+    V[:, 2] = rng.standard_normal(k * k) * rng.choice([0.3, 1, 3])
+    return V, F
+
+
+def _negative_interior_weights(W, F):
+    on_boundary = np.zeros(W.shape[0], dtype=bool)
+    on_boundary[nt.boundary_loop(F)] = True
+    U = sp.triu(W, 1).tocoo()
+    return U.data[(U.data < 0) & ~(on_boundary[U.row] & on_boundary[U.col])]
+
+
+def test_intrinsic_delaunay_flips_into_self_folded_triangles():
+    """A non-Delaunay edge whose two faces share a second edge (a vertex of
+    degree 2 between them) was skipped: weight -1.13 left on an interior
+    edge, and the harmonic map put that vertex outside the square. Its flip
+    gives a self-folded triangle, as libigl's does."""
+    V, F = _rough_grid(3, seed=9)
+    W, F_int, _ = nt.intrinsic_delaunay_cotangent_weights(V, F, return_triangulation=True)
+    assert _negative_interior_weights(W, F).size == 0
+    assert abs(W - _igl_weights(V, F)).max() < 1e-12
+    assert np.any((F_int[:, 0] == F_int[:, 1]) | (F_int[:, 1] == F_int[:, 2])
+                  | (F_int[:, 2] == F_int[:, 0]))  # a self-folded triangle
+    B = nt.boundary_loop(F)
+    UV = nt.harmonic_map(nt.laplacian(W), B, nt.map_to_square(V, B))
+    assert UV.min() >= -1e-12 and UV.max() <= 1 + 1e-12
+
+
+@pytest.mark.parametrize("k", [3, 4, 6])
+def test_intrinsic_delaunay_matches_igl_on_rough_grids(k):
+    for seed in range(12):
+        V, F = _rough_grid(k, seed)
+        W = nt.intrinsic_delaunay_cotangent_weights(V, F)
+        assert abs(W - _igl_weights(V, F)).max() < 1e-9 * max(1.0, abs(W).max()), seed
+
+
+def test_intrinsic_delaunay_test_is_relative_to_each_edge():
+    """One needle face (cot 3e11, not degenerate) made the tolerance -0.33 for
+    every edge: edges with cot a + cot b = -0.2 elsewhere were left."""
+    V, F = _rough_grid(6, seed=3)
+    V[:, 2] = np.random.default_rng(3).standard_normal(len(V)) * 0.3
+    base = np.linalg.norm(V[1] - V[0])
+    tip = (V[0] + V[1]) / 2 + [0, -base / 3e-12, 0]  # a needle below boundary edge 0-1
+    V2, F2 = np.r_[V, [tip]], np.r_[F, [[1, 0, len(V)]]]
+    W = nt.intrinsic_delaunay_cotangent_weights(V2, F2)
+    assert _negative_interior_weights(W, F2).size == 0
+    assert abs(W[:36][:, :36] - _igl_weights(V2, F2)[:36][:, :36]).max() < 1e-12

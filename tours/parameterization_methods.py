@@ -358,11 +358,12 @@ except nt.FlippedTrianglesError as err:
 # cannot flip. The intrinsic Delaunay weights are non-negative on interior edges, but
 # their guarantee holds for the intrinsic triangulation: drawn with the mesh's own
 # triangles, the map can still fold or collapse triangles. Here it flips none but
-# collapses two: the intrinsic edge flips leave two vertices with only two neighbours each,
-# and the harmonic map puts each of them on the segment between its two neighbours.
-# `parameterize` counts collapsed triangles as flips. Over 40 such grids (seeds 0 to 39),
-# the exact cotangent map flips triangles on 15, the intrinsic Delaunay one flips or
-# collapses triangles on 11 (flips on 2, collapses on 10).
+# collapses two: the intrinsic edge flips leave three interior vertices with only two
+# neighbours each, and the harmonic map puts each of them on the segment between its two
+# neighbours; at two of them that segment is an edge of one of their own triangles, which
+# collapses. `parameterize` counts collapsed triangles as flips. Over 40 such grids (seeds
+# 0 to 39), the exact cotangent map flips triangles on 15, the intrinsic Delaunay one flips
+# or collapses triangles on 11 (flips on 1, collapses on 10).
 #
 # In the figure, the exact cotangent map with its two folds (red, ringed), one of them
 # enlarged with the three triangles that share an edge with it (shaded): the red triangle
