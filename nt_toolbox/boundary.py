@@ -290,7 +290,11 @@ def map_to_polygon(V, B, corners, *, polygon=None, spacing="uniform", shift=0):
     Notes
     -----
     A convex boundary is what the Tutte-Floater theorem needs for the
-    harmonic map with positive weights to be a bijection, hence the check.
+    harmonic map with positive weights to be a bijection, hence the check;
+    on a polygon it also needs that no interior edge joins two boundary
+    vertices placed on one side (the triangles of such an edge collapse
+    onto the side): choose the corners so that no such edge lies along a
+    side.
 
     Examples
     --------

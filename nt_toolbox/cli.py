@@ -70,9 +70,11 @@ WEIGHTS = {
     "cotan": ("cotangent weights cot(a) + cot(b), exact (negative at obtuse angles, "
               "which can flip triangles)", "cotangent", False),
     "cotan-clamped": ("cotangent weights with every cotangent clamped below at --clamp, "
-                      "as the tour does: all positive, so no flipped triangle", "cotangent", True),
+                      "as the tour does: all positive, so no flipped triangle on the circle "
+                      "(nor on the square unless an interior edge joins two boundary vertices "
+                      "of one side)", "cotangent", True),
     "intrinsic-delaunay": ("cotangent weights of the intrinsic Delaunay triangulation: "
-                           "non-negative", "intrinsic_delaunay", False),
+                           "non-negative on interior edges", "intrinsic_delaunay", False),
     "uniform": ("uniform weights (Tutte)", "uniform", False),
     "mean-value": ("mean-value weights (Floater 2003), not symmetric", "mean_value", False),
 }
@@ -80,7 +82,8 @@ WEIGHTS = {
 ON_FLIP = {
     "ignore": "keep the map and report the count of flipped triangles",
     "fallback": "re-solve with mean-value weights on the same boundary, which cannot "
-                "flip (fixed-boundary methods)",
+                "flip on the circle, nor on the square unless an interior edge joins two "
+                "boundary vertices of one side (fixed-boundary methods)",
     "raise": "fail",
 }
 
@@ -139,11 +142,21 @@ def _parameterize(V, F, B, args):
     try:
         return parameterize(V, F, **kwargs)
     except FlippedTrianglesError as exc:
-        flips = str(exc).split(" triangles", 1)[0]
-        raise CLIError(
-            f"{flips} triangles are flipped (--on-flip raise); use --on-flip fallback "
-            "or --weights cotan-clamped for a bijective map"
-        ) from None
+        # parameterize's count (collapsed triangles included), without its
+        # Python advice; then the options that can help here
+        what = str(exc).split("; pass on_flip=", 1)[0].split(" by method=", 1)[0]
+        positive = args.method in ("tutte", "mean-value") or args.weights == "cotan-clamped"
+        if not METHODS[args.method][2]:
+            advice = "use --on-flip ignore to keep the map, or a fixed-boundary --method"
+        elif not positive:
+            advice = "use --on-flip fallback or --weights cotan-clamped for a bijective map"
+        elif args.boundary == "square":
+            advice = ("the weights are positive, so an interior edge joins two boundary "
+                      "vertices of one side of the square, and its triangles collapse with "
+                      "any weights: use --boundary circle")
+        else:
+            advice = "use --on-flip ignore to keep the map"
+        raise CLIError(f"{what} (--on-flip raise); {advice}") from None
 
 
 def _texture_coordinates(UV, boundary):
@@ -571,7 +584,7 @@ def _run(args, progress):
         atomic_write_files(staged)
     progress.say(
         f"wrote {len(written)} files to {out} "
-        f"({summary['flipped']} flipped of {summary['faces']} faces)"
+        f"({info['flips']} flipped or collapsed of {summary['faces']} faces)"
     )
     return report
 

@@ -9,6 +9,7 @@ triangles.
 import time
 import warnings
 
+import numpy as np
 import scipy.sparse as sp
 
 from ._validate import as_faces, as_square_sparse, as_vertices, check_bool
@@ -62,6 +63,16 @@ def _folds(V, F, UV, method):
     except ValueError as err:  # every UV triangle collapsed: not a parameterization
         raise ValueError(f"method={method!r} gave a degenerate map: {err}") from None
     return d.flipped, d.degenerate, d.degenerate_3d
+
+
+def _orientation_hint(flipped, degenerate_3d):
+    """A hint when every triangle of area is flipped: a clockwise boundary."""
+    checked = ~degenerate_3d
+    if checked.any() and np.all(flipped[checked]):
+        return (": every triangle is flipped, so the boundary positions run clockwise "
+                "(boundary_loop(F) runs counter-clockwise, like the faces: reverse the "
+                "placement's rows, or mirror it)")
+    return ""
 
 
 def _weights(V, F, weights, clamp):
@@ -143,6 +154,12 @@ def parameterize(V, F, *, method="harmonic", boundary=None, weights=None, on_fli
                                      general.
     ============== ================= =============================================
 
+    "Bijective" is the Tutte-Floater theorem (Floater 2003): positive
+    weights and a boundary on a strictly convex curve (the circle), or on a
+    convex polygon (the square) when no interior edge joins two boundary
+    vertices placed on one side; the triangles of such an edge collapse
+    onto that side.
+
     Parameters
     ----------
     V : (n, 3) float array
@@ -167,7 +184,7 @@ def parameterize(V, F, *, method="harmonic", boundary=None, weights=None, on_fli
         area in 3D are not checked. Raise :class:`FlippedTrianglesError`,
         warn (:class:`FlippedTrianglesWarning`), re-solve with mean-value
         weights on the same boundary (fixed-boundary methods only; mean-value
-        maps onto a convex boundary cannot flip, and a
+        maps are bijective on the terms of the table above, and a
         :class:`FlippedTrianglesWarning` says when flips remain), or nothing.
     return_info : bool, optional
         Also return a dict: ``method``, ``weights``, ``flips`` (count of
@@ -189,10 +206,13 @@ def parameterize(V, F, *, method="harmonic", boundary=None, weights=None, on_fli
     Raises
     ------
     ValueError
-        An unknown method, weights, boundary or option, an option that does
-        not apply to the method, a mesh that is not a disk, a map that
-        collapses every triangle (e.g. all boundary positions equal); for
-        ``lscm`` and ``arap``, faces of zero area.
+        An unknown method, weights or boundary, a mesh that is not a disk, a
+        map that collapses every triangle (e.g. all boundary positions
+        equal); for ``lscm`` and ``arap``, faces of zero area.
+    TypeError
+        An unknown option, an option that does not apply to the method, a
+        flag that is not a bool, ``weights`` neither a name nor a sparse
+        matrix.
     FlippedTrianglesError
         With ``on_flip='raise'``, when the map flips triangles.
 
@@ -277,12 +297,13 @@ def parameterize(V, F, *, method="harmonic", boundary=None, weights=None, on_fli
         what += f" by method={method!r}"
         if info["weights"]:
             what += f" with weights={info['weights']!r}"
+        hint = _orientation_hint(flipped, degenerate_3d)  # no other weights help then
         if on_flip == "raise":
             raise FlippedTrianglesError(
-                what + "; pass on_flip='fallback' (mean-value weights), 'warn' or 'ignore'"
+                what + (hint or "; pass on_flip='fallback' (mean-value weights), 'warn' or 'ignore'")
             )
         if on_flip == "warn":
-            warnings.warn(what, FlippedTrianglesWarning, stacklevel=2)
+            warnings.warn(what + hint, FlippedTrianglesWarning, stacklevel=2)
         elif on_flip == "fallback":
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore", DegenerateFaceWarning)
@@ -293,8 +314,11 @@ def parameterize(V, F, *, method="harmonic", boundary=None, weights=None, on_fli
             if flips:  # e.g. a boundary that is not convex: nothing is guaranteed
                 warnings.warn(
                     f"{flips} of {len(F)} triangles are still flipped after the "
-                    "mean-value fallback (mean-value maps are bijective onto a convex "
-                    "boundary; is this one convex?)",
+                    "mean-value fallback"
+                    + (hint or " (mean-value maps are bijective onto a strictly convex "
+                       "boundary, or a convex polygon where no interior edge joins two "
+                       "boundary vertices of one side: is this boundary convex, and "
+                       "does such an edge lie along a side?)"),
                     FlippedTrianglesWarning,
                     stacklevel=2,
                 )

@@ -916,12 +916,16 @@ def harmonic_map(L, B, Z, *, solver="auto", tol=1e-10, V=None, ordering="auto"):
     side, the interior block ``L_II`` is factored once and both coordinates
     are solved with that factorization. To re-solve for new boundary
     positions without refactoring, use :class:`HarmonicSolver`. With
-    non-negative weights and ``Z`` in convex position the map is a bijection
-    onto the polygon (Tutte 1963, Floater 2003); negative cotan weights
-    (obtuse triangles) can fold triangles.
+    positive weights and ``Z`` on a strictly convex curve, or on a convex
+    polygon where no interior edge joins two vertices placed on one side,
+    the map is a bijection onto the region inside (Tutte 1963; Floater
+    2003); negative cotan weights (obtuse triangles) can fold triangles.
 
     References
     ----------
+    W. T. Tutte, How to draw a graph, Proc. London Math. Soc. 13:743-768, 1963.
+    M. S. Floater, One-to-one piecewise linear mappings over triangulations,
+    Math. Comp. 72(242):685-696, 2003.
     M. S. Floater and K. Hormann, Surface parameterization: a tutorial and
     survey, Advances in Multiresolution for Geometric Modelling, 2005.
 

@@ -5,10 +5,12 @@ diagonal, nonzero only on mesh edges, to be turned into a Laplacian by
 :func:`nt_toolbox.laplacian` (``L = D - W`` with row sums, so non-symmetric
 weights work too) and solved by :func:`nt_toolbox.harmonic_map`.
 
-With a boundary placed in convex position, positive weights give a bijective
-map (Tutte 1963; Floater 2003): this holds for :func:`uniform_weights` and
+With the boundary placed on a strictly convex curve (the circle), or on a
+convex polygon (the square) where no interior edge joins two boundary
+vertices of one side, positive weights give a bijective map (Tutte 1963;
+Floater 2003): this holds for :func:`uniform_weights` and
 :func:`mean_value_weights` on every mesh, for the cotangent weights only when
-no weight is negative, and for :func:`intrinsic_delaunay_cotangent_weights`
+every weight is positive, and for :func:`intrinsic_delaunay_cotangent_weights`
 only in part: its interior weights are non-negative by construction, so the
 theorem applies to the *intrinsic* triangulation (when no weight is exactly
 zero), but the mesh's own triangles, drawn with straight edges, may still
@@ -52,14 +54,18 @@ def uniform_weights(F, *, n=None):
     -----
     The harmonic map with these weights puts every interior vertex at the
     barycentre of its neighbours: Tutte's barycentric embedding. With the
-    boundary on a convex polygon it is a bijection whatever the geometry
-    (Tutte 1963 for planar graphs; Floater 2003 for triangulated disks), but
+    boundary on a strictly convex curve, or a convex polygon where no
+    interior edge joins two boundary vertices of one side, it is a bijection
+    whatever the geometry (Tutte 1963 for planar graphs; Floater 2003 for
+    triangulated disks), but
     it ignores the geometry: triangles are neither conformal nor of
     proportional area.
 
     References
     ----------
     W. T. Tutte, How to draw a graph, Proc. London Math. Soc. 13:743-768, 1963.
+    M. S. Floater, One-to-one piecewise linear mappings over triangulations,
+    Math. Comp. 72(242):685-696, 2003.
 
     Examples
     --------
@@ -119,8 +125,10 @@ def mean_value_weights(V, F):
     v|`` when it is obtuse (no cancellation near pi), vectorised over faces,
     on a copy of ``V`` brought to unit size by a power of two (the weights
     scale as ``1 / |V|``, at any scale). Every angle of a triangle lies
-    in (0, pi), so every weight is positive: with a convex boundary the
-    harmonic map is a bijection (no flipped triangle) on every mesh. The
+    in (0, pi), so every weight is positive: with a strictly convex boundary
+    (or a convex polygon where no interior edge joins two boundary vertices
+    of one side) the harmonic map is a bijection (no flipped triangle) on
+    every mesh. The
     weights have linear precision: a planar mesh whose boundary is placed at
     its own positions is reproduced exactly. The Laplacian ``D - W`` is not
     symmetric; :class:`nt_toolbox.HarmonicSolver` factors it with a general
@@ -275,8 +283,8 @@ def intrinsic_delaunay_cotangent_weights(V, F, *, return_triangulation=False):
     Flips are processed with a queue (a Python loop over the flips only;
     the initial test and the final weights are vectorised). Intrinsic flips
     always succeed on a non-Delaunay edge, and the procedure terminates.
-    The interior weights are non-negative, so with a convex boundary the
-    harmonic map embeds the *intrinsic* triangulation (Tutte-Floater, when no
+    The interior weights are non-negative, so with a strictly convex
+    boundary the harmonic map embeds the *intrinsic* triangulation (Tutte-Floater, when no
     weight is exactly zero); drawn with the original faces ``F`` a triangle
     can still fold, though it is rarer than with the exact cotangent weights.
     It can also collapse: the flips can leave a vertex with only two

@@ -427,3 +427,22 @@ def test_json_has_no_nan_or_infinity():
     assert cli._jsonable({"a": np.float64(np.inf), "b": [np.int64(2), np.nan], "c": np.bool_(True)}) == {
         "a": None, "b": [2, None], "c": True}
 
+
+
+def test_collapsed_triangles_are_counted_and_explained(tmp_path):
+    """The summary line counted flipped triangles only (0 where --on-flip raise
+    failed on 1 collapsed); the failure suggested weights already in use."""
+    V = np.array([[0.0, 0, 0], [1, 0, 0], [2, 0, 0], [2, 2, 0], [0, 2, 0], [-0.5, 1, 0],
+                  [1, 1, 0]])
+    F = np.array([[0, 1, 6], [1, 2, 6], [2, 3, 6], [3, 4, 6], [4, 0, 6], [4, 5, 0]])
+    nt.write_mesh(tmp_path / "ear.off", V, F)
+    code, err = run([tmp_path / "ear.off", "-o", tmp_path / "a", "--method", "mean-value",
+                     "--on-flip", "ignore", "--texture", "checkerboard"])
+    assert code == 0 and "(1 flipped or collapsed of 6 faces)" in err
+    code, err = run([tmp_path / "ear.off", "-o", tmp_path / "b", "--method", "mean-value",
+                     "--on-flip", "raise", "-q"])
+    assert code == 1
+    assert err == ("nt-param: error: 1 of 6 triangles are flipped (1 of them collapsed to zero "
+                   "area) (--on-flip raise); the weights are positive, so an interior edge joins "
+                   "two boundary vertices of one side of the square, and its triangles collapse "
+                   "with any weights: use --boundary circle\n")

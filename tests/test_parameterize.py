@@ -317,3 +317,32 @@ def test_flags_must_be_booleans(call):
     V, F = _jittered_grid(5)
     with pytest.raises(TypeError, match="must be True or False"):
         call(V, F)
+
+
+def test_a_clockwise_boundary_is_named_as_the_cause():
+    """Every triangle flipped: the boundary runs clockwise, and no other
+    weights help, so the message says so instead of suggesting a fallback."""
+    V, F = _jittered_grid(6)
+    B = nt.boundary_loop(F)
+    Z = nt.map_to_circle(V, B) * [1, -1]  # mirrored: clockwise
+    with pytest.raises(nt.FlippedTrianglesError, match="boundary positions run clockwise") as err:
+        nt.parameterize(V, F, boundary=Z)
+    assert "on_flip='fallback'" not in str(err.value)
+    with pytest.warns(nt.FlippedTrianglesWarning, match="still flipped after the mean-value "
+                      "fallback: every triangle is flipped, so the boundary positions run"):
+        nt.parameterize(V, F, boundary=Z, on_flip="fallback")
+
+
+def test_an_edge_along_a_side_of_the_square_collapses_even_with_mean_value_weights():
+    """Floater's theorem on a convex polygon: no interior edge may join two
+    boundary vertices of one side. The 'ear' 4-5-0 below puts such an edge
+    on a side of the square, and the fallback says what to look for."""
+    V = np.array([[0.0, 0, 0], [1, 0, 0], [2, 0, 0], [2, 2, 0], [0, 2, 0], [-0.5, 1, 0],
+                  [1, 1, 0]])
+    F = np.array([[0, 1, 6], [1, 2, 6], [2, 3, 6], [3, 4, 6], [4, 0, 6], [4, 5, 0]])
+    assert nt.parameterize(V, F, method="mean_value", boundary="circle", on_flip="raise") is not None
+    with pytest.raises(nt.FlippedTrianglesError, match=r"1 collapsed to zero area|of them collapsed"):
+        nt.parameterize(V, F, method="mean_value", boundary="square", on_flip="raise")
+    with pytest.warns(nt.FlippedTrianglesWarning, match="no interior edge joins two boundary "
+                      "vertices of one side"):
+        nt.parameterize(V, F, boundary="square", on_flip="fallback")
