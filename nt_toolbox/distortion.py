@@ -119,7 +119,8 @@ class Distortion:
         Sander et al.'s L2 stretch of the whole map,
         ``sqrt(sum(area_3d * stretch_l2**2) / sum(area_3d))`` over the faces
         that are not degenerate; >= 1, and 1 only when every face is mapped
-        by the same similarity.
+        by a similarity of one common scale (``sigma1 = sigma2 = s``; the
+        rotations may differ).
     stretch_linf_mesh : float
         Largest ``stretch_linf`` over the same faces.
     """

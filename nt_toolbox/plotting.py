@@ -810,7 +810,8 @@ def plot_checkerboard(V, F, UV, *, ax=None, squares=16, size=500, elev=None, azi
     F : (m, 3) int array
     UV : (n, 2) float array
     squares : int
-        Squares along each side of the texture.
+        Squares along each side of the texture (a 1024-pixel image: at most
+        1024).
     size, elev, azim, shading, zoom :
         As in :func:`plot_textured_mesh` (``TOUR_VIEW`` when ``elev`` or
         ``azim`` is None).
@@ -827,5 +828,11 @@ def plot_checkerboard(V, F, UV, *, ax=None, squares=16, size=500, elev=None, azi
     span = (hi - lo).max()
     if span == 0:
         raise ValueError("UV must not put every vertex at the same point")
-    return plot_textured_mesh(V, F, (UV - lo) / span, checkerboard(1024, squares), ax=ax,
+    side = 1024
+    if (not isinstance(squares, bool) and isinstance(squares, (int, np.integer))
+            and squares > side):  # (checkerboard would name its own size, not passed here)
+        raise ValueError(
+            f"squares must be at most {side}, the texture's side in pixels; got {squares}"
+        )
+    return plot_textured_mesh(V, F, (UV - lo) / span, checkerboard(side, squares), ax=ax,
                               elev=elev, azim=azim, size=size, shading=shading, zoom=zoom)

@@ -193,3 +193,10 @@ def test_face_values_and_measures_are_checked():
     with pytest.raises(ValueError, match="measure must be one of"):
         nt.plot_distortion(V, F, UV, measure=["area"])
     plt.close("all")
+
+
+def test_plot_checkerboard_names_its_own_limit():
+    V, F = grid_mesh(4)
+    with pytest.raises(ValueError, match="squares must be at most 1024, the texture's side"):
+        nt.plot_checkerboard(V, F, V[:, :2], squares=2000, size=20)
+    plt.close("all")

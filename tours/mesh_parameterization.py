@@ -97,7 +97,8 @@ print(nt.check_mesh(V, F))
 
 # %% [markdown]
 # Flattening a surface onto a convex domain of the plane requires the topology of a disk:
-# one connected piece with a single boundary curve. The boundary is the closed loop
+# one connected piece with a single boundary curve and no handles (Euler characteristic
+# $V - E + F = 1$). The boundary is the closed loop
 # $B = (i_1, \dots, i_p)$ of vertices such that each edge $(i_k, i_{k+1})$ has a single
 # adjacent face $(i_k, i_{k+1}, \ell)$.
 #
@@ -196,6 +197,12 @@ print(f"symmetric: {abs(L - L.T).max() == 0},  rows sum to zero up to rounding: 
 # sides, such as the square below, it also needs that no interior edge joins two boundary
 # vertices of the same side; otherwise a triangle can flatten to a segment.
 #
+# * W. T. Tutte, *How to Draw a Graph*, Proc. London Math. Soc. 13:743–768, 1963.
+# * M. S. Floater, *Parametrization and Smooth Approximation of Surface Triangulations*,
+#   Computer Aided Geometric Design 14(3):231–250, 1997.
+# * M. S. Floater, *One-to-one Piecewise Linear Mappings over Triangulations*,
+#   Mathematics of Computation 72(242):685–696, 2003.
+#
 # Here we place the boundary on the unit circle, $z_{i_k} = (\cos\theta_k, \sin\theta_k)$
 # with $\theta_k = 2\pi (k - 1) / p$, counter-clockwise like the loop: the first vertex
 # of the loop, `B[0]` in the code, goes to $(1, 0)$.
@@ -260,7 +267,8 @@ plt.show()
 # %% [markdown]
 # **Worked example 2.** The harmonic map with this boundary. The interior block $L_{II}$
 # does not depend on the boundary positions, so a `HarmonicSolver` factors it once and
-# then solves for any placement of $B$ at the cost of two triangular solves.
+# then solves for any placement of $B$ at the cost of two triangular solves per
+# coordinate.
 
 # %%
 solver = nt.HarmonicSolver(L, B)

@@ -59,7 +59,12 @@ if importlib.util.find_spec("nt_toolbox") is None:
     if (checkout / "nt_toolbox" / "__init__.py").is_file():
         sys.path.insert(0, str(checkout))
     else:
-        source = os.environ.get("NT_TOOLBOX_SOURCE", "nt_toolbox")
+        source = os.environ.get("NT_TOOLBOX_SOURCE")  # "git+https://github.com/OWNER/REPO"
+        if not source:
+            raise RuntimeError(
+                "nt_toolbox is not installed and this notebook is not in a checkout: set "
+                "NT_TOOLBOX_SOURCE to the pip address of the repository and run this cell again"
+            )
         subprocess.run([sys.executable, "-m", "pip", "install", "-q", source], check=True)
 
 # %%
@@ -138,7 +143,7 @@ print(f"intrinsic Delaunay: smallest weight on an edge with an interior vertex "
 # each triangle's map to satisfy the Cauchy–Riemann equations
 # $\nabla v = R_{90}\nabla u$ (angles kept) in the least-squares sense,
 # $$E_{\mathrm{LSCM}}(u, v) = \sum_t A_t\, \|\nabla v - R_{90} \nabla u\|^2 ,$$
-# a quadratic energy whose minimum is zero for any similarity: two vertices are pinned
+# a quadratic energy that vanishes on every similarity, hence two vertices are pinned
 # (by default the two boundary vertices farthest apart, at their 3D distance), and one
 # sparse linear solve gives the map.
 #
@@ -253,7 +258,7 @@ checkerboards(V, F, maps)
 #   $\sigma_1^2 + \sigma_1^{-2} + \sigma_2^2 + \sigma_2^{-2}$ (1, 1 and 4 for an isometry),
 #   and the **angle error** at each corner, in degrees;
 # * "stretch L2 (mesh)" is the $L^2$ stretch of the whole map, 1 only when every triangle
-#   is mapped by the same similarity; "flipped faces" counts the folds ($\det J < 0$), as
+#   is mapped by a similarity of one common scale (rotations may differ); "flipped faces" counts the folds ($\det J < 0$), as
 #   `parameterize` does.
 #
 # `nt.distortion_table` gives the means (weighted by the area on the surface) and the
@@ -293,7 +298,9 @@ print("  ".join(f"{name}: {1e3 * t:.1f}" for name, t in seconds.items()))
 # edge into two ($299 + 860 + 3406 = 4565$ vertices, one new vertex per edge). Its first
 # 299 vertices have the valences of the coarse ones and every new vertex is regular. We
 # also checked it outside the tour against libigl's Loop subdivision (`igl.loop`, two
-# rounds) of the coarse mesh: the triangles are the same, and the vertices agree to within
+# rounds) of the coarse mesh: once the vertices are matched (igl numbers the new ones
+# differently; nearest neighbours match them one to one) the triangles are the same, and
+# the vertices agree to within
 # 0.006 (the coarse edges are 0.32 long on average). It is a refinement of the same
 # surface, smoothed by the subdivision, so the two meshes can be compared.
 #
@@ -470,8 +477,9 @@ except ValueError as err:
 # * Freeing the boundary (LSCM, ARAP) lowers the distortion a lot, at the price of the
 #   guarantee: they are checked for flips like the others.
 #
-# References: W. T. Tutte, *How to draw a graph*, 1963. M. S. Floater, *Mean value
-# coordinates*, CAGD 2003. U. Pinkall and K. Polthier, *Computing discrete minimal
+# References: W. T. Tutte, *How to draw a graph*, 1963. M. S. Floater, *One-to-one
+# piecewise linear mappings over triangulations*, Math. Comp. 2003 (the theorem behind
+# "bijective"). M. S. Floater, *Mean value coordinates*, CAGD 2003. U. Pinkall and K. Polthier, *Computing discrete minimal
 # surfaces and their conjugates*, 1993. A. Bobenko and B. Springborn, *A discrete
 # Laplace–Beltrami operator for simplicial surfaces*, 2007. B. Lévy et al., *Least squares
 # conformal maps for automatic texture atlas generation*, SIGGRAPH 2002. M. Desbrun,
