@@ -32,6 +32,7 @@ from scipy import ndimage
 from scipy.spatial import cKDTree
 
 from ._validate import as_faces, as_vertices, check_bool
+from .operators import _exponent, _unit_scale
 from .render import interpolate, rasterize
 
 __all__ = [
@@ -58,6 +59,7 @@ def vertex_normals(V, F):
     """Area-weighted unit vertex normals (zero for a vertex of degenerate faces only)."""
     V = as_vertices(V)
     F = as_faces(F, len(V))
+    V = _unit_scale(V, F)  # a power of two: the cross products neither overflow nor underflow
     N = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])
     VN = np.zeros_like(V)
     for k in range(3):
@@ -372,6 +374,11 @@ def surface_distance(VA, FA, VB, FB, *, samples=20_000, seed=0):
     FA, FB = as_faces(FA, len(VA), "FA"), as_faces(FB, len(VB), "FB")
     if isinstance(samples, bool) or not isinstance(samples, numbers.Integral) or samples < 1:
         raise ValueError(f"samples must be a positive integer; got {samples!r}")
+    # Both meshes times one power of two (exact): areas and squared distances
+    # then neither underflow (zero area below 1e-154) nor overflow (NaN
+    # probabilities above 1e154); the distances are scaled back exactly.
+    e = max(_exponent(VA, FA), _exponent(VB, FB))
+    VA, VB = np.ldexp(VA, -e), np.ldexp(VB, -e)
     rng = np.random.default_rng(seed)
     SA = _sample_surface(VA, FA, int(samples), rng)
     SB = _sample_surface(VB, FB, int(samples), rng)
@@ -383,10 +390,10 @@ def surface_distance(VA, FA, VB, FB, *, samples=20_000, seed=0):
     dB = _distance_to_mesh(PB, VA, FA, PA)
     area = np.concatenate([dA[: len(SA)], dB[: len(SB)]])
     return {
-        "hausdorff": float(max(dA.max(), dB.max())),
-        "rms": float(np.sqrt(np.mean(area**2))),
-        "a_to_b": float(dA.max()),
-        "b_to_a": float(dB.max()),
+        "hausdorff": float(np.ldexp(max(dA.max(), dB.max()), e)),
+        "rms": float(np.ldexp(np.sqrt(np.mean(area**2)), e)),
+        "a_to_b": float(np.ldexp(dA.max(), e)),
+        "b_to_a": float(np.ldexp(dB.max(), e)),
     }
 
 

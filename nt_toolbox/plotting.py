@@ -5,6 +5,7 @@ this module except the widgets."""
 import numpy as np
 
 from ._validate import as_faces, as_index_array, as_vertices
+from .operators import _unit_scale
 from .render import _edge_functions, _nearest_faces, view_matrix
 from .topology import edges
 from .texture import _BLOCK, _as_float_image, _bilinear_block, _pad_edges, uv_to_pixel
@@ -50,12 +51,14 @@ def _check_axes(ax, projection, name):
 
 
 def _face_normals(V, F):
+    V = _unit_scale(V, F)  # a power of two: no overflow or underflow in the products
     N = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])
     norm = np.linalg.norm(N, axis=1, keepdims=True)
     return N / np.where(norm == 0, 1, norm)
 
 
 def _vertex_normals(V, F):
+    V = _unit_scale(V, F)
     N = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])  # area-weighted
     VN = np.zeros_like(V)
     for k in range(3):

@@ -1,6 +1,8 @@
 """Tests of nt_toolbox.geometry_image: sampling convention, exact cases,
 convergence with the size, orientation, distances, error paths."""
 
+import sys
+
 import numpy as np
 import pytest
 
@@ -247,3 +249,17 @@ def test_mesh_from_geometry_image_returns_a_copy_and_fill_is_checked():
                          nt.map_to_square(V, B))
     with pytest.raises(ValueError, match="fill must be one of"):
         nt.geometry_image(V, F, UV, 8, fill=["nearest"])
+
+
+@pytest.mark.parametrize("s", [1e-200, 1e-80, 1e80, 1e200])
+def test_normals_and_surface_distance_at_any_scale(s):
+    """Cross products and areas of raw coordinates underflowed or overflowed:
+    zero-area errors below 1e-154, NaN above, and at 1e-80 a Hausdorff
+    distance 3x too large and normals 0.03 off."""
+    V, F = nt.load_mesh("nefertiti")
+    gi = sys.modules["nt_toolbox.geometry_image"]
+    np.testing.assert_allclose(gi.vertex_normals(V * s, F), gi.vertex_normals(V, F), atol=1e-13)
+    ref = nt.surface_distance(V, F, V + [0, 0, 0.01], F, samples=500)
+    got = nt.surface_distance(V * s, F, (V + [0, 0, 0.01]) * s, F, samples=500)
+    for key in ref:
+        assert got[key] / s == pytest.approx(ref[key], rel=1e-12)

@@ -301,3 +301,16 @@ def test_textured_view_keeps_its_own_faces():
     F[:, [1, 2]] = F[:, [2, 1]]
     F[0, 0] = 10**6
     np.testing.assert_array_equal(view.render(V[:, :2], board), expected)
+
+
+@pytest.mark.parametrize("s", [1e-200, 1e-80, 1e80, 1e200])
+def test_shaded_rendering_at_any_scale(s):
+    """The shading's normals came from raw cross products: 0.59 off at 1e80
+    and 1e-200, NaN at 1e200."""
+    V, F = grid_mesh(6, jitter=0.3)
+    V = V.copy()
+    V[:, 2] = 0.3 * np.sin(3 * V[:, 0]) * V[:, 1]
+    board = nt.checkerboard(16, 2)
+    ref = nt.render_textured_mesh(V, F, V[:, :2], board, size=32)
+    np.testing.assert_allclose(nt.render_textured_mesh(V * s, F, V[:, :2], board, size=32), ref,
+                               atol=1e-6)
