@@ -26,7 +26,14 @@ from .datasets import (
 from .distortion import Distortion, DistortionSummary, distortion, distortion_table
 from .export import write_textured_obj
 from .freeboundary import arap, arap_energy, lscm
-from .geometry_image import geometry_image, geometry_image_error, mesh_from_geometry_image, surface_distance
+from .geometry_image import (
+    geometry_image,
+    geometry_image_error,
+    grid_faces,
+    mesh_from_geometry_image,
+    surface_distance,
+    vertex_normals,
+)
 from .mesh_io import read_mesh, write_mesh
 from .operators import DegenerateFaceWarning, cotangent_weights, laplacian
 from .parameterize import FlippedTrianglesError, FlippedTrianglesWarning, parameterize
@@ -103,6 +110,8 @@ __all__ = [
     "mesh_from_geometry_image",
     "surface_distance",
     "geometry_image_error",
+    "grid_faces",
+    "vertex_normals",
     *sorted(_PLOTTING),
     *sorted(_WIDGETS),
 ]

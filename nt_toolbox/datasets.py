@@ -224,6 +224,11 @@ def load_texture(name="astronaut"):
 def texture_landmarks(name="astronaut"):
     """Eye and mouth positions in :func:`load_texture`'s image.
 
+    Parameters
+    ----------
+    name : str, optional
+        A texture of :func:`load_texture` (``'astronaut'``, scikit-image's).
+
     Returns
     -------
     (3, 2) float64 array

@@ -68,7 +68,7 @@ def _corner_angles(P):
     return out
 
 
-@dataclasses.dataclass(frozen=True, eq=False)
+@dataclasses.dataclass(frozen=True, eq=False, repr=False)
 class Distortion:
     """Per-face distortion of a parameterization (see :func:`distortion`).
 
@@ -143,7 +143,31 @@ class Distortion:
     stretch_linf_mesh: float
     # area_3d times one power of two, representable at any scale: the weights
     # of the summary (None: area_3d itself)
-    _weights: np.ndarray = dataclasses.field(default=None, repr=False)
+    _weights: np.ndarray = dataclasses.field(default=None, init=False, repr=False)
+
+    def __post_init__(self):
+        self._lock_arrays(vars(self))
+
+    def _lock_arrays(self, state):
+        # Read-only also after a copy or a pickle, which restore the state
+        # without __init__ (and with writeable arrays).
+        for key, value in state.items():
+            if isinstance(value, np.ndarray):
+                value = _readonly(value)
+            object.__setattr__(self, key, value)
+
+    def __setstate__(self, state):
+        self._lock_arrays(state)
+
+    def __repr__(self):
+        # a summary: the arrays of a large mesh would fill pages
+        return (
+            f"Distortion(faces={len(self)}, flipped={int(self.flipped.sum())}, "
+            f"degenerate={int(self.degenerate.sum())}, "
+            f"degenerate_3d={int(self.degenerate_3d.sum())}, scale={self.scale:.6g}, "
+            f"stretch_l2_mesh={self.stretch_l2_mesh:.6g}, "
+            f"stretch_linf_mesh={self.stretch_linf_mesh:.6g})"
+        )
 
     def __len__(self):
         return len(self.sigma1)
@@ -462,7 +486,7 @@ def distortion(V, F, UV):
         scale = float(np.ldexp(scale, eu - ev))
         area_3d = np.ldexp(area_3d, 2 * ev)
         area_uv = np.ldexp(area_uv, 2 * eu)
-    return Distortion(
+    d = Distortion(
         sigma1=_readonly(s1),
         sigma2=_readonly(s2),
         conformal=_readonly(conformal),
@@ -479,5 +503,6 @@ def distortion(V, F, UV):
         scale=scale,
         stretch_l2_mesh=l2_mesh,
         stretch_linf_mesh=linf_mesh,
-        _weights=_readonly(weights),
     )
+    object.__setattr__(d, "_weights", _readonly(weights))
+    return d

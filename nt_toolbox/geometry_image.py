@@ -56,7 +56,21 @@ def _check_size(size, name="size"):
 
 
 def vertex_normals(V, F):
-    """Area-weighted unit vertex normals (zero for a vertex of degenerate faces only)."""
+    """Area-weighted unit vertex normals.
+
+    Parameters
+    ----------
+    V : (n, 3) float array
+    F : (m, 3) int array
+
+    Returns
+    -------
+    N : (n, 3) float array
+        The sum of the normals of a vertex's faces, weighted by their areas,
+        normalized; zero for a vertex in no face or only in faces of zero
+        area. Oriented by the faces' winding (counter-clockwise seen from
+        the side the normal points to). At any scale of ``V``.
+    """
     V = as_vertices(V)
     F = as_faces(F, len(V))
     V = _unit_scale(V, F)  # a power of two: the cross products neither overflow nor underflow
@@ -210,6 +224,15 @@ def grid_faces(rows, cols):
     ``d = (r + 1, c + 1)``: counter-clockwise in the ``(u, v)`` plane of the
     geometry image (``v`` up the rows), with the diagonal from top-left to
     bottom-right.
+
+    Parameters
+    ----------
+    rows, cols : int
+        At least 2 each.
+
+    Returns
+    -------
+    F : (2 (rows - 1) (cols - 1), 3) int64 array
     """
     rows, cols = _check_size(rows, "rows"), _check_size(cols, "cols")
     r, c = np.meshgrid(np.arange(rows - 1), np.arange(cols - 1), indexing="ij")
@@ -336,6 +359,12 @@ def _distance_to_mesh(P, V, F, surface_points):
     return best
 
 
+def _check_seed(seed):
+    """The result is documented as deterministic: an integer seed only."""
+    if isinstance(seed, bool) or not isinstance(seed, numbers.Integral) or seed < 0:
+        raise TypeError(f"seed must be a non-negative integer; got {seed!r}")
+
+
 def surface_distance(VA, FA, VB, FB, *, samples=20_000, seed=0):
     """Hausdorff and RMS distances between two triangle meshes.
 
@@ -374,6 +403,7 @@ def surface_distance(VA, FA, VB, FB, *, samples=20_000, seed=0):
     FA, FB = as_faces(FA, len(VA), "FA"), as_faces(FB, len(VB), "FB")
     if isinstance(samples, bool) or not isinstance(samples, numbers.Integral) or samples < 1:
         raise ValueError(f"samples must be a positive integer; got {samples!r}")
+    _check_seed(seed)
     # Both meshes times one power of two (exact): areas and squared distances
     # then neither underflow (zero area below 1e-154) nor overflow (NaN
     # probabilities above 1e154); the distances are scaled back exactly.
@@ -431,6 +461,7 @@ def geometry_image_error(V, F, UV, sizes, *, samples=20_000, seed=0):
     ...                      nt.map_to_square(V, B))            # doctest: +SKIP
     >>> err = geometry_image_error(V, F, UV, [16, 32, 64])      # doctest: +SKIP
     """
+    _check_seed(seed)
     V = as_vertices(V)
     F = as_faces(F, len(V))
     sizes = [_check_size(s, "sizes") for s in np.atleast_1d(np.asarray(sizes, dtype=object)).tolist()]

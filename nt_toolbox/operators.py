@@ -269,8 +269,9 @@ def laplacian(W):
     L : (n, n) scipy.sparse.csr_array
         ``D - W`` with ``D = diag(sum_j W[i, j])`` (row sums), so every row
         of ``L`` sums to zero and ``L`` is symmetric whenever ``W`` is. With
-        positive weights L is positive semi-definite (the sign convention of
-        libigl's ``cotmatrix`` is the opposite: ``-L``).
+        positive weights L is positive semi-definite. libigl's ``cotmatrix``
+        is ``-L / 2`` for the cotangent weights (the opposite sign, and
+        ``(cot a + cot b) / 2`` per edge).
 
     Examples
     --------

@@ -2,9 +2,11 @@
 what it drew and never calls ``plt.show()``. Nothing in the package imports
 this module except the widgets."""
 
+import types
+
 import numpy as np
 
-from ._validate import as_faces, as_index_array, as_vertices
+from ._validate import as_faces, as_index_array, as_vertices, check_bool
 from .operators import _unit_scale
 from .render import _edge_functions, _nearest_faces, view_matrix
 from .topology import edges
@@ -25,7 +27,9 @@ __all__ = [
 ]
 
 #: View of Nefertiti's face used throughout the tour: (elev, azim, roll) in degrees.
-TOUR_VIEW = {"elev": 90.0, "azim": -90.0, "roll": 0.0}
+# Read-only: the functions take it as their default view at import, so a
+# change would reach some of them and not others.
+TOUR_VIEW = types.MappingProxyType({"elev": 90.0, "azim": -90.0, "roll": 0.0})
 
 _LIGHT = np.array([0.35, 0.45, 1.0])
 
@@ -137,7 +141,7 @@ def plot_mesh(V, F, *, ax=None, elev=TOUR_VIEW["elev"], azim=TOUR_VIEW["azim"], 
         rgb[~ok] = 0.6
     else:
         rgb = np.tile(colors.to_rgb(color), (len(F), 1))
-    if shading:
+    if check_bool(shading, "shading"):
         light = view_matrix(elev, azim, roll).T @ (_LIGHT / np.linalg.norm(_LIGHT))
         lam = np.abs(_face_normals(V, F) @ light)
         rgb = rgb * (0.25 + 0.75 * lam[:, None])
@@ -152,6 +156,16 @@ def plot_mesh(V, F, *, ax=None, elev=TOUR_VIEW["elev"], azim=TOUR_VIEW["azim"], 
 def plot_boundary(V, B, *, ax=None, color="red", linewidth=3, **kwargs):
     """Draw the closed boundary loop ``B`` as a 3D polyline (on a
     :func:`plot_mesh` axes, say).
+
+    Parameters
+    ----------
+    V : (n, 3) float array
+    B : (p,) int array
+        The loop, at least 2 vertices; its last vertex is joined to the first.
+    ax : matplotlib 3D Axes, optional
+        A new figure's when None.
+    color, linewidth, **kwargs :
+        Passed to ``Axes3D.plot``.
 
     Returns
     -------
@@ -220,7 +234,7 @@ def plot_parameterization(UV, F, *, ax=None, color="tab:blue", linewidth=0.6, te
         Zb = UV[boundary]
         ax.plot(Zb[:, 0], Zb[:, 1], ".", color=boundary_color, markersize=6)
         ax.plot(Zb[0, 0], Zb[0, 1], "o", color=boundary_color, markersize=9)
-    if points:
+    if check_bool(points, "points"):
         ax.plot(UV[:, 0], UV[:, 1], ".", color=color, markersize=2)
     _frame_2d(ax, UV)
     return lines
@@ -288,6 +302,7 @@ class TexturedView:
                  supersample=2):
         V = as_vertices(V)
         F = as_faces(F, len(V))
+        shading = check_bool(shading, "shading")
         if isinstance(size, bool) or not isinstance(size, (int, np.integer)) or size < 2:
             raise ValueError(f"size must be an integer >= 2; got {size!r}")
         if (isinstance(supersample, bool) or not isinstance(supersample, (int, np.integer))
@@ -437,6 +452,29 @@ def render_textured_mesh(V, F, UV, texture, *, elev=TOUR_VIEW["elev"], azim=TOUR
     ``supersample`` times the resolution and averaged down (anti-aliasing).
     To texture one view through several UV, use :class:`TexturedView`.
 
+    Parameters
+    ----------
+    V : (n, 3) float array
+    F : (m, 3) int array
+    UV : (n, 2) float array
+        Texture coordinates, OBJ convention: (0, 0) is the bottom-left of
+        ``texture``, (1, 1) its top-right.
+    texture : (h, w), (h, w, 3) or (h, w, 4) array
+        Floats in [0, 1] or integers in [0, 255].
+    elev, azim, roll : float, optional
+        Camera angles in degrees, as matplotlib's ``view_init``
+        (:data:`TOUR_VIEW` by default).
+    size : int, optional
+        Side of the square image in pixels.
+    shading : bool, optional
+        Lambertian shading with a light fixed to the camera.
+    background : float or colour, optional
+        Colour where no face is seen (grey level or any matplotlib colour).
+    zoom : float, optional
+        Magnification of the mesh's bounding sphere in the frame.
+    supersample : int, optional
+        Rendering resolution factor before averaging down.
+
     Returns
     -------
     (size, size, 4) float array, alpha 0 where no face is seen.
@@ -453,6 +491,15 @@ def plot_textured_mesh(V, F, UV, texture, *, ax=None, elev=TOUR_VIEW["elev"],
     Real texture mapping with occlusion (see :func:`render_textured_mesh`),
     not the tour's scatter of random points. ``UV`` uses the OBJ convention:
     (0, 0) is the bottom-left of ``texture``, (1, 1) its top-right.
+
+    Parameters
+    ----------
+    V, F, UV, texture :
+        As in :func:`render_textured_mesh`.
+    ax : matplotlib Axes, optional
+        A 2D axes (a new figure's when None): the rendering is an image.
+    elev, azim, roll, size, shading, zoom :
+        As in :func:`render_textured_mesh`.
 
     Returns
     -------
@@ -677,7 +724,7 @@ def plot_distortion(V, F, UV, *, measure="conformal", axes=None, elev=None, azim
         _check_axes(ax3, "3d", "axes[0]")
         _check_axes(ax2, None, "axes[1]")
     rgb3 = rgba[:, :3].copy()
-    if shading:
+    if check_bool(shading, "shading"):
         light = view_matrix(elev, azim).T @ (_LIGHT / np.linalg.norm(_LIGHT))
         lam = np.abs(_face_normals(V, F) @ light)
         rgb3 *= 0.6 + 0.4 * lam[:, None]
@@ -699,13 +746,13 @@ def plot_distortion(V, F, UV, *, measure="conformal", axes=None, elev=None, azim
     ax2.add_collection(flip2)
     _frame_2d(ax2, UV)
     label = _DISTORTION_STYLE[measure][0]
-    if titles:
+    if check_bool(titles, "titles"):
         nflip = int(d.flipped.sum())
         ax3.set_title("on the surface", fontsize=10)
         ax2.set_title("in the parameter domain"
                       + (f" ({nflip} flipped, in {flip_color})" if nflip else ""), fontsize=10)
     cbar = None
-    if colorbar:
+    if check_bool(colorbar, "colorbar"):
         from matplotlib.cm import ScalarMappable
 
         fig = ax2.figure

@@ -563,6 +563,12 @@ def _dense_z(Z, shape):
         raise TypeError(f"Z must be an array of shape {shape}; {exc}") from None
 
 
+def _read_only_view(a):
+    view = a.view()
+    view.flags.writeable = False
+    return view
+
+
 class HarmonicSolver:
     """Factor the interior block of a Laplacian once, solve for any boundary.
 
@@ -615,6 +621,11 @@ class HarmonicSolver:
         singularity probe).
     ordering_seconds : float
         Of which the geometric ordering (0 for ``ordering='solver'``).
+    tol : float
+        The AMG tolerance it was given.
+
+    All but the timings and ``tol`` are read-only: what was factored cannot
+    change under the factorization.
 
     Raises
     ------
@@ -635,6 +646,10 @@ class HarmonicSolver:
 
     Notes
     -----
+    The object holds the factorization (in the backend's memory: hundreds
+    of megabytes at a million vertices) until it is garbage-collected; it
+    cannot be copied or pickled.
+
     Singularity is checked cheaply: after factoring, a random vector ``x``
     is recovered from ``A x`` with the factorization (one extra solve) and
     the block is declared singular when the relative error exceeds 1e-6.
@@ -698,13 +713,12 @@ class HarmonicSolver:
         free = np.ones(n, dtype=bool)
         free[B] = False
         interior = np.flatnonzero(free)
-        self.n = n
-        # A copy, read-only: the caller's array changed in place after the
-        # factorization would put Z on other rows than the solve expects.
-        self.B = B.copy()
-        self.B.flags.writeable = False
-        interior.flags.writeable = False
-        self.interior = interior
+        # Private, behind read-only properties: B changed (in place or
+        # rebound) after the factorization would put Z on other rows than
+        # the ones solved for, silently. A copy: the caller's B may change.
+        self._n = n
+        self._B = B.copy()
+        self._interior = interior
         self.tol = float(tol)
         if not L.has_sorted_indices:
             L = L.sorted_indices()
@@ -712,8 +726,8 @@ class HarmonicSolver:
         self._L_IB = L_I[:, B].tocsr()
         A = L_I[:, interior].tocsr()
         A.sort_indices()
-        self.symmetric = _is_symmetric(A)
-        self.solver = solver
+        self._symmetric = _is_symmetric(A)
+        self._solver = solver
         self._solve = None
         if len(interior):
             empty = np.flatnonzero(np.diff(A.indptr) == 0)
@@ -731,9 +745,48 @@ class HarmonicSolver:
             self._solve = self._factor(A, solver, V[interior] if geometric else None)
             self.factor_seconds = time.perf_counter() - start
         else:
-            self.solver = "superlu" if solver == "auto" else solver
-            self.ordering = "solver"
+            self._solver = "superlu" if solver == "auto" else solver
+            self._ordering = "solver"
             self.ordering_seconds = self.factor_seconds = 0.0
+
+    # -- what was factored (read-only) ----------------------------------
+
+    @property
+    def n(self):
+        return self._n
+
+    @property
+    def B(self):
+        return _read_only_view(self._B)
+
+    @property
+    def interior(self):
+        return _read_only_view(self._interior)
+
+    @property
+    def symmetric(self):
+        return self._symmetric
+
+    @property
+    def solver(self):
+        return self._solver
+
+    @property
+    def ordering(self):
+        return self._ordering
+
+    def __repr__(self):
+        return (
+            f"HarmonicSolver(n={self._n}, fixed={len(self._B)}, free={len(self._interior)}, "
+            f"solver={self._solver!r}, ordering={self._ordering!r}, "
+            f"symmetric={self._symmetric})"
+        )
+
+    def __reduce__(self):
+        raise TypeError(
+            "a HarmonicSolver cannot be copied or pickled (it holds a factorization, "
+            "in the backend's memory): make a new one from L and B"
+        )
 
     # -- factorization ---------------------------------------------------
 
@@ -742,12 +795,12 @@ class HarmonicSolver:
 
         ``definite=False``: CHOLMOD found the block indefinite; "auto" then
         takes an LU."""
-        spd_candidate = self.symmetric and bool(np.all(A.diagonal() > 0))
+        spd_candidate = self._symmetric and bool(np.all(A.diagonal() > 0))
         if definite is False:
             spd_candidate = False
         auto = solver == "auto"
-        self.ordering, self.ordering_seconds = "solver", 0.0
-        if solver in ("cholmod", "amg") and not self.symmetric:
+        self._ordering, self.ordering_seconds = "solver", 0.0
+        if solver in ("cholmod", "amg") and not self._symmetric:
             raise ValueError(
                 f"solver={solver!r} needs a symmetric interior block; this L is not "
                 "symmetric (e.g. mean-value weights): use solver='auto', 'pardiso' "
@@ -762,12 +815,12 @@ class HarmonicSolver:
         if solver == "amg":
             floating, label = _floating_components(A, self._L_IB)
             if floating.size:
-                v = int(self.interior[np.argmax(label == floating[0])])
+                v = int(self._interior[np.argmax(label == floating[0])])
                 raise _singular(
                     f"{floating.size} group(s) of free vertices, e.g. the one of "
                     f"vertex {v}, have no edge to a fixed vertex"
                 )
-            self.solver = "amg"  # CG keeps the matrix as it is: no ordering
+            self._solver = "amg"  # CG keeps the matrix as it is: no ordering
             return _factor_amg(A, self.tol, maxiter=max(1000, 10 * int(np.sqrt(A.shape[0]))))
         if solver == "auto":
             candidates = _auto_order(A.shape[0], spd_candidate, X is not None)
@@ -788,8 +841,8 @@ class HarmonicSolver:
             order = geometric_ordering(A.indptr, A.indices, X,
                                        max_separator=8 * int(np.sqrt(A.shape[0])) + 64)
             if order is not None:
-                self.ordering, self.ordering_seconds = "geometric", time.perf_counter() - start
-        self.solver = solver
+                self._ordering, self.ordering_seconds = "geometric", time.perf_counter() - start
+        self._solver = solver
         if solver == "cholmod":
             try:
                 solve = _factor_cholmod(A, order)
@@ -848,15 +901,15 @@ class HarmonicSolver:
             ``Z`` of the wrong shape or not finite; a solve that produced
             non-finite values.
         """
-        Z = _dense_z(Z, f"({len(self.B)}, d)")
-        if Z.ndim != 2 or Z.shape[0] != len(self.B):
-            shape = "(" + ", ".join(map(str, Z.shape)) + ")"
+        Z = _dense_z(Z, f"({len(self._B)}, d)")
+        if Z.ndim != 2 or Z.shape[0] != len(self._B):
+            shape = str(tuple(int(k) for k in Z.shape))
             raise ValueError(
-                f"Z must have one row per fixed vertex, shape ({len(self.B)}, d); got {shape}"
+                f"Z must have one row per fixed vertex, shape ({len(self._B)}, d); got {shape}"
             )
         Z = as_vertices(Z, "Z", dim=Z.shape[1])
-        Y = np.empty((self.n, Z.shape[1]))
-        Y[self.B] = Z
+        Y = np.empty((self._n, Z.shape[1]))
+        Y[self._B] = Z
         if self._solve is not None:
             # The map is linear in each column of Z: solve for Z[:, j] / 2**e_j,
             # whose largest entry is in [0.5, 1), and scale back (exact), so
@@ -868,7 +921,7 @@ class HarmonicSolver:
             Y_I = np.ldexp(np.asarray(Y_I).reshape(rhs.shape), e)
             if not np.all(np.isfinite(Y_I)):
                 raise ValueError("the solve produced non-finite values: L is ill-conditioned")
-            Y[self.interior] = Y_I
+            Y[self._interior] = Y_I
         return Y
 
 

@@ -276,14 +276,26 @@ def _bilinear_block(pad, h, w, r, c, out):
 
 
 def pixel_to_uv(RC, shape):
-    """Inverse of :func:`uv_to_pixel`."""
+    """(row, col) pixel coordinates to texture coordinates: the inverse of
+    :func:`uv_to_pixel`.
+
+    Parameters
+    ----------
+    RC : (k, 2) float array
+        (row, col), pixel centres at integers.
+    shape : (h, w, ...) tuple
+
+    Returns
+    -------
+    (k, 2) float array of (u, v).
+    """
     RC = _points(RC, "RC", "(row, col) points", finite=False)
     h, w = _image_size(shape)
     return np.column_stack([(RC[:, 1] + 0.5) / w, 1.0 - (RC[:, 0] + 0.5) / h])
 
 
 def checkerboard(size=512, squares=16):
-    """A black-and-white checkerboard texture.
+    """A checkerboard texture of light and dark grey squares (0.92 and 0.25).
 
     Parameters
     ----------

@@ -57,6 +57,14 @@ def euler_characteristic(F):
     """Euler characteristic V - E + F, counting only vertices used by faces.
 
     A disk has 1, a sphere 2; each extra boundary loop or handle lowers it.
+
+    Parameters
+    ----------
+    F : (m, 3) int array
+
+    Returns
+    -------
+    int
     """
     F = as_faces(F)
     used = np.count_nonzero(np.bincount(F.ravel()))

@@ -5,6 +5,8 @@ The factorization of the interior Laplacian is done once, by a
 boundary placement and re-solves, then updates the artists of one figure.
 """
 
+import numbers
+
 import numpy as np
 
 from ._validate import as_faces, as_index_array, as_vertices
@@ -75,13 +77,29 @@ class ShiftExplorer:
         Vertex indices of the eyes and the mouth, drawn on the domain.
     placement : callable, optional
         ``placement(V, B, shift=k) -> Z``; :func:`map_to_square` by default.
-    size : int
+    size : int, optional
         Pixel size of the textured rendering.
+    figsize : (float, float), optional
+        Size of the figure in inches.
+    dpi : float, optional
+        Resolution of the figure.
 
     Attributes
     ----------
     figure : matplotlib Figure
     UV : (n, 2) array of the current shift.
+    shift : int
+        The current shift, in ``0 .. p - 1``.
+    V, F, B, solver, placement :
+        What the explorer re-solves and draws (read-only).
+
+    Raises
+    ------
+    TypeError
+        ``solver`` not a :class:`HarmonicSolver`.
+    ValueError
+        ``B`` not the solver's boundary, ``V`` not of the solver's size,
+        bad ``landmarks``.
     """
 
     def __init__(self, V, F, B, solver, texture, *, landmarks=None, placement=map_to_square,
@@ -107,10 +125,11 @@ class ShiftExplorer:
             )
         # Copies (solver.B is one, read-only): update() reads them again, and
         # the caller's arrays changed in place would give another map.
-        self.V, self.F, self.B = V.copy(), F.copy(), solver.B
-        self.solver, self.texture = solver, texture
+        # (read-only properties: rebinding them would desynchronize the figure)
+        self._V, self._F, self._B = V.copy(), F.copy(), solver.B
+        self._solver, self.texture = solver, texture
         self.landmarks = None if landmarks is None else _landmarks(landmarks, len(V))
-        self.placement, self.size = placement, size
+        self._placement, self.size = placement, size
         # A bare Figure (not pyplot): no global state, nothing shown twice inline.
         self.figure = Figure(figsize=figsize, dpi=dpi, layout="constrained")
         # the camera does not move: rasterize once, re-texture on every shift
@@ -156,9 +175,27 @@ class ShiftExplorer:
         self._ax_uv.set_title(text, fontsize=11)
         self._ax_tex.set_title("texture mapped through it", fontsize=11)
 
+    V = property(lambda self: self._V, doc="(n, 3) vertex positions (a copy of the input).")
+    F = property(lambda self: self._F, doc="(m, 3) faces (a copy of the input).")
+    B = property(lambda self: self._B, doc="(p,) the solver's boundary loop.")
+    solver = property(lambda self: self._solver, doc="The HarmonicSolver re-solved on update.")
+    placement = property(lambda self: self._placement, doc="``placement(V, B, shift=k) -> Z``.")
+
     def update(self, shift):
-        """Re-solve for a new shift (no refactorization) and update the artists."""
-        self.shift = int(shift) % len(self.B)  # shifts p apart are the same placement
+        """Re-solve for a new shift (no refactorization) and update the artists.
+
+        Parameters
+        ----------
+        shift : int
+            Any integer; shifts ``p`` apart are the same placement, so it is
+            taken modulo ``p = len(B)``.
+
+        Returns
+        -------
+        matplotlib Figure
+            :attr:`figure`, updated.
+        """
+        self.shift = _shift(shift, len(self.B))
         self.UV = self.solver.solve(self.placement(self.V, self.B, shift=self.shift))
         self._lines.set_segments(self.UV[self._edges])
         self._first.set_data([self.UV[self.B[0], 0]], [self.UV[self.B[0], 1]])
@@ -183,7 +220,17 @@ class ShiftExplorer:
         The box also carries a PNG of the figure in its display data, so that
         a viewer without a live kernel (GitHub, an untrusted notebook) shows
         the picture instead of the widget's text representation.
+
+        Parameters
+        ----------
+        value : int, optional
+            The shift shown first, taken modulo ``p`` as in :meth:`update`.
+
+        Returns
+        -------
+        ipywidgets.VBox
         """
+        value = _shift(value, len(self.B))
         import ipywidgets as widgets
         from IPython.display import display
 
@@ -218,9 +265,25 @@ class ShiftExplorer:
         return ExplorerBox([slider, out])
 
 
+def _shift(shift, p):
+    """``shift`` modulo ``p``, an integer (as map_to_square takes it)."""
+    if isinstance(shift, bool) or not isinstance(shift, numbers.Integral):
+        raise TypeError(f"shift must be an integer; got {type(shift).__name__} {shift!r}")
+    return int(shift) % p
+
+
 def shift_explorer(V, F, B, solver, texture, *, landmarks=None, value=0, **kwargs):
     """Slider over the boundary shift δ redrawing the square parameterization
     and the textured mesh; see :class:`ShiftExplorer`.
+
+    Parameters
+    ----------
+    V, F, B, solver, texture, landmarks :
+        As in :class:`ShiftExplorer`.
+    value : int, optional
+        The shift shown first (modulo ``p = len(B)``).
+    **kwargs
+        ``placement``, ``size``, ``figsize``, ``dpi`` of :class:`ShiftExplorer`.
 
     Returns
     -------

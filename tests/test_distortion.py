@@ -7,6 +7,7 @@ independent reference.
 """
 
 import dataclasses
+import inspect
 
 import igl
 import numpy as np
@@ -434,3 +435,20 @@ def test_stretched_faces_keep_sigma1_sigma2_equal_to_the_area_ratio():
     assert D.sigma1[0] == pytest.approx(5e5, rel=1e-12)
     assert D.sigma2[0] == pytest.approx(2e-6, rel=1e-9)
     assert D.area[0] == pytest.approx(1.0, rel=1e-12)  # one face: exactly the mean
+
+
+def test_distortion_repr_is_short_and_copies_stay_read_only():
+    import copy
+    import pickle
+
+    V, F = nt.load_mesh("nefertiti")
+    B = nt.boundary_loop(F)
+    UV = nt.harmonic_map(nt.laplacian(nt.cotangent_weights(V, F)), B, nt.map_to_circle(V, B))
+    d = nt.distortion(V, F, UV)
+    assert repr(d).startswith("Distortion(faces=562, flipped=0, degenerate=0") and len(repr(d)) < 200
+    for other in (copy.deepcopy(d), copy.copy(d), pickle.loads(pickle.dumps(d))):
+        assert not other.conformal.flags.writeable and not other.area_3d.flags.writeable
+        with pytest.raises(ValueError, match="read-only"):
+            other.conformal[:] = 1
+        assert other.summary() == d.summary()
+    assert "_weights" not in inspect.signature(nt.Distortion).parameters

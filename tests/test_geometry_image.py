@@ -263,3 +263,13 @@ def test_normals_and_surface_distance_at_any_scale(s):
     got = nt.surface_distance(V * s, F, (V + [0, 0, 0.01]) * s, F, samples=500)
     for key in ref:
         assert got[key] / s == pytest.approx(ref[key], rel=1e-12)
+
+
+def test_seeds_are_integers():
+    """The result is documented as deterministic; seed='x' failed inside numpy."""
+    V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0]])
+    F = np.array([[0, 1, 2]])
+    for bad in ("x", None, 1.5, -1, np.random.default_rng(0)):
+        with pytest.raises(TypeError, match="seed must be a non-negative integer"):
+            nt.surface_distance(V, F, V, F, samples=10, seed=bad)
+    assert nt.surface_distance(V, F, V, F, samples=10, seed=np.int64(3))["hausdorff"] == 0.0

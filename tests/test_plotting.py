@@ -200,3 +200,23 @@ def test_plot_checkerboard_names_its_own_limit():
     with pytest.raises(ValueError, match="squares must be at most 1024, the texture's side"):
         nt.plot_checkerboard(V, F, V[:, :2], squares=2000, size=20)
     plt.close("all")
+
+
+def test_plot_flags_must_be_booleans_and_the_tour_view_is_fixed():
+    """'False' is truthy: shading='False' rendered exactly as shading=True."""
+    V, F = grid_mesh(4)
+    UV = V[:, :2]
+    board = nt.checkerboard(8, 2)
+    for call in (
+        lambda: nt.render_textured_mesh(V, F, UV, board, size=8, shading="False"),
+        lambda: nt.plot_mesh(V, F, shading="no"),
+        lambda: nt.plot_parameterization(UV, F, points="no"),
+        lambda: nt.plot_distortion(V, F, UV, titles="no"),
+        lambda: nt.plot_distortion(V, F, UV, colorbar="no"),
+    ):
+        with pytest.raises(TypeError, match="must be True or False"):
+            call()
+    with pytest.raises(TypeError):
+        nt.TOUR_VIEW["elev"] = 10.0  # read at import by some functions, at call by others
+    assert dict(nt.TOUR_VIEW) == {"elev": 90.0, "azim": -90.0, "roll": 0.0}
+    plt.close("all")

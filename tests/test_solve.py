@@ -599,3 +599,25 @@ def test_ragged_positions_are_named():
     L = nt.laplacian(nt.cotangent_weights(V, F))
     with pytest.raises(TypeError, match="V must be an array of shape"):
         nt.HarmonicSolver(L, nt.boundary_loop(F), V=[[0.0, 1.0], [1.0]])
+
+
+@pytest.mark.parametrize("solver", ALL)
+def test_solver_state_is_read_only_and_not_copied(solver):
+    """Rebinding solver.B after the factorization gave a wrong map silently;
+    copies and pickles failed with four different errors by backend."""
+    require(solver)
+    import copy
+    import pickle
+
+    V, F = grid_mesh(8, jitter=0.2)
+    S = nt.HarmonicSolver(nt.laplacian(nt.cotangent_weights(V, F)), nt.boundary_loop(F),
+                          solver=solver)
+    for name in ("B", "interior", "n", "solver", "ordering", "symmetric"):
+        with pytest.raises(AttributeError):
+            setattr(S, name, getattr(S, name))
+    assert not S.B.flags.writeable and not S.interior.flags.writeable
+    assert repr(S) == (f"HarmonicSolver(n=64, fixed=28, free=36, solver={S.solver!r}, "
+                       f"ordering='solver', symmetric=True)")
+    for attempt in (copy.deepcopy, copy.copy, pickle.dumps):
+        with pytest.raises(TypeError, match="a HarmonicSolver cannot be copied or pickled"):
+            attempt(S)

@@ -154,3 +154,18 @@ def test_explorer_keeps_its_own_copies(nefertiti):
     explorer.update(4)
     np.testing.assert_array_equal(explorer.UV, expected)
     plt.close("all")
+
+
+def test_shifts_are_integers_taken_modulo_p(explorer):
+    p = len(explorer.B)
+    with pytest.raises(TypeError, match="shift must be an integer; got float 1.5"):
+        explorer.update(1.5)
+    with pytest.raises(TypeError, match="shift must be an integer"):
+        explorer.widget(value="3")
+    slider = explorer.widget(value=p + 6).children[0]
+    assert slider.value == 6 and explorer.shift == 6
+    explorer.update(-1)
+    assert explorer.shift == p - 1
+    for name in ("V", "F", "B", "solver", "placement"):
+        with pytest.raises(AttributeError):
+            setattr(explorer, name, getattr(explorer, name))
