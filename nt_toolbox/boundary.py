@@ -125,8 +125,9 @@ def map_to_circle(V, B, *, spacing="uniform", shift=0):
     Examples
     --------
     >>> import numpy as np
+    >>> import nt_toolbox as nt
     >>> V = np.zeros((4, 3))
-    >>> map_to_circle(V, np.arange(4)).round(12) + 0.0
+    >>> nt.map_to_circle(V, np.arange(4)).round(12) + 0.0
     array([[ 1.,  0.],
            [ 0.,  1.],
            [-1.,  0.],
@@ -170,7 +171,8 @@ def map_to_square(V, B, *, spacing="uniform", shift=0):
     Examples
     --------
     >>> import numpy as np
-    >>> map_to_square(np.zeros((5, 3)), np.arange(5))
+    >>> import nt_toolbox as nt
+    >>> nt.map_to_square(np.zeros((5, 3)), np.arange(5))
     array([[0. , 0. ],
            [1. , 0. ],
            [1. , 1. ],
@@ -299,9 +301,10 @@ def map_to_polygon(V, B, corners, *, polygon=None, spacing="uniform", shift=0):
     Examples
     --------
     >>> import numpy as np
+    >>> import nt_toolbox as nt
     >>> V = np.zeros((6, 3))
     >>> square = np.array([[0., 0], [1, 0], [1, 1], [0, 1]])
-    >>> map_to_polygon(V, np.arange(6), [0, 2, 3, 5], polygon=square)
+    >>> nt.map_to_polygon(V, np.arange(6), [0, 2, 3, 5], polygon=square)
     array([[0. , 0. ],
            [0.5, 0. ],
            [1. , 0. ],

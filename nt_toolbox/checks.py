@@ -110,8 +110,9 @@ class MeshReport:
     Examples
     --------
     >>> import numpy as np
+    >>> import nt_toolbox as nt
     >>> V = np.array([[0., 0, 0], [1, 0, 0], [0, 1, 0], [5, 5, 5]])
-    >>> report = check_mesh(V, np.array([[0, 1, 2]]))
+    >>> report = nt.check_mesh(V, np.array([[0, 1, 2]]))
     >>> report.ok
     False
     >>> report.names
@@ -216,11 +217,12 @@ def check_mesh(V, F, *, disk=True):
     Examples
     --------
     >>> import numpy as np
+    >>> import nt_toolbox as nt
     >>> V = np.array([[0., 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0]])
     >>> F = np.array([[0, 1, 2], [1, 3, 2]])
-    >>> check_mesh(V, F).ok
+    >>> nt.check_mesh(V, F).ok
     True
-    >>> print(check_mesh(V, np.array([[0, 1, 2], [2, 0, 1], [0, 1, 1]])))
+    >>> print(nt.check_mesh(V, np.array([[0, 1, 2], [2, 0, 1], [0, 1, 1]])))
     mesh with 4 vertices, 3 faces, 1 component, 1 boundary loop, Euler characteristic 1: 3 problems
       - repeated_vertex_faces: 1 face uses a vertex twice (e.g. 2)
       - duplicate_faces: 1 face repeats the vertices of an earlier face (e.g. (0, 1))
@@ -375,8 +377,9 @@ def remove_unreferenced(V, F):
     Examples
     --------
     >>> import numpy as np
+    >>> import nt_toolbox as nt
     >>> V = np.array([[9., 9, 9], [0, 0, 0], [1, 0, 0], [0, 1, 0]])
-    >>> V2, F2, I = remove_unreferenced(V, np.array([[1, 2, 3]]))
+    >>> V2, F2, I = nt.remove_unreferenced(V, np.array([[1, 2, 3]]))
     >>> F2, I
     (array([[0, 1, 2]]), array([1, 2, 3]))
     """

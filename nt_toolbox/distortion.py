@@ -285,8 +285,9 @@ def distortion_table(maps):
     Examples
     --------
     >>> import numpy as np
+    >>> import nt_toolbox as nt
     >>> V = np.array([[0., 0, 0], [1, 0, 0], [0, 1, 0]]); F = np.array([[0, 1, 2]])
-    >>> t = distortion_table({"identity": distortion(V, F, V[:, :2])})
+    >>> t = nt.distortion_table({"identity": nt.distortion(V, F, V[:, :2])})
     >>> t["identity"]["conformal"]["max"]
     1.0
     """
@@ -382,9 +383,10 @@ def distortion(V, F, UV):
     Examples
     --------
     >>> import numpy as np
+    >>> import nt_toolbox as nt
     >>> V = np.array([[0., 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0]])
     >>> F = np.array([[0, 1, 2], [1, 3, 2]])
-    >>> d = distortion(V, F, 2 * V[:, :2] * [2, 1])   # x -> 4x, y -> 2y
+    >>> d = nt.distortion(V, F, 2 * V[:, :2] * [2, 1])   # x -> 4x, y -> 2y
     >>> d.conformal
     array([2., 2.])
     >>> d.area, d.flipped

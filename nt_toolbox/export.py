@@ -141,8 +141,8 @@ def write_textured_obj(path, V, F, UV, texture, *, material="material0"):
     >>> B = nt.boundary_loop(F)                           # doctest: +SKIP
     >>> UV = nt.harmonic_map(nt.laplacian(nt.cotangent_weights(V, F)), B,
     ...                      nt.map_to_square(V, B))      # doctest: +SKIP
-    >>> write_textured_obj("nefertiti.obj", V, F, UV,
-    ...                    nt.load_texture())             # doctest: +SKIP
+    >>> nt.write_textured_obj("nefertiti.obj", V, F, UV,
+    ...                       nt.load_texture())          # doctest: +SKIP
     """
     p = Path(os.fspath(path))
     folder = p.parent if str(p.parent) else Path(".")

@@ -204,9 +204,10 @@ def lscm(V, F, *, pins=None, pin_uv=None):
     Examples
     --------
     >>> import numpy as np
+    >>> import nt_toolbox as nt
     >>> V = np.array([[0., 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]])
     >>> F = np.array([[0, 1, 2], [0, 2, 3]])
-    >>> lscm(V, F, pins=[0, 1], pin_uv=[[0, 0], [2, 0]]).round(12) + 0.0
+    >>> nt.lscm(V, F, pins=[0, 1], pin_uv=[[0, 0], [2, 0]]).round(12) + 0.0
     array([[0., 0.],
            [2., 0.],
            [2., 2.],
@@ -328,8 +329,9 @@ def arap_energy(V, F, UV):
     Examples
     --------
     >>> import numpy as np
+    >>> import nt_toolbox as nt
     >>> V = np.array([[0., 0, 0], [1, 0, 0], [0, 1, 0]])
-    >>> round(arap_energy(V, np.array([[0, 1, 2]]), V[:, [1, 0]] * [1, -1]), 12)
+    >>> round(nt.arap_energy(V, np.array([[0, 1, 2]]), V[:, [1, 0]] * [1, -1]), 12)
     0.0
     """
     V = as_vertices(V)
@@ -405,10 +407,11 @@ def arap(V, F, *, init="lscm", iterations=100, tol=1e-6, return_energies=False):
     Examples
     --------
     >>> import numpy as np
+    >>> import nt_toolbox as nt
     >>> V = np.array([[0., 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]])
     >>> F = np.array([[0, 1, 2], [0, 2, 3]])
-    >>> UV = arap(V, F, init=2 * V[:, :2])
-    >>> round(arap_energy(V, F, UV), 10)
+    >>> UV = nt.arap(V, F, init=2 * V[:, :2])
+    >>> round(nt.arap_energy(V, F, UV), 10)
     0.0
     """
     return_energies = check_bool(return_energies, "return_energies")

@@ -153,9 +153,10 @@ def geometry_image(V, F, UV, size, *, normals=False, fill="nearest"):
     Examples
     --------
     >>> import numpy as np
+    >>> import nt_toolbox as nt
     >>> V = np.array([[0., 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]])
     >>> F = np.array([[0, 1, 2], [0, 2, 3]])
-    >>> G = geometry_image(V, F, V[:, :2], 3)
+    >>> G = nt.geometry_image(V, F, V[:, :2], 3)
     >>> G[0, :, 1]      # row 0 is the top of the square: v = 1
     array([1., 1., 1.])
     >>> G[:, 0, 0]      # column 0 is its left side: u = 0
@@ -271,8 +272,9 @@ def mesh_from_geometry_image(G):
     Examples
     --------
     >>> import numpy as np
+    >>> import nt_toolbox as nt
     >>> G = np.zeros((3, 3, 3))
-    >>> V, F = mesh_from_geometry_image(G)
+    >>> V, F = nt.mesh_from_geometry_image(G)
     >>> V.shape, F.shape
     ((9, 3), (8, 3))
     """
@@ -393,9 +395,10 @@ def surface_distance(VA, FA, VB, FB, *, samples=20_000, seed=0):
     Examples
     --------
     >>> import numpy as np
+    >>> import nt_toolbox as nt
     >>> V = np.array([[0., 0, 0], [1, 0, 0], [0, 1, 0]])
     >>> F = np.array([[0, 1, 2]])
-    >>> d = surface_distance(V, F, V + [0, 0, 0.5], F, samples=100)
+    >>> d = nt.surface_distance(V, F, V + [0, 0, 0.5], F, samples=100)
     >>> round(d["hausdorff"], 12), round(d["rms"], 12)
     (0.5, 0.5)
     """
@@ -459,7 +462,7 @@ def geometry_image_error(V, F, UV, sizes, *, samples=20_000, seed=0):
     >>> B = nt.boundary_loop(F)                                 # doctest: +SKIP
     >>> UV = nt.harmonic_map(nt.laplacian(nt.cotangent_weights(V, F)), B,
     ...                      nt.map_to_square(V, B))            # doctest: +SKIP
-    >>> err = geometry_image_error(V, F, UV, [16, 32, 64])      # doctest: +SKIP
+    >>> err = nt.geometry_image_error(V, F, UV, [16, 32, 64])      # doctest: +SKIP
     """
     _check_seed(seed)
     V = as_vertices(V)

@@ -203,8 +203,9 @@ def cotangent_weights(V, F, *, clamp=None, intrinsic_delaunay=False):
     Examples
     --------
     >>> import numpy as np
+    >>> import nt_toolbox as nt
     >>> V = np.array([[0., 0, 0], [1, 0, 0], [0, 1, 0]])
-    >>> W = cotangent_weights(V, np.array([[0, 1, 2]]))
+    >>> W = nt.cotangent_weights(V, np.array([[0, 1, 2]]))
     >>> round(float(W[1, 2]), 12)   # opposite the right angle: cot(pi/2) = 0
     0.0
     >>> round(float(W[0, 1]), 12)   # opposite a 45 degree angle
@@ -276,7 +277,8 @@ def laplacian(W):
     Examples
     --------
     >>> import numpy as np, scipy.sparse as sp
-    >>> L = laplacian(sp.csr_array(np.array([[0., 2], [2, 0]])))
+    >>> import nt_toolbox as nt
+    >>> L = nt.laplacian(sp.csr_array(np.array([[0., 2], [2, 0]])))
     >>> L.toarray()
     array([[ 2., -2.],
            [-2.,  2.]])

@@ -125,7 +125,8 @@ def available_solvers():
 
     Examples
     --------
-    >>> "superlu" in available_solvers()
+    >>> import nt_toolbox as nt
+    >>> "superlu" in nt.available_solvers()
     True
     """
     return tuple(s for s in SOLVERS if _module(s) is not None)
@@ -985,11 +986,11 @@ def harmonic_map(L, B, Z, *, solver="auto", tol=1e-10, V=None, ordering="auto"):
     Examples
     --------
     >>> import numpy as np
+    >>> import nt_toolbox as nt
     >>> V = np.array([[0., 0, 0], [2, 0, 0], [2, 2, 0], [0, 2, 0], [1, 1, 0]])
     >>> F = np.array([[0, 1, 4], [1, 2, 4], [2, 3, 4], [3, 0, 4]])
-    >>> from nt_toolbox import cotangent_weights, laplacian
-    >>> L = laplacian(cotangent_weights(V, F))
-    >>> harmonic_map(L, np.arange(4), V[:4, :2])[4]
+    >>> L = nt.laplacian(nt.cotangent_weights(V, F))
+    >>> nt.harmonic_map(L, np.arange(4), V[:4, :2])[4]
     array([1., 1.])
     """
     Z = _dense_z(Z, "(p, 2)")

@@ -126,8 +126,9 @@ def image_similitude(image, src, dst, *, kind="affine", output_shape=None, mode=
     Examples
     --------
     >>> import numpy as np
+    >>> import nt_toolbox as nt
     >>> im = np.zeros((5, 5)); im[1, 1] = 1
-    >>> out = image_similitude(im, [[1, 1], [1, 3], [3, 1]], [[2, 2], [2, 4], [4, 2]])
+    >>> out = nt.image_similitude(im, [[1, 1], [1, 3], [3, 1]], [[2, 2], [2, 4], [4, 2]])
     >>> np.argwhere(out > 0.5).tolist()
     [[2, 2]]
     """

@@ -445,8 +445,9 @@ def boundary_loop(F):
     Examples
     --------
     >>> import numpy as np
+    >>> import nt_toolbox as nt
     >>> F = np.array([[0, 1, 2], [0, 2, 3]])
-    >>> boundary_loop(F)
+    >>> nt.boundary_loop(F)
     array([0, 1, 2, 3])
     """
     F = as_faces(F)

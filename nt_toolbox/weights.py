@@ -70,7 +70,8 @@ def uniform_weights(F, *, n=None):
     Examples
     --------
     >>> import numpy as np
-    >>> uniform_weights(np.array([[0, 1, 2]])).toarray()
+    >>> import nt_toolbox as nt
+    >>> nt.uniform_weights(np.array([[0, 1, 2]])).toarray()
     array([[0., 1., 1.],
            [1., 0., 1.],
            [1., 1., 0.]])
@@ -142,8 +143,9 @@ def mean_value_weights(V, F):
     Examples
     --------
     >>> import numpy as np
+    >>> import nt_toolbox as nt
     >>> V = np.array([[0., 0, 0], [1, 0, 0], [0, 1, 0]])
-    >>> W = mean_value_weights(V, np.array([[0, 1, 2]]))
+    >>> W = nt.mean_value_weights(V, np.array([[0, 1, 2]]))
     >>> round(float(W[0, 1]), 12)   # tan(pi/4) / 1
     1.0
     >>> round(float(W[1, 0]), 12)   # tan(pi/8) / 1
@@ -309,9 +311,10 @@ def intrinsic_delaunay_cotangent_weights(V, F, *, return_triangulation=False):
     Examples
     --------
     >>> import numpy as np
+    >>> import nt_toolbox as nt
     >>> V = np.array([[-1., 0, 0], [0, -0.2, 0], [1, 0, 0], [0, 0.2, 0]])
     >>> F = np.array([[0, 1, 2], [0, 2, 3]])   # long diagonal 0-2: not Delaunay
-    >>> W = intrinsic_delaunay_cotangent_weights(V, F)
+    >>> W = nt.intrinsic_delaunay_cotangent_weights(V, F)
     >>> float(W[0, 2]), bool(W[1, 3] > 0)       # flipped to the diagonal 1-3
     (0.0, True)
     """
