@@ -944,7 +944,7 @@ def harmonic_map(L, B, Z, *, solver="auto", tol=1e-10, V=None, ordering="auto"):
         :func:`available_solvers`.
     tol : float, optional
         Relative residual for ``solver='amg'`` (default 1e-10).
-    V : (n, 3) float array, optional
+    V : (n, 3) or (n, 2) float array, optional
         Vertex positions, for a geometric fill-reducing order on large
         meshes (see :class:`HarmonicSolver`).
     ordering : {'auto', 'geometric', 'solver'}, optional
