@@ -27,6 +27,7 @@ for bad options, which include outputs that would replace an input file.
 """
 
 import argparse
+import contextlib
 import io
 import json
 import os
@@ -589,6 +590,23 @@ def _run(args, progress):
     return report
 
 
+@contextlib.contextmanager
+def _downloads_unlogged():
+    """pooch logs "Downloading data from ..." to stderr, which broke the
+    progress line and ``--quiet``; the CLI says what it reads itself."""
+    import logging
+
+    import pooch
+
+    logger = pooch.get_logger()  # pooch's own Logger object, not logging.getLogger("pooch")
+    level = logger.level
+    logger.setLevel(logging.WARNING)
+    try:
+        yield
+    finally:
+        logger.setLevel(level)
+
+
 def main(argv=None, *, stderr=None):
     """Run ``nt-param`` with the arguments ``argv`` (default: ``sys.argv[1:]``).
 
@@ -621,7 +639,8 @@ def main(argv=None, *, stderr=None):
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
             try:
-                _run(args, progress)
+                with _downloads_unlogged():
+                    _run(args, progress)
             finally:
                 # one line per warning (degenerate faces, ...), even with --quiet
                 for w in caught:

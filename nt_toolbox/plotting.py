@@ -731,8 +731,10 @@ def plot_distortion(V, F, UV, *, measure="conformal", axes=None, elev=None, azim
     ax3.computed_zorder = False
     mesh = Poly3DCollection(V[F], facecolors=rgb3, edgecolors=edgecolor, linewidths=linewidth)
     ax3.add_collection3d(mesh)
-    flip3 = Poly3DCollection(V[F[d.flipped]], facecolors="none", edgecolors=flip_color,
-                             linewidths=1.2)
+    # transparent faces, not "none": matplotlib 3.9 cannot depth-sort a 3D
+    # collection without face colours (ValueError when drawn)
+    flip3 = Poly3DCollection(V[F[d.flipped]], facecolors=(0.0, 0.0, 0.0, 0.0),
+                             edgecolors=flip_color, linewidths=1.2)
     ax3.add_collection3d(flip3)
     _set_equal_3d(ax3, V)
     ax3.set_box_aspect((1, 1, 1), zoom=1.3)  # the 3D axes' margins are wide

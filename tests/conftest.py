@@ -33,6 +33,20 @@ def grid_mesh(k=6, *, jitter=0.0, seed=0):
     return V, F.astype(np.int64)
 
 
+def require_solver(solver, package=None):
+    """Skip when ``solver`` is not installed, or fail when the environment
+    variable NT_REQUIRE_SOLVERS names it (CI installs every backend, and a
+    backend that stops loading must not turn its tests into skips)."""
+    import nt_toolbox as nt
+
+    if solver in nt.available_solvers():
+        return
+    what = f"solver={solver!r}" + (f" needs {package}, which is" if package else "") + " not installed"
+    if solver in os.environ.get("NT_REQUIRE_SOLVERS", "").split():
+        pytest.fail(what + " (NT_REQUIRE_SOLVERS asks for it)")
+    pytest.skip(what)
+
+
 @pytest.fixture
 def grid():
     return grid_mesh(7, jitter=0.3)

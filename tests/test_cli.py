@@ -400,7 +400,8 @@ def test_console_script_entry_point():
     import importlib
     import tomllib
 
-    root = Path(nt.__file__).resolve().parent.parent
+    # the checkout's pyproject, next to tests/ (the package may be installed elsewhere)
+    root = Path(__file__).resolve().parents[1]
     scripts = tomllib.loads((root / "pyproject.toml").read_text())["project"]["scripts"]
     module, func = scripts["nt-param"].split(":")
     assert getattr(importlib.import_module(module), func) is main
@@ -446,3 +447,18 @@ def test_collapsed_triangles_are_counted_and_explained(tmp_path):
                    "area) (--on-flip raise); the weights are positive, so an interior edge joins "
                    "two boundary vertices of one side of the square, and its triangles collapse "
                    "with any weights: use --boundary circle\n")
+
+
+def test_downloads_are_not_logged_during_a_run():
+    """pooch's 'Downloading data from ...' broke the progress line and --quiet."""
+    import logging
+
+    import pooch
+
+    from nt_toolbox.cli import _downloads_unlogged
+
+    logger = pooch.get_logger()
+    before = logger.level
+    with _downloads_unlogged():
+        assert logger.level == logging.WARNING
+    assert logger.level == before

@@ -18,14 +18,13 @@ import nt_toolbox as nt
 from nt_toolbox import solve as nt_solve
 from nt_toolbox._ordering import _high_bit, _morton_codes, _top_cut, geometric_ordering
 
-from conftest import grid_mesh
+from conftest import grid_mesh, require_solver
 
 DIRECT = ["pardiso", "cholmod", "superlu"]
 
 
 def require(solver):
-    if solver not in nt.available_solvers():
-        pytest.skip(f"solver={solver!r} is not installed")
+    require_solver(solver)
 
 
 def grid_graph(k, seed=0):

@@ -5,15 +5,15 @@ Cholesky on the cotangent Laplacian), an independent implementation.
 Speed is measured in benchmarks/bench_harmonic.py, never here.
 """
 
+import igl  # a test dependency (requirements.txt): missing, the run fails
 import numpy as np
 import pytest
 import scipy.sparse as sp
 
 import nt_toolbox as nt
 from nt_toolbox import solve as nt_solve
-from conftest import grid_mesh
+from conftest import grid_mesh, require_solver
 
-igl = pytest.importorskip("igl")
 
 PACKAGES = {"pardiso": "pypardiso", "cholmod": "scikit-sparse", "amg": "pyamg", "superlu": "scipy"}
 # Accuracy expected of each backend: direct solvers to rounding, AMG-CG to its
@@ -22,8 +22,8 @@ ATOL = {"pardiso": 1e-8, "cholmod": 1e-8, "superlu": 1e-8, "amg": 1e-8, "auto": 
 
 
 def require(solver):
-    if solver != "auto" and solver not in nt.available_solvers():
-        pytest.skip(f"solver={solver!r} needs {PACKAGES[solver]}, which is not installed")
+    if solver != "auto":
+        require_solver(solver, PACKAGES[solver])
 
 
 ALL = ["auto", *nt.SOLVERS]
@@ -384,7 +384,7 @@ def test_pardiso_solver_copy_pickle_and_threads():
 
 def test_upper_triangle_equals_triu():
     rng = np.random.default_rng(7)
-    A = sp.random_array((60, 60), density=0.15, rng=rng, format="csr")
+    A = sp.csr_array(rng.random((60, 60)) * (rng.random((60, 60)) < 0.15))
     D = (A + A.T + sp.eye_array(60)).toarray()
     D[5, :] = D[:, 5] = 0  # an empty row
     A = sp.csr_array(D)
@@ -404,7 +404,7 @@ def test_upper_triangle_equals_triu():
 
 def test_is_symmetric():
     rng = np.random.default_rng(5)
-    A = sp.random_array((40, 40), density=0.2, rng=rng, format="csr")
+    A = sp.csr_array(rng.random((40, 40)) * (rng.random((40, 40)) < 0.2))
     S = sp.csr_array(A + A.T)
     S.sort_indices()
     assert nt_solve._is_symmetric(S)
@@ -621,3 +621,15 @@ def test_solver_state_is_read_only_and_not_copied(solver):
     for attempt in (copy.deepcopy, copy.copy, pickle.dumps):
         with pytest.raises(TypeError, match="a HarmonicSolver cannot be copied or pickled"):
             attempt(S)
+
+
+def test_a_required_backend_that_is_missing_fails(monkeypatch):
+    """CI names the backends it installed in NT_REQUIRE_SOLVERS: one that stops
+    loading must fail its tests, not skip them."""
+    monkeypatch.setattr(nt, "available_solvers", lambda: ("superlu",))
+    monkeypatch.setenv("NT_REQUIRE_SOLVERS", "superlu pardiso")
+    with pytest.raises(pytest.fail.Exception, match="NT_REQUIRE_SOLVERS asks for it"):
+        require_solver("pardiso", "pypardiso")
+    monkeypatch.setenv("NT_REQUIRE_SOLVERS", "")
+    with pytest.raises(pytest.skip.Exception, match="needs pypardiso, which is not installed"):
+        require_solver("pardiso", "pypardiso")

@@ -1,6 +1,7 @@
 """The tour's pipeline, step by step: each against the tour's own formulas,
 against libigl (an independent implementation), and against identities."""
 
+import igl  # a test dependency (requirements.txt): missing, the run fails
 import numpy as np
 import pytest
 import scipy.sparse as sp
@@ -8,7 +9,6 @@ import scipy.sparse as sp
 import nt_toolbox as nt
 from conftest import grid_mesh
 
-igl = pytest.importorskip("igl")
 
 
 def tour_cotangent_weights(V, F):
