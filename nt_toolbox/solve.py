@@ -623,10 +623,10 @@ class HarmonicSolver:
     ordering_seconds : float
         Of which the geometric ordering (0 for ``ordering='solver'``).
     tol : float
-        The AMG tolerance it was given.
+        The relative residual of ``solver='amg'`` (unused by the others).
 
-    All but the timings and ``tol`` are read-only: what was factored cannot
-    change under the factorization.
+    All but the timings are read-only: what was factored cannot change
+    under the factorization.
 
     Raises
     ------
@@ -720,7 +720,7 @@ class HarmonicSolver:
         self._n = n
         self._B = B.copy()
         self._interior = interior
-        self.tol = float(tol)
+        self._tol = float(tol)
         if not L.has_sorted_indices:
             L = L.sorted_indices()
         L_I = L[interior]
@@ -776,6 +776,10 @@ class HarmonicSolver:
     def ordering(self):
         return self._ordering
 
+    @property
+    def tol(self):
+        return self._tol
+
     def __repr__(self):
         return (
             f"HarmonicSolver(n={self._n}, fixed={len(self._B)}, free={len(self._interior)}, "
@@ -822,7 +826,7 @@ class HarmonicSolver:
                     f"vertex {v}, have no edge to a fixed vertex"
                 )
             self._solver = "amg"  # CG keeps the matrix as it is: no ordering
-            return _factor_amg(A, self.tol, maxiter=max(1000, 10 * int(np.sqrt(A.shape[0]))))
+            return _factor_amg(A, self._tol, maxiter=max(1000, 10 * int(np.sqrt(A.shape[0]))))
         if solver == "auto":
             candidates = _auto_order(A.shape[0], spd_candidate, X is not None)
             solver = next(s for s in candidates if _module(s) is not None)

@@ -612,7 +612,7 @@ def test_solver_state_is_read_only_and_not_copied(solver):
     V, F = grid_mesh(8, jitter=0.2)
     S = nt.HarmonicSolver(nt.laplacian(nt.cotangent_weights(V, F)), nt.boundary_loop(F),
                           solver=solver)
-    for name in ("B", "interior", "n", "solver", "ordering", "symmetric"):
+    for name in ("B", "interior", "n", "solver", "ordering", "symmetric", "tol"):
         with pytest.raises(AttributeError):
             setattr(S, name, getattr(S, name))
     assert not S.B.flags.writeable and not S.interior.flags.writeable
