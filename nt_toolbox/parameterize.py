@@ -297,11 +297,12 @@ def parameterize(V, F, *, method="harmonic", boundary=None, weights=None, on_fli
         what += f" by method={method!r}"
         if info["weights"]:
             what += f" with weights={info['weights']!r}"
-        hint = _orientation_hint(flipped, degenerate_3d)  # no other weights help then
+        # (fixed boundaries only: no other weights help then)
+        hint = _orientation_hint(flipped, degenerate_3d) if Z is not None else ""
         if on_flip == "raise":
-            raise FlippedTrianglesError(
-                what + (hint or "; pass on_flip='fallback' (mean-value weights), 'warn' or 'ignore'")
-            )
+            advice = ("; pass on_flip='fallback' (mean-value weights), 'warn' or 'ignore'"
+                      if Z is not None else "; pass on_flip='warn' or 'ignore'")
+            raise FlippedTrianglesError(what + (hint or advice))
         if on_flip == "warn":
             warnings.warn(what + hint, FlippedTrianglesWarning, stacklevel=2)
         elif on_flip == "fallback":

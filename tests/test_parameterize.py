@@ -346,3 +346,17 @@ def test_an_edge_along_a_side_of_the_square_collapses_even_with_mean_value_weigh
     with pytest.warns(nt.FlippedTrianglesWarning, match="no interior edge joins two boundary "
                       "vertices of one side"):
         nt.parameterize(V, F, boundary="square", on_flip="fallback")
+
+
+def test_free_boundary_flips_do_not_suggest_the_fallback(monkeypatch):
+    """on_flip='fallback' applies to fixed boundaries only: the error of a
+    free-boundary map must not suggest it (nor a clockwise boundary)."""
+    import sys
+
+    V, F = _jittered_grid(6)
+    mirrored = nt.lscm(V, F) * [-1, 1]  # every triangle flipped
+    monkeypatch.setattr(sys.modules["nt_toolbox.parameterize"], "lscm",
+                        lambda V, F, **kw: mirrored)
+    with pytest.raises(nt.FlippedTrianglesError,
+                       match=r"by method='lscm'; pass on_flip='warn' or 'ignore'$"):
+        nt.parameterize(V, F, method="lscm")
