@@ -37,7 +37,7 @@ from .geometry_image import (
 from .mesh_io import read_mesh, write_mesh
 from .operators import DegenerateFaceWarning, cotangent_weights, laplacian
 from .parameterize import FlippedTrianglesError, FlippedTrianglesWarning, parameterize
-from .solve import SOLVERS, HarmonicSolver, available_solvers, harmonic_map
+from .solve import SOLVERS, HarmonicSolver, IllConditionedWarning, available_solvers, harmonic_map
 from .texture import checkerboard, fit_affine, image_similitude, pixel_to_uv, uv_to_pixel
 from .topology import boundary_loop, boundary_loops, edges, euler_characteristic
 from .weights import intrinsic_delaunay_cotangent_weights, mean_value_weights, uniform_weights
@@ -79,6 +79,7 @@ __all__ = [
     "harmonic_map",
     "HarmonicSolver",
     "available_solvers",
+    "IllConditionedWarning",
     "SOLVERS",
     "image_similitude",
     "fit_affine",

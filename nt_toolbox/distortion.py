@@ -446,6 +446,9 @@ def distortion(V, F, UV):
     # diag(5e5, 2e-6), so that sigma1 sigma2 was not the area ratio)
     ratio = np.abs(double_auv) / safe_a3
     s2 = np.where(bad_uv, 0.0, ratio / np.where(s1 > 0, s1, 1.0))
+    # a conformal face (no anti-conformal part, ratio = s1**2) rounds to s2
+    # one ulp above s1: sigma2 <= sigma1 holds exactly, conformal >= 1
+    np.minimum(s2, s1, out=s2)
 
     area_3d = double_a3 / 2
     area_uv = double_auv / 2
@@ -476,7 +479,7 @@ def distortion(V, F, UV):
     angle_error[bad3] = np.nan
 
     w = area_3d[good]
-    l2_mesh = float(np.sqrt(w @ stretch_l2[good] ** 2 / w.sum()))
+    l2_mesh = max(float(np.sqrt(w @ stretch_l2[good] ** 2 / w.sum())), 1.0)  # >= 1, up to rounding
     linf_mesh = float(stretch_linf[good].max())
 
     # Undo the rescaling: J = 2**(eu - ev) * Js, areas scale with squares.

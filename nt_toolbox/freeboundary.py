@@ -15,7 +15,7 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from ._validate import as_faces, as_index_array, as_vertices, check_bool
-from .operators import _exponent, _to_unit, cotangent_weights, laplacian
+from .operators import _exponent, _to_unit, _used_rows, cotangent_weights, laplacian
 from .topology import boundary_loop, boundary_loops
 
 __all__ = ["lscm", "arap", "arap_energy"]
@@ -148,6 +148,17 @@ def _factor_spd(A):
     return lu.solve
 
 
+def _check_referenced(n, F):
+    """A vertex in no face has an empty row: the system would be singular,
+    and the error would blame the pins or the connectivity."""
+    unused = np.flatnonzero(~_used_rows(n, F))
+    if unused.size:
+        raise ValueError(
+            f"{unused.size} vertices are in no face (e.g. vertex {int(unused[0])}): "
+            "remove them first (remove_unreferenced)"
+        )
+
+
 def lscm(V, F, *, pins=None, pin_uv=None):
     """Least-squares conformal map (LSCM) with pinned vertices.
 
@@ -179,7 +190,8 @@ def lscm(V, F, *, pins=None, pin_uv=None):
     ------
     ValueError
         Bad pins or pin positions (fewer than 2, repeated, shapes that do not
-        match), zero-area faces, or a singular system (a disconnected mesh).
+        match), zero-area faces, vertices in no face, or a singular system
+        (a disconnected mesh).
 
     Notes
     -----
@@ -216,6 +228,7 @@ def lscm(V, F, *, pins=None, pin_uv=None):
     V = as_vertices(V)
     F = as_faces(F, len(V))
     n = len(V)
+    _check_referenced(n, F)
     # The map does not depend on the scale of V, and is linear in pin_uv:
     # both are brought to unit size by powers of two (exact), so that areas
     # of meshes of size 1e-200 or 1e200 neither underflow nor overflow, and
@@ -389,7 +402,8 @@ def arap(V, F, *, init="lscm", iterations=100, tol=1e-6, return_energies=False):
     Raises
     ------
     ValueError
-        Zero-area faces, a disconnected mesh, a bad ``init``.
+        Zero-area faces, vertices in no face, a disconnected mesh, a bad
+        ``init``.
 
     Notes
     -----
@@ -418,6 +432,7 @@ def arap(V, F, *, init="lscm", iterations=100, tol=1e-6, return_energies=False):
     V = as_vertices(V)
     F = as_faces(F, len(V))
     n = len(V)
+    _check_referenced(n, F)
     if isinstance(iterations, bool) or not isinstance(iterations, numbers.Integral):
         raise TypeError(f"iterations must be an integer; got {type(iterations).__name__}")
     if iterations < 0:

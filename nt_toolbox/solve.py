@@ -42,6 +42,7 @@ import importlib
 import os
 import threading
 import time
+import warnings
 import weakref
 
 import numpy as np
@@ -52,7 +53,7 @@ from scipy.sparse import csgraph
 from ._ordering import geometric_ordering
 from ._validate import as_index_array, as_square_sparse, as_vertices
 
-__all__ = ["HarmonicSolver", "harmonic_map", "available_solvers", "SOLVERS"]
+__all__ = ["HarmonicSolver", "harmonic_map", "available_solvers", "SOLVERS", "IllConditionedWarning"]
 
 #: Every backend name accepted by ``solver=``, besides ``"auto"``.
 SOLVERS = ("pardiso", "cholmod", "amg", "superlu")
@@ -102,6 +103,17 @@ _PACKAGES = {"pardiso": "pypardiso", "cholmod": "scikit-sparse", "amg": "pyamg"}
 # A factorization whose forward error on a random probe exceeds this is
 # declared numerically singular: the solution would keep fewer than 6 digits.
 _PROBE_TOL = 1e-6
+# Above _PROBE_TOL and up to this, a block whose free vertices are all
+# attached to fixed ones is ill-conditioned, not singular: solved, with an
+# IllConditionedWarning (a sliver of relative height 2e-12 gives a condition
+# number of 2e12 and a probe error of 1e-4, while the harmonic map itself,
+# smooth, is off by 1e-7).
+_ILL_TOL = 1e-2
+
+
+class IllConditionedWarning(UserWarning):
+    """The interior block is ill-conditioned: the map may be less accurate
+    than the solver's rounding (see :class:`HarmonicSolver`, Notes)."""
 
 
 def _module(name):
@@ -590,7 +602,9 @@ class HarmonicSolver:
         convention) goes to an LU: SuperLU's, or PARDISO's above 100,000.
     tol : float, optional
         Relative residual ``|A y - b| / |b|`` at which ``solver='amg'``
-        stops (default 1e-10). The direct solvers ignore it.
+        stops (default 1e-10); the error of the map can be the condition
+        number of the block times that (see Notes). The direct solvers
+        ignore it.
     V : (n, 3) or (n, 2) float array, optional
         Vertex positions. They let the direct solvers order the unknowns by
         a geometric nested dissection instead of the backend's graph
@@ -636,9 +650,15 @@ class HarmonicSolver:
         ``'cholmod'`` or ``'amg'`` asked for a non-symmetric or
         non-positive-definite block; a free vertex
         with no edge (unreferenced by the faces, so its row of ``L`` is
-        empty); a singular or numerically singular interior block.
+        empty); ``tol`` outside (0, 1); a singular or numerically singular
+        interior block.
     TypeError
         ``solver`` or ``ordering`` not a string or ``tol`` not a number.
+
+    Warns
+    -----
+    IllConditionedWarning
+        The block is ill-conditioned but not singular (see Notes).
 
     See Also
     --------
@@ -652,11 +672,20 @@ class HarmonicSolver:
     cannot be copied or pickled.
 
     Singularity is checked cheaply: after factoring, a random vector ``x``
-    is recovered from ``A x`` with the factorization (one extra solve) and
-    the block is declared singular when the relative error exceeds 1e-6.
+    is recovered from ``A x`` with the factorization (one extra solve).
+    Within 1e-6 (relative), the block is accepted. Otherwise a group of
+    free vertices with no edge to ``B`` (and zero row sums) makes it
+    singular (ValueError); without one, the block is ill-conditioned
+    (near-degenerate faces, weights spanning many orders of magnitude): up
+    to 1e-2 it is solved with an :class:`IllConditionedWarning` (the map,
+    smooth, is usually far more accurate than the random ``x``), beyond
+    that it is numerically singular (ValueError).
     For ``'amg'``, which has no factorization, a connected component of free
     vertices with no edge to ``B`` and zero row sums is rejected instead,
-    and so is a conjugate-gradient run that does not converge.
+    and so is a conjugate-gradient run that does not converge. CG stops on
+    the relative residual ``tol``: the error of the map can be up to the
+    condition number of the block times ``tol`` (badly shaped faces, such as
+    needles, raise it), so prefer a direct solver on such meshes.
 
     Examples
     --------
@@ -730,6 +759,12 @@ class HarmonicSolver:
         self._symmetric = _is_symmetric(A)
         self._solver = solver
         self._solve = None
+        # Rows of L that sum to zero (any Laplacian D - W, up to rounding):
+        # constants are harmonic, and solve() may move Z to the origin.
+        rows = A @ np.ones(A.shape[0]) + self._L_IB @ np.ones(len(B))
+        self._translation_invariant = bool(
+            len(interior) and np.all(np.abs(rows) <= 1e-10 * np.abs(A.diagonal()))
+        )
         if len(interior):
             empty = np.flatnonzero(np.diff(A.indptr) == 0)
             if empty.size:
@@ -869,17 +904,43 @@ class HarmonicSolver:
         else:
             solve = _factor_superlu(A, spd_candidate, order,
                                     single=A.shape[0] >= _SINGLE_MIN)
-        self._probe(A, solve)
+        self._check_probe(A, self._probe(A, solve))
         return solve
 
     @staticmethod
     def _probe(A, solve):
-        """Raise ValueError when ``solve`` does not invert ``A`` to 6 digits."""
+        """Relative error of ``solve`` recovering a random ``x`` from ``A x``."""
         x = np.random.default_rng(0).standard_normal((A.shape[0], 1))
         y = solve(A @ x)
-        err = np.abs(y - x).max() / np.abs(x).max()
-        if not np.isfinite(err) or err > _PROBE_TOL:
-            raise _singular(f"relative error {err:.1e} on a probe solve")
+        return float(np.abs(y - x).max() / np.abs(x).max())
+
+    def _check_probe(self, A, err):
+        """Accept ``solve`` when it inverts ``A`` to 6 digits; else tell a
+        detached group of free vertices (singular) from ill-conditioning."""
+        if np.isfinite(err) and err <= _PROBE_TOL:
+            return
+        floating, label = _floating_components(A, self._L_IB)
+        if floating.size:
+            v = int(self._interior[np.argmax(label == floating[0])])
+            raise _singular(
+                f"{floating.size} group(s) of free vertices, e.g. the one of vertex {v}, "
+                "have no edge to a fixed vertex"
+            )
+        causes = ("near-degenerate faces (see check_mesh) or weights spanning many orders "
+                  "of magnitude (cotangent_weights(clamp=...), or uniform weights)")
+        if np.isfinite(err) and err <= _ILL_TOL:
+            warnings.warn(
+                f"the interior block of L is ill-conditioned: a probe solve is {err:.1e} off "
+                f"(relative), and the map may be up to that far off; {causes} cause this",
+                IllConditionedWarning,
+                stacklevel=4,
+            )
+            return
+        raise ValueError(
+            f"the interior block of L is numerically singular (relative error {err:.1e} on a "
+            f"probe solve), although every free vertex is connected to a fixed one: {causes}, "
+            "or negative weights that cancel"
+        )
 
     # -- solve -------------------------------------------------------------
 
@@ -920,10 +981,21 @@ class HarmonicSolver:
             # whose largest entry is in [0.5, 1), and scale back (exact), so
             # that positions of 1e-300 or 1e300 neither underflow nor
             # overflow in L_IB @ Z, whatever the other columns hold.
-            e = np.frexp(np.abs(Z).max(axis=0, initial=0.0))[1]  # 0 for a zero column
-            rhs = -(self._L_IB @ np.ldexp(Z, -e))
+            # A boundary far from the origin relative to its extent lost
+            # digits (the solve is accurate relative to |Z|: 1.6e-4 of a
+            # circle of radius 1e-3 at 1e6): when constants are harmonic,
+            # solve for Z - c and add c back.
+            c = np.zeros(Z.shape[1])
+            if self._translation_invariant and len(Z):
+                lo, hi = Z.min(axis=0), Z.max(axis=0)
+                mid = lo / 2 + hi / 2
+                with np.errstate(over="ignore"):  # a span past 1.8e308: left as it is
+                    c = np.where(np.abs(mid) > hi - lo, mid, 0.0)
+            Zc = Z - c if c.any() else Z
+            e = np.frexp(np.abs(Zc).max(axis=0, initial=0.0))[1]  # 0 for a zero column
+            rhs = -(self._L_IB @ np.ldexp(Zc, -e))
             Y_I = self._solve(np.asfortranarray(rhs))
-            Y_I = np.ldexp(np.asarray(Y_I).reshape(rhs.shape), e)
+            Y_I = np.ldexp(np.asarray(Y_I).reshape(rhs.shape), e) + c
             if not np.all(np.isfinite(Y_I)):
                 raise ValueError("the solve produced non-finite values: L is ill-conditioned")
             Y[self._interior] = Y_I

@@ -452,3 +452,25 @@ def test_distortion_repr_is_short_and_copies_stay_read_only():
             other.conformal[:] = 1
         assert other.summary() == d.summary()
     assert "_weights" not in inspect.signature(nt.Distortion).parameters
+
+
+def test_conformal_faces_keep_sigma1_at_least_sigma2():
+    """On exactly conformal faces s2 = ratio / s1 rounded one ulp above s1:
+    159 of 2000 faces had sigma2 > sigma1 and conformal < 1."""
+    rng = np.random.default_rng(0)
+    T = rng.standard_normal((2000, 3, 3))
+    V = T.reshape(-1, 3)
+    F = np.arange(len(V)).reshape(-1, 3)
+    # each triangle laid flat in its own plane, then scaled by 1.7: a similarity
+    e1 = T[:, 1] - T[:, 0]
+    e2 = T[:, 2] - T[:, 0]
+    x = e1 / np.linalg.norm(e1, axis=1, keepdims=True)
+    n = np.cross(e1, e2)
+    y = np.cross(n / np.linalg.norm(n, axis=1, keepdims=True), x)
+    UV = np.zeros((len(V), 2))
+    for k, e in ((1, e1), (2, e2)):
+        UV[F[:, k]] = 1.7 * np.column_stack([np.einsum("ij,ij->i", e, x), np.einsum("ij,ij->i", e, y)])
+    d = nt.distortion(V, F, UV)
+    assert np.all(d.sigma1 >= d.sigma2) and d.conformal.min() >= 1.0
+    assert d.stretch_l2_mesh >= 1.0
+    np.testing.assert_allclose(d.sigma1, 1.7 * np.ones(len(F)), rtol=1e-12)

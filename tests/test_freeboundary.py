@@ -282,3 +282,17 @@ def test_empty_pins_message():
     V, F = _grid()
     with pytest.raises(ValueError, match="pins must hold at least 2 vertices; got 0"):
         nt.lscm(V, F, pins=[], pin_uv=np.zeros((0, 2)))
+
+
+def test_free_boundary_methods_name_vertices_in_no_face():
+    """They blamed the pins or the connectivity (three messages for arap's
+    three init options) where the harmonic path names remove_unreferenced."""
+    V, F = nt.load_mesh("nefertiti")
+    V2, F2 = np.vstack([[[9.0, 9, 9]], V]), F + 1  # vertex 0 in no face
+    for call in (lambda: nt.lscm(V2, F2), lambda: nt.lscm(V2, F2, pins=[1, 8]),
+                 lambda: nt.arap(V2, F2), lambda: nt.arap(V2, F2, init="tutte"),
+                 lambda: nt.arap(V2, F2, init=V2[:, :2]),
+                 lambda: nt.parameterize(V2, F2, method="lscm")):
+        with pytest.raises(ValueError, match=r"1 vertices are in no face \(e.g. vertex 0\): "
+                           r"remove them first \(remove_unreferenced\)"):
+            call()

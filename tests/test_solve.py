@@ -5,6 +5,8 @@ Cholesky on the cotangent Laplacian), an independent implementation.
 Speed is measured in benchmarks/bench_harmonic.py, never here.
 """
 
+import warnings
+
 import igl  # a test dependency (requirements.txt): missing, the run fails
 import numpy as np
 import pytest
@@ -633,3 +635,80 @@ def test_a_required_backend_that_is_missing_fails(monkeypatch):
     monkeypatch.setenv("NT_REQUIRE_SOLVERS", "")
     with pytest.raises(pytest.skip.Exception, match="needs pypardiso, which is not installed"):
         require_solver("pardiso", "pypardiso")
+
+
+def _sliver_grid(height):
+    """A 12 x 12 grid disk with one vertex pushed to ``height`` (relative)
+    from the diagonal of its cell: a sliver, not a zero-area face."""
+    V, F = grid_mesh(12)
+    V = V.copy()
+    k = 12
+    va, vb, vc = 5 * k + 5, 5 * k + 6, 6 * k + 6
+    mid = (V[va] + V[vc]) / 2
+    u = (V[vb] - mid) / np.linalg.norm(V[vb] - mid)
+    V[vb] = mid + height * np.linalg.norm(V[vc] - V[va]) * u
+    return V, F
+
+
+@pytest.mark.parametrize("solver", ["pardiso", "cholmod", "superlu"])
+def test_ill_conditioned_is_not_singular(solver):
+    """A sliver of relative height 2e-12 (condition number 2e12) was called
+    singular, with a hint about detached components; the map is fine."""
+    require(solver)
+    V, F = _sliver_grid(2e-12)
+    assert nt.check_mesh(V, F).ok
+    L = nt.laplacian(nt.cotangent_weights(V, F))
+    B = nt.boundary_loop(F)
+    Z = nt.map_to_circle(V, B)
+    free = np.setdiff1d(np.arange(len(V)), B)
+    A = L[free][:, free]
+    ref = np.zeros((len(V), 2))
+    ref[B] = Z
+    ref[free] = np.linalg.solve(A.toarray(), -(L[free][:, B] @ Z))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", nt.IllConditionedWarning)  # backend-dependent
+        UV = nt.HarmonicSolver(L, B, solver=solver).solve(Z)
+    assert np.abs(UV - ref).max() < 1e-5
+
+
+@pytest.mark.parametrize("solver", ["pardiso", "cholmod", "superlu"])
+def test_attached_but_numerically_singular_and_ill_conditioned_blocks(solver):
+    """0 -d- 1 -1- 2 with B = [0]: condition ~1/d. Up to a probe error of 1e-2
+    the block is solved with a warning; beyond, it is numerically singular,
+    and the message does not blame a detached component."""
+    require(solver)
+
+    def path(d):
+        return nt.laplacian(sp.csr_array(np.array([[0, d, 0], [d, 0, 1.0], [0, 1.0, 0]])))
+
+    nt.HarmonicSolver(path(1e-6), [0], solver=solver)  # silent
+    with pytest.warns(nt.IllConditionedWarning, match="ill-conditioned: a probe solve is"):
+        S = nt.HarmonicSolver(path(1e-11), [0], solver=solver)
+    np.testing.assert_allclose(S.solve(np.array([[2.0]])), 2.0, rtol=1e-4)  # constants
+    with pytest.raises(ValueError, match="numerically singular .* although every free vertex "
+                       "is connected to a fixed one"):
+        nt.HarmonicSolver(path(1e-14), [0], solver=solver)
+
+
+def test_a_boundary_far_from_the_origin_keeps_its_digits():
+    """The solve was accurate relative to |Z|: a circle of radius 1e-3 at 1e6
+    was 1.6e-4 of its radius off. Constants are harmonic, so Z is moved to
+    the origin for the solve."""
+    V, F = grid_mesh(20, jitter=0.3)
+    L = nt.laplacian(nt.uniform_weights(F))
+    B = nt.boundary_loop(F)
+    Z = 1e-3 * nt.map_to_circle(V, B)
+    S = nt.HarmonicSolver(L, B)
+    ref = S.solve(Z)
+    for offset in (1e6, -3e7):
+        UV = S.solve(Z + offset)
+        assert np.array_equal(UV[B], Z + offset)
+        assert np.abs(UV - offset - ref).max() < 1e-6 * 1e-3 * max(1.0, abs(offset) / 1e6)
+    W = nt.cotangent_weights(V, F)
+    not_laplacian = (nt.laplacian(W) + sp.diags_array(np.full(len(V), 0.1))).tocsr()
+    S2 = nt.HarmonicSolver(not_laplacian, B)  # rows do not sum to zero: no shift
+    free = S2.interior
+    A = not_laplacian[free][:, free].toarray()
+    Zs = Z + 10.0
+    expected = np.linalg.solve(A, -(not_laplacian[free][:, B] @ Zs))
+    np.testing.assert_allclose(S2.solve(Zs)[free], expected, rtol=1e-10)
