@@ -231,7 +231,7 @@ def check_mesh(V, F, *, disk=True):
     disk = check_bool(disk, "disk")
     V = as_vertices(V, finite=False)
     A = np.asarray(F)
-    if A.dtype == np.uint64 and A.size and A.max() > np.iinfo(np.int64).max:
+    if A.dtype.kind == "u" and A.size and int(A.max()) > np.iinfo(np.int64).max:  # any byte order
         big = A > np.iinfo(np.int64).max  # beyond int64: out of range, reported below
         A = A.astype(np.int64)
         A[big] = -1

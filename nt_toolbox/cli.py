@@ -600,7 +600,7 @@ def _downloads_unlogged():
 
     logger = pooch.get_logger()  # pooch's own Logger object, not logging.getLogger("pooch")
     level = logger.level
-    logger.setLevel(logging.WARNING)
+    logger.setLevel(max(level, logging.WARNING))  # never louder than the user set it
     try:
         yield
     finally:

@@ -142,8 +142,9 @@ class Distortion:
     stretch_l2_mesh: float
     stretch_linf_mesh: float
     # area_3d times one power of two, representable at any scale: the weights
-    # of the summary (None: area_3d itself)
-    _weights: np.ndarray = dataclasses.field(default=None, init=False, repr=False)
+    # of the summary (None: area_3d itself). A keyword-only field, so that
+    # dataclasses.replace() keeps it.
+    _weights: np.ndarray = dataclasses.field(default=None, kw_only=True, repr=False)
 
     def __post_init__(self):
         self._lock_arrays(vars(self))
@@ -152,8 +153,9 @@ class Distortion:
         # Read-only also after a copy or a pickle, which restore the state
         # without __init__ (and with writeable arrays).
         for key, value in state.items():
-            if isinstance(value, np.ndarray):
-                value = _readonly(value)
+            if isinstance(value, np.ndarray) and value.flags.writeable:
+                value = np.ascontiguousarray(value).view()  # the caller's array stays writeable
+                value.flags.writeable = False
             object.__setattr__(self, key, value)
 
     def __setstate__(self, state):
@@ -508,6 +510,6 @@ def distortion(V, F, UV):
         scale=scale,
         stretch_l2_mesh=l2_mesh,
         stretch_linf_mesh=linf_mesh,
+        _weights=_readonly(weights),
     )
-    object.__setattr__(d, "_weights", _readonly(weights))
     return d

@@ -363,8 +363,10 @@ def _distance_to_mesh(P, V, F, surface_points):
 
 def _check_seed(seed):
     """The result is documented as deterministic: an integer seed only."""
-    if isinstance(seed, bool) or not isinstance(seed, numbers.Integral) or seed < 0:
+    if isinstance(seed, bool) or not isinstance(seed, numbers.Integral):
         raise TypeError(f"seed must be a non-negative integer; got {seed!r}")
+    if seed < 0:
+        raise ValueError(f"seed must be a non-negative integer; got {seed}")
 
 
 def surface_distance(VA, FA, VB, FB, *, samples=20_000, seed=0):

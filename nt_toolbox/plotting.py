@@ -122,7 +122,7 @@ def plot_mesh(V, F, *, ax=None, elev=TOUR_VIEW["elev"], azim=TOUR_VIEW["azim"], 
 
     V = as_vertices(V)
     F = as_faces(F, len(V))
-    ax = _axes(ax, "3d")
+    shading = check_bool(shading, "shading")
     if face_values is not None:
         vals = np.asarray(face_values)
         if vals.dtype.kind not in "biuf":  # complex would lose its imaginary part
@@ -141,10 +141,11 @@ def plot_mesh(V, F, *, ax=None, elev=TOUR_VIEW["elev"], azim=TOUR_VIEW["azim"], 
         rgb[~ok] = 0.6
     else:
         rgb = np.tile(colors.to_rgb(color), (len(F), 1))
-    if check_bool(shading, "shading"):
+    if shading:
         light = view_matrix(elev, azim, roll).T @ (_LIGHT / np.linalg.norm(_LIGHT))
         lam = np.abs(_face_normals(V, F) @ light)
         rgb = rgb * (0.25 + 0.75 * lam[:, None])
+    ax = _axes(ax, "3d")  # after every check: a bad argument leaves no stray figure
     poly = Poly3DCollection(V[F], facecolors=rgb, edgecolors=edgecolor, linewidths=linewidth)
     ax.add_collection3d(poly)
     _set_equal_3d(ax, V)
@@ -220,6 +221,7 @@ def plot_parameterization(UV, F, *, ax=None, color="tab:blue", linewidth=0.6, te
 
     UV = as_vertices(UV, "UV", dim=2)
     F = as_faces(F, len(UV))
+    points = check_bool(points, "points")  # before any figure is made
     ax = _axes(ax)
     if texture is not None:
         ax.imshow(_display_image(texture, "texture"), extent=(0, 1, 0, 1), origin="upper",
@@ -234,7 +236,7 @@ def plot_parameterization(UV, F, *, ax=None, color="tab:blue", linewidth=0.6, te
         Zb = UV[boundary]
         ax.plot(Zb[:, 0], Zb[:, 1], ".", color=boundary_color, markersize=6)
         ax.plot(Zb[0, 0], Zb[0, 1], "o", color=boundary_color, markersize=9)
-    if check_bool(points, "points"):
+    if points:
         ax.plot(UV[:, 0], UV[:, 1], ".", color=color, markersize=2)
     _frame_2d(ax, UV)
     return lines
@@ -701,6 +703,8 @@ def plot_distortion(V, F, UV, *, measure="conformal", axes=None, elev=None, azim
             f"measure must be one of {sorted(_DISTORTION_STYLE)}; got {measure!r}"
         )
     elev, azim = _view(elev, azim)
+    shading, titles, colorbar = (check_bool(shading, "shading"), check_bool(titles, "titles"),
+                                 check_bool(colorbar, "colorbar"))  # before any figure
     V = as_vertices(V)
     F = as_faces(F, len(V))
     d = distortion(V, F, UV)
@@ -724,7 +728,7 @@ def plot_distortion(V, F, UV, *, measure="conformal", axes=None, elev=None, azim
         _check_axes(ax3, "3d", "axes[0]")
         _check_axes(ax2, None, "axes[1]")
     rgb3 = rgba[:, :3].copy()
-    if check_bool(shading, "shading"):
+    if shading:
         light = view_matrix(elev, azim).T @ (_LIGHT / np.linalg.norm(_LIGHT))
         lam = np.abs(_face_normals(V, F) @ light)
         rgb3 *= 0.6 + 0.4 * lam[:, None]
@@ -748,13 +752,13 @@ def plot_distortion(V, F, UV, *, measure="conformal", axes=None, elev=None, azim
     ax2.add_collection(flip2)
     _frame_2d(ax2, UV)
     label = _DISTORTION_STYLE[measure][0]
-    if check_bool(titles, "titles"):
+    if titles:
         nflip = int(d.flipped.sum())
         ax3.set_title("on the surface", fontsize=10)
         ax2.set_title("in the parameter domain"
                       + (f" ({nflip} flipped, in {flip_color})" if nflip else ""), fontsize=10)
     cbar = None
-    if check_bool(colorbar, "colorbar"):
+    if colorbar:
         from matplotlib.cm import ScalarMappable
 
         fig = ax2.figure

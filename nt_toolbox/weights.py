@@ -17,6 +17,7 @@ zero), but the mesh's own triangles, drawn with straight edges, may still
 flip.
 """
 
+import math
 import warnings
 from collections import deque
 
@@ -393,8 +394,11 @@ def intrinsic_delaunay_cotangent_weights(V, F, *, return_triangulation=False):
         if h1 < 0:
             continue
         c0, c1 = cot_at(h0), cot_at(h1)
-        big = max(abs(c) if np.isfinite(c) else 0.0 for c in (c0, c1))
-        if not c0 + c1 < -1e-12 * max(1.0, big):
+        total = c0 + c1
+        if not total < -1e-12:  # the threshold is never above -1e-12: most pops stop here
+            continue
+        big = max(abs(c0) if math.isfinite(c0) else 0.0, abs(c1) if math.isfinite(c1) else 0.0)
+        if not total < -1e-12 * max(1.0, big):
             continue
         f0, k0 = divmod(h0, 3)
         f1, k1 = divmod(h1, 3)

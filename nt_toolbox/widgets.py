@@ -12,7 +12,7 @@ import numpy as np
 from ._validate import as_faces, as_index_array, as_vertices
 from .boundary import map_to_square
 from .plotting import TOUR_VIEW, TexturedView, plot_parameterization
-from .solve import HarmonicSolver
+from .solve import HarmonicSolver, _read_only_view
 from .topology import edges
 
 __all__ = ["ShiftExplorer", "shift_explorer", "eye_angle"]
@@ -175,8 +175,9 @@ class ShiftExplorer:
         self._ax_uv.set_title(text, fontsize=11)
         self._ax_tex.set_title("texture mapped through it", fontsize=11)
 
-    V = property(lambda self: self._V, doc="(n, 3) vertex positions (a copy of the input).")
-    F = property(lambda self: self._F, doc="(m, 3) faces (a copy of the input).")
+    V = property(lambda self: _read_only_view(self._V),
+                 doc="(n, 3) vertex positions (a copy of the input).")
+    F = property(lambda self: _read_only_view(self._F), doc="(m, 3) faces (a copy of the input).")
     B = property(lambda self: self._B, doc="(p,) the solver's boundary loop.")
     solver = property(lambda self: self._solver, doc="The HarmonicSolver re-solved on update.")
     placement = property(lambda self: self._placement, doc="``placement(V, B, shift=k) -> Z``.")
@@ -230,7 +231,7 @@ class ShiftExplorer:
         -------
         ipywidgets.VBox
         """
-        value = _shift(value, len(self.B))
+        value = _shift(value, len(self.B), "value")
         import ipywidgets as widgets
         from IPython.display import display
 
@@ -265,10 +266,10 @@ class ShiftExplorer:
         return ExplorerBox([slider, out])
 
 
-def _shift(shift, p):
+def _shift(shift, p, name="shift"):
     """``shift`` modulo ``p``, an integer (as map_to_square takes it)."""
     if isinstance(shift, bool) or not isinstance(shift, numbers.Integral):
-        raise TypeError(f"shift must be an integer; got {type(shift).__name__} {shift!r}")
+        raise TypeError(f"{name} must be an integer; got {type(shift).__name__} {shift!r}")
     return int(shift) % p
 
 

@@ -47,6 +47,18 @@ def require_solver(solver, package=None):
     pytest.skip(what)
 
 
+def have_solver(solver):
+    """Whether ``solver`` is installed (for a test's optional part); a
+    backend that NT_REQUIRE_SOLVERS names but cannot load fails the test."""
+    import nt_toolbox as nt
+
+    if solver in nt.available_solvers():
+        return True
+    if solver in os.environ.get("NT_REQUIRE_SOLVERS", "").split():
+        pytest.fail(f"solver={solver!r} is not installed (NT_REQUIRE_SOLVERS asks for it)")
+    return False
+
+
 @pytest.fixture
 def grid():
     return grid_mesh(7, jitter=0.3)

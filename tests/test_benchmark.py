@@ -18,7 +18,6 @@ SCRIPT = os.path.join(os.path.dirname(HERE), "benchmarks", "bench_harmonic.py")
 
 @pytest.mark.slow
 def test_benchmark_smoke(tmp_path, nefertiti):
-    pytest.importorskip("igl")
     out = tmp_path / "results.json"
     cmd = [sys.executable, SCRIPT, "--levels", "0", "--solvers", "auto", "superlu",
            "--bare", "fastest", "--dense-max", "0", "--no-render", "--no-assembly",

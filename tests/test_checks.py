@@ -247,11 +247,12 @@ def test_harmonic_map_raises_for_a_component_without_boundary():
         nt.harmonic_map(L, B, circle(len(B)))
 
 
-def test_uint64_indices_past_int64_are_reported():
+@pytest.mark.parametrize("dtype", ["<u8", ">u8"])
+def test_uint64_indices_past_int64_are_reported(dtype):
     """The docstring: F may hold out-of-range indices (reported); a uint64
-    index past 2**63 raised instead."""
+    index past 2**63 raised instead (in big-endian order, until today)."""
     V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0]])
-    F = np.array([[0, 1, 2], [0, 1, 2**63 + 1]], dtype=np.uint64)
+    F = np.array([[0, 1, 2], [0, 1, 2**63 + 1]], dtype=dtype)
     report = nt.check_mesh(V, F, disk=False)
     assert report["out_of_range_indices"].count == 1
 

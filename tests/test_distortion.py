@@ -7,7 +7,6 @@ independent reference.
 """
 
 import dataclasses
-import inspect
 
 import igl
 import numpy as np
@@ -451,7 +450,15 @@ def test_distortion_repr_is_short_and_copies_stay_read_only():
         with pytest.raises(ValueError, match="read-only"):
             other.conformal[:] = 1
         assert other.summary() == d.summary()
-    assert "_weights" not in inspect.signature(nt.Distortion).parameters
+    # dataclasses.replace keeps the scale-safe weights of the summary
+    big = nt.distortion(V * 1e200, F, UV)
+    assert dataclasses.replace(big).summary() == big.summary()
+    # the constructor does not freeze the caller's arrays
+    fields = {f.name: getattr(d, f.name).copy() if isinstance(getattr(d, f.name), np.ndarray)
+              else getattr(d, f.name) for f in dataclasses.fields(d)}
+    mine = fields["sigma1"]
+    nt.Distortion(**fields)
+    mine[0] = 5.0
 
 
 def test_conformal_faces_keep_sigma1_at_least_sigma2():

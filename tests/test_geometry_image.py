@@ -3,6 +3,7 @@ convergence with the size, orientation, distances, error paths."""
 
 import sys
 
+import igl  # a test dependency (requirements.txt)
 import numpy as np
 import pytest
 
@@ -134,7 +135,6 @@ def test_fill_outside_a_disk():
 
 def test_against_libigl_point_distance():
     """surface_distance's point-to-triangle distances agree with libigl's."""
-    igl = pytest.importorskip("igl")
     from nt_toolbox.geometry_image import _distance_to_mesh
 
     V, F, _ = grid_mesh(6, height=lambda x, y: np.sin(3 * x) * y)
@@ -270,6 +270,7 @@ def test_seeds_are_integers():
     V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0]])
     F = np.array([[0, 1, 2]])
     for bad in ("x", None, 1.5, -1, np.random.default_rng(0)):
-        with pytest.raises(TypeError, match="seed must be a non-negative integer"):
+        with pytest.raises(ValueError if bad == -1 else TypeError,
+                           match="seed must be a non-negative integer"):
             nt.surface_distance(V, F, V, F, samples=10, seed=bad)
     assert nt.surface_distance(V, F, V, F, samples=10, seed=np.int64(3))["hausdorff"] == 0.0

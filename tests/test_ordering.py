@@ -8,6 +8,7 @@ The factorizations with it must give the same harmonic map as the backends'
 own orderings and as libigl.
 """
 
+import igl  # a test dependency (requirements.txt)
 import numpy as np
 import pytest
 import scipy.sparse as sp
@@ -18,7 +19,7 @@ import nt_toolbox as nt
 from nt_toolbox import solve as nt_solve
 from nt_toolbox._ordering import _high_bit, _morton_codes, _top_cut, geometric_ordering
 
-from conftest import grid_mesh, require_solver
+from conftest import grid_mesh, have_solver, require_solver
 
 DIRECT = ["pardiso", "cholmod", "superlu"]
 
@@ -190,7 +191,6 @@ def nef(nefertiti):
 @pytest.mark.parametrize("solver", DIRECT)
 def test_geometric_ordering_same_map(nef, solver):
     require(solver)
-    igl = pytest.importorskip("igl")
     V, F, B, L = nef
     Z = nt.map_to_circle(V, B, spacing="arclength")
     S = nt.HarmonicSolver(L, B, solver=solver, V=V, ordering="geometric")
@@ -226,7 +226,7 @@ def test_auto_ordering_threshold(nef, monkeypatch):
     monkeypatch.setattr(nt_solve, "_GEOMETRIC_MIN", 100)
     assert nt.HarmonicSolver(L, B, V=V).ordering == "geometric"
     assert nt.HarmonicSolver(L, B).ordering == "solver"  # no positions, no geometry
-    if "amg" in nt.available_solvers():
+    if have_solver("amg"):
         assert nt.HarmonicSolver(L, B, V=V, solver="amg").ordering == "solver"
 
 
@@ -284,7 +284,6 @@ def mixed(monkeypatch):
 
 
 def test_mixed_precision_superlu_is_float64_accurate(nef, mixed):
-    igl = pytest.importorskip("igl")
     V, F, B, L = nef
     Z = nt.map_to_circle(V, B, spacing="arclength")
     UV = nt.harmonic_map(L, B, Z, solver="superlu", V=V, ordering="geometric")

@@ -220,3 +220,15 @@ def test_plot_flags_must_be_booleans_and_the_tour_view_is_fixed():
         nt.TOUR_VIEW["elev"] = 10.0  # read at import by some functions, at call by others
     assert dict(nt.TOUR_VIEW) == {"elev": 90.0, "azim": -90.0, "roll": 0.0}
     plt.close("all")
+
+
+def test_bad_arguments_leave_no_stray_figure():
+    V, F = grid_mesh(4)
+    plt.close("all")
+    for call in (lambda: nt.plot_mesh(V, F, shading="no"),
+                 lambda: nt.plot_mesh(V, F, face_values=np.ones(3)),
+                 lambda: nt.plot_parameterization(V[:, :2], F, points="no"),
+                 lambda: nt.plot_distortion(V, F, V[:, :2], titles="no")):
+        with pytest.raises((TypeError, ValueError)):
+            call()
+        assert plt.get_fignums() == []

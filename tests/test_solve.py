@@ -14,7 +14,7 @@ import scipy.sparse as sp
 
 import nt_toolbox as nt
 from nt_toolbox import solve as nt_solve
-from conftest import grid_mesh, require_solver
+from conftest import grid_mesh, have_solver, require_solver
 
 
 PACKAGES = {"pardiso": "pypardiso", "cholmod": "scikit-sparse", "amg": "pyamg", "superlu": "scipy"}
@@ -556,7 +556,7 @@ def test_asymmetry_of_small_entries_beside_large_ones_is_seen():
     Z = nt.map_to_circle(V, B)
     free = np.setdiff1d(np.arange(len(V)), B)
     ref = sp.linalg.spsolve(sp.csc_array(L[free][:, free]), -(L[free][:, B] @ Z))
-    for solver in ("auto", "superlu") + (("pardiso",) if "pardiso" in nt.available_solvers() else ()):
+    for solver in ("auto", "superlu") + (("pardiso",) if have_solver("pardiso") else ()):
         Y = nt.HarmonicSolver(L, B, solver=solver).solve(Z)
         np.testing.assert_allclose(Y[free], ref, rtol=0, atol=1e-10)
 

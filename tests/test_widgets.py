@@ -160,8 +160,9 @@ def test_shifts_are_integers_taken_modulo_p(explorer):
     p = len(explorer.B)
     with pytest.raises(TypeError, match="shift must be an integer; got float 1.5"):
         explorer.update(1.5)
-    with pytest.raises(TypeError, match="shift must be an integer"):
+    with pytest.raises(TypeError, match="value must be an integer"):
         explorer.widget(value="3")
+    assert not explorer.V.flags.writeable and not explorer.F.flags.writeable
     slider = explorer.widget(value=p + 6).children[0]
     assert slider.value == 6 and explorer.shift == 6
     explorer.update(-1)
