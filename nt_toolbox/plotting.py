@@ -221,18 +221,20 @@ def plot_parameterization(UV, F, *, ax=None, color="tab:blue", linewidth=0.6, te
 
     UV = as_vertices(UV, "UV", dim=2)
     F = as_faces(F, len(UV))
-    points = check_bool(points, "points")  # before any figure is made
-    ax = _axes(ax)
-    if texture is not None:
-        ax.imshow(_display_image(texture, "texture"), extent=(0, 1, 0, 1), origin="upper",
-                  interpolation="bilinear")
-    E = edges(F)
-    lines = LineCollection(UV[E], colors=color, linewidths=linewidth)
-    ax.add_collection(lines)
+    points = check_bool(points, "points")
+    # every check before any figure is made: a bad argument leaves none behind
     if boundary is not None:
         boundary = as_index_array(boundary, len(UV), "boundary")
         if len(boundary) == 0:
             raise ValueError("boundary must hold at least one vertex; got an empty array")
+    image = None if texture is None else _display_image(texture, "texture")
+    ax = _axes(ax)
+    if image is not None:
+        ax.imshow(image, extent=(0, 1, 0, 1), origin="upper", interpolation="bilinear")
+    E = edges(F)
+    lines = LineCollection(UV[E], colors=color, linewidths=linewidth)
+    ax.add_collection(lines)
+    if boundary is not None:
         Zb = UV[boundary]
         ax.plot(Zb[:, 0], Zb[:, 1], ".", color=boundary_color, markersize=6)
         ax.plot(Zb[0, 0], Zb[0, 1], "o", color=boundary_color, markersize=9)
@@ -507,10 +509,11 @@ def plot_textured_mesh(V, F, UV, texture, *, ax=None, elev=TOUR_VIEW["elev"],
     -------
     matplotlib.image.AxesImage
     """
-    ax = _axes(ax)
     view = TexturedView(V, F, elev=elev, azim=azim, roll=roll, size=size, shading=shading,
                         zoom=zoom)
-    im = ax.imshow(view._render(UV, texture, np.float32), interpolation="antialiased")
+    image = view._render(UV, texture, np.float32)  # (checks everything first)
+    ax = _axes(ax)
+    im = ax.imshow(image, interpolation="antialiased")
     ax.set_axis_off()
     return im
 
@@ -535,8 +538,9 @@ def plot_image_landmarks(image, points, *, ax=None, color="tab:blue", labels=Non
         raise ValueError("points must hold at least one (row, col) landmark; got none")
     if labels is not None and len(labels) != len(P):
         raise ValueError(f"labels must have one entry per point ({len(P)}); got {len(labels)}")
+    shown = _display_image(image, "image")
     ax = _axes(ax)
-    im = ax.imshow(_display_image(image, "image"), interpolation="bilinear")
+    im = ax.imshow(shown, interpolation="bilinear")
     Q = np.vstack([P, P[:1]])
     lines = ax.plot(Q[:, 1], Q[:, 0], ".-", color=color, linewidth=2, markersize=12)
     if labels is not None:

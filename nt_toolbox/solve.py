@@ -40,6 +40,7 @@ the cheaper order is 1.5 to 3 times faster (benchmarks/README.md).
 import ctypes
 import importlib
 import os
+import sys
 import threading
 import time
 import warnings
@@ -109,6 +110,33 @@ _PROBE_TOL = 1e-6
 # number of 2e12 and a probe error of 1e-4, while the harmonic map itself,
 # smooth, is off by 1e-7).
 _ILL_TOL = 1e-2
+
+
+# A block that is singular by cancellation (negative weights) can pass the
+# probe to 1e-2, as x's right-hand side A x is consistent; a random one is
+# not, and its solution grows like 1/eps. Slivers (2e-12) bound the
+# condition number from below at 3e11, singular blocks at 4e13 or more.
+_COND_MAX = 1e13
+
+
+def _condition_bound(A, solve):
+    """``|A|_inf |A^-1 b|_inf / |b|_inf`` for a random ``b``: a lower bound
+    on the condition number (inf when the solve is not finite)."""
+    b = np.random.default_rng(1).standard_normal((A.shape[0], 1))
+    y = np.asarray(solve(b))
+    bound = float(np.abs(A).sum(axis=1).max() * np.abs(y).max() / np.abs(b).max())
+    return bound if np.isfinite(bound) else np.inf
+
+
+def _user_stacklevel():
+    """The stacklevel of the first frame outside the package, for a warning
+    issued by the caller of this function (HarmonicSolver, harmonic_map,
+    parameterize: the warning points at the user's line)."""
+    package = os.path.dirname(os.path.abspath(__file__))
+    frame, level = sys._getframe(1), 1
+    while frame is not None and os.path.dirname(os.path.abspath(frame.f_code.co_filename)) == package:
+        frame, level = frame.f_back, level + 1
+    return level
 
 
 class IllConditionedWarning(UserWarning):
@@ -557,13 +585,20 @@ def _factor_amg(A, tol, maxiter):
 
 
 def _floating_components(A, L_IB):
-    """Interior components that touch no fixed vertex and have zero row sums."""
+    """Interior components that touch no fixed vertex and have zero row sums
+    (each row's sum small against its own entries: the rounding of a sum
+    grows with the size of a group, 72k vertices defeated a global test)."""
+    A, L_IB = A.copy(), L_IB.copy()
+    A.eliminate_zeros()  # a stored 0.0 is no edge
+    L_IB.eliminate_zeros()
     ncomp, label = csgraph.connected_components(A, directed=False)
     touches = np.zeros(ncomp, dtype=bool)
     touches[label[np.diff(L_IB.indptr) > 0]] = True
-    rowsum = np.zeros(ncomp)
-    np.add.at(rowsum, label, np.abs(np.asarray(A.sum(axis=1)).ravel()))
-    return np.flatnonzero(~touches & (rowsum <= 1e-12 * abs(A).max())), label
+    rowsum = np.abs(A @ np.ones(A.shape[0]))
+    scale = abs(A) @ np.ones(A.shape[0])
+    worst = np.zeros(ncomp)
+    np.maximum.at(worst, label, rowsum / np.where(scale > 0, scale, 1.0))
+    return np.flatnonzero(~touches & (worst <= 1e-10)), label
 
 
 def _dense_z(Z, shape):
@@ -759,12 +794,10 @@ class HarmonicSolver:
         self._symmetric = _is_symmetric(A)
         self._solver = solver
         self._solve = None
-        # Rows of L that sum to zero (any Laplacian D - W, up to rounding):
-        # constants are harmonic, and solve() may move Z to the origin.
-        rows = A @ np.ones(A.shape[0]) + self._L_IB @ np.ones(len(B))
-        self._translation_invariant = bool(
-            len(interior) and np.all(np.abs(rows) <= 1e-10 * np.abs(A.diagonal()))
-        )
+        # The interior rows' sums (0 up to rounding for any Laplacian D - W):
+        # solve() moves Z towards the origin and puts c times them on the
+        # right-hand side, which keeps the system exact for any L.
+        self._row_sums = A @ np.ones(A.shape[0]) + self._L_IB @ np.ones(len(B))
         if len(interior):
             empty = np.flatnonzero(np.diff(A.indptr) == 0)
             if empty.size:
@@ -904,7 +937,7 @@ class HarmonicSolver:
         else:
             solve = _factor_superlu(A, spd_candidate, order,
                                     single=A.shape[0] >= _SINGLE_MIN)
-        self._check_probe(A, self._probe(A, solve))
+        self._check_probe(A, solve, self._probe(A, solve))
         return solve
 
     @staticmethod
@@ -914,7 +947,7 @@ class HarmonicSolver:
         y = solve(A @ x)
         return float(np.abs(y - x).max() / np.abs(x).max())
 
-    def _check_probe(self, A, err):
+    def _check_probe(self, A, solve, err):
         """Accept ``solve`` when it inverts ``A`` to 6 digits; else tell a
         detached group of free vertices (singular) from ill-conditioning."""
         if np.isfinite(err) and err <= _PROBE_TOL:
@@ -928,12 +961,12 @@ class HarmonicSolver:
             )
         causes = ("near-degenerate faces (see check_mesh) or weights spanning many orders "
                   "of magnitude (cotangent_weights(clamp=...), or uniform weights)")
-        if np.isfinite(err) and err <= _ILL_TOL:
+        if np.isfinite(err) and err <= _ILL_TOL and _condition_bound(A, solve) <= _COND_MAX:
             warnings.warn(
                 f"the interior block of L is ill-conditioned: a probe solve is {err:.1e} off "
                 f"(relative), and the map may be up to that far off; {causes} cause this",
                 IllConditionedWarning,
-                stacklevel=4,
+                stacklevel=_user_stacklevel(),
             )
             return
         raise ValueError(
@@ -983,19 +1016,26 @@ class HarmonicSolver:
             # overflow in L_IB @ Z, whatever the other columns hold.
             # A boundary far from the origin relative to its extent lost
             # digits (the solve is accurate relative to |Z|: 1.6e-4 of a
-            # circle of radius 1e-3 at 1e6): when constants are harmonic,
-            # solve for Z - c and add c back.
+            # circle of radius 1e-3 at 1e6). With Y = Y' + c,
+            # A Y'_I = -L_IB (Z - c) - c (L_I 1): solve for Z - c, whose
+            # right-hand side is small for a Laplacian (its rows sum to 0),
+            # and add c back.
             c = np.zeros(Z.shape[1])
-            if self._translation_invariant and len(Z):
+            if len(Z):
                 lo, hi = Z.min(axis=0), Z.max(axis=0)
                 mid = lo / 2 + hi / 2
                 with np.errstate(over="ignore"):  # a span past 1.8e308: left as it is
                     c = np.where(np.abs(mid) > hi - lo, mid, 0.0)
-            Zc = Z - c if c.any() else Z
+            shifted = bool(c.any())
+            Zc = Z - c if shifted else Z
             e = np.frexp(np.abs(Zc).max(axis=0, initial=0.0))[1]  # 0 for a zero column
             rhs = -(self._L_IB @ np.ldexp(Zc, -e))
+            if shifted:
+                rhs -= np.outer(self._row_sums, np.ldexp(c, -e))
             Y_I = self._solve(np.asfortranarray(rhs))
-            Y_I = np.ldexp(np.asarray(Y_I).reshape(rhs.shape), e) + c
+            Y_I = np.ldexp(np.asarray(Y_I).reshape(rhs.shape), e)
+            if shifted:
+                Y_I += c
             if not np.all(np.isfinite(Y_I)):
                 raise ValueError("the solve produced non-finite values: L is ill-conditioned")
             Y[self._interior] = Y_I

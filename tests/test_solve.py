@@ -712,3 +712,60 @@ def test_a_boundary_far_from_the_origin_keeps_its_digits():
     Zs = Z + 10.0
     expected = np.linalg.solve(A, -(not_laplacian[free][:, B] @ Zs))
     np.testing.assert_allclose(S2.solve(Zs)[free], expected, rtol=1e-10)
+
+
+def test_singular_by_cancellation_is_not_taken_for_ill_conditioned():
+    """A symmetric indefinite block with an exact zero eigenvalue, every free
+    vertex attached: its probe (a consistent right-hand side) could pass to
+    1e-2, and it was solved with a mere warning (trials 121, 234 and 274 of
+    this sequence). A random right-hand side gives it away."""
+    rng = np.random.default_rng(1)
+    solvers = ["superlu"] + (["pardiso"] if have_solver("pardiso") else [])
+    for trial in range(275):
+        m = int(rng.choice([8, 30, 80]))
+        Q, _ = np.linalg.qr(rng.standard_normal((m, m)))
+        lam = rng.uniform(0.5, 2, m) * rng.choice([-1, 1], m)
+        lam[0] = 0.0
+        A = (Q * lam) @ Q.T
+        A = (A + A.T) / 2
+        L = np.zeros((m + 1, m + 1))
+        L[0, 0] = 1
+        L[1:, 1:] = A
+        L[1:, 0] = rng.standard_normal(m)
+        if trial not in (121, 234, 274):
+            continue
+        for solver in solvers:
+            with pytest.raises(ValueError, match="singular"):
+                nt.HarmonicSolver(sp.csr_array(L), [0], solver=solver)
+
+
+def test_detached_groups_are_found_at_any_size_and_despite_stored_zeros():
+    """The detached-group test compared a whole group's summed row sums with
+    one global bound (a detached 72k-vertex copy of a mesh was missed), and a
+    stored 0.0 on the only edge to B counted as an edge."""
+    V, F = grid_mesh(40, jitter=0.3)
+    n = len(V)
+    W = nt.cotangent_weights(V, F)
+    W2 = sp.block_diag([W, 1e3 * W], format="csr")  # a second, detached copy
+    L = nt.laplacian(W2)
+    B = nt.boundary_loop(F)
+    A = L[np.setdiff1d(np.arange(2 * n), B)][:, np.setdiff1d(np.arange(2 * n), B)]
+    L_IB = L[np.setdiff1d(np.arange(2 * n), B)][:, B]
+    floating, _ = nt_solve._floating_components(sp.csr_array(A), sp.csr_array(L_IB))
+    assert floating.size == 1
+    # a stored zero between the copy and a fixed vertex is no edge
+    C = sp.coo_array(L)
+    Lz = sp.csr_array((np.r_[C.data, 0.0, 0.0],
+                       (np.r_[C.row, n + 1, B[0]], np.r_[C.col, B[0], n + 1])), shape=L.shape)
+    assert np.count_nonzero(Lz.data == 0) == 2
+    with pytest.raises(ValueError, match="have no edge to a fixed vertex"):
+        nt.HarmonicSolver(Lz, B, solver="superlu")
+
+
+def test_the_ill_conditioned_warning_points_at_the_callers_line():
+    L = nt.laplacian(sp.csr_array(np.array([[0, 1e-11, 0], [1e-11, 0, 1.0], [0, 1.0, 0]])))
+    for call in (lambda: nt.HarmonicSolver(L, [0], solver="superlu"),
+                 lambda: nt.harmonic_map(L, [0], np.zeros((1, 2)), solver="superlu")):
+        with pytest.warns(nt.IllConditionedWarning) as record:
+            call()
+        assert record[0].filename == __file__
