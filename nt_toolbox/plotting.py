@@ -7,6 +7,7 @@ import types
 import numpy as np
 
 from ._validate import as_faces, as_index_array, as_vertices, check_bool
+from .geometry_image import vertex_normals
 from .operators import _unit_scale
 from .render import _edge_functions, _nearest_faces, view_matrix
 from .topology import edges
@@ -59,16 +60,6 @@ def _face_normals(V, F):
     N = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])
     norm = np.linalg.norm(N, axis=1, keepdims=True)
     return N / np.where(norm == 0, 1, norm)
-
-
-def _vertex_normals(V, F):
-    V = _unit_scale(V, F)
-    N = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])  # area-weighted
-    VN = np.zeros_like(V)
-    for k in range(3):
-        np.add.at(VN, F[:, k], N)
-    norm = np.linalg.norm(VN, axis=1, keepdims=True)
-    return VN / np.where(norm == 0, 1, norm)
 
 
 def _frame_2d(ax, UV):
@@ -351,7 +342,7 @@ class TexturedView:
         self._light = None
         if shading:
             L = (_LIGHT / np.linalg.norm(_LIGHT)).astype(np.float32)
-            N = self._coefficients(_vertex_normals(V, F) @ R.T)
+            N = self._coefficients(vertex_normals(V, F) @ R.T)
             self._light = light = np.empty(len(hit), dtype=np.float32)
             for b, (f, dx, dy) in self._blocks():
                 n = [self._affine(N[c], f, dx, dy) for c in range(3)]

@@ -274,3 +274,11 @@ def test_seeds_are_integers():
                            match="seed must be a non-negative integer"):
             nt.surface_distance(V, F, V, F, samples=10, seed=bad)
     assert nt.surface_distance(V, F, V, F, samples=10, seed=np.int64(3))["hausdorff"] == 0.0
+
+
+def test_vertex_normals_match_libigl():
+    """Area-weighted normals, as igl.per_vertex_normals(..., AREA): the
+    renderer's shading uses them too."""
+    V, F = nt.load_mesh("nefertiti")
+    ref = igl.per_vertex_normals(V, F, igl.PER_VERTEX_NORMALS_WEIGHTING_TYPE_AREA)
+    np.testing.assert_allclose(nt.vertex_normals(V, F), ref, atol=1e-12)

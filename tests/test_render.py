@@ -204,7 +204,7 @@ def _reference_render(V, F, UV, texture, *, size, supersample, shading, backgrou
     interpolate, scipy's bilinear lookup, k x k block means."""
     from scipy import ndimage
 
-    from nt_toolbox.plotting import _LIGHT, _vertex_normals
+    from nt_toolbox.plotting import _LIGHT
 
     big = size * supersample
     R = view_matrix(**nt.TOUR_VIEW)
@@ -218,7 +218,7 @@ def _reference_render(V, F, UV, texture, *, size, supersample, shading, backgrou
     cols = np.stack([ndimage.map_coordinates(texture[..., c], rc.T, order=1, mode="nearest")
                      for c in range(3)], axis=1)
     if shading:
-        N = interpolate(face, bary, F, _vertex_normals(V, F) @ R.T)[hit]
+        N = interpolate(face, bary, F, nt.vertex_normals(V, F) @ R.T)[hit]
         N /= np.linalg.norm(N, axis=1, keepdims=True)
         cols *= (0.35 + 0.65 * np.abs(N @ (_LIGHT / np.linalg.norm(_LIGHT))))[:, None]
     rgb = np.zeros((big, big, 3))
