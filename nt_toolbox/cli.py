@@ -362,9 +362,23 @@ def _check_paths(args):
     out = Path(args.output)
     if out.exists() and not out.is_dir():
         raise CLIError(f"OUTDIR {out} exists and is not a folder")
+    if out.is_symlink() and not out.exists():
+        raise CLIError(f"OUTDIR {out} is a broken symbolic link")
+    # the first folder that exists on the way must take new files: found
+    # now, not after the whole run
+    ancestor = out
+    while not ancestor.exists() and ancestor != ancestor.parent:
+        ancestor = ancestor.parent
+    if ancestor.exists() and not ancestor.is_dir():
+        raise CLIError(f"OUTDIR {out} cannot be made: {ancestor} is a file, not a folder")
+    if ancestor.is_dir() and not os.access(ancestor, os.W_OK | os.X_OK):
+        raise CLIError(f"OUTDIR {out}: the folder {ancestor} is not writable")
     inputs = [Path(p) for p in (args.mesh, args.texture) if Path(p).is_file()]
     stem = _output_name(args)
-    for pattern in _OUTPUTS:
+    written = [p for p in _OUTPUTS  # the outputs of this run only
+               if ("geometry_image" not in p or args.geometry_image is not None)
+               and ("render" not in p or args.render)]
+    for pattern in written:
         target = out / pattern.format(stem)
         for source in inputs:
             if target.exists() and os.path.samefile(target, source):

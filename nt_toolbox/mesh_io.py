@@ -9,6 +9,7 @@ path and the line.
 
 import os
 import re
+import secrets
 import tempfile
 import warnings
 from pathlib import Path
@@ -262,8 +263,10 @@ def _read_obj(path, text, *, want_uv=False):
                 uv = [float(t) for t in parts[1:3]]
             except ValueError:
                 raise _line_error(path, number, f"non-numeric texture coordinate: {line[:60]!r}") from None
-            if len(uv) < 2:
-                raise _line_error(path, number, f"a texture coordinate needs 2 values; got {line[:60]!r}")
+            if not uv:
+                raise _line_error(path, number, f"a texture coordinate needs a value; got {line[:60]!r}")
+            if len(uv) == 1:  # 'vt u': v defaults to 0 (the OBJ specification)
+                uv.append(0.0)
             if not all(np.isfinite(uv)):
                 raise _line_error(path, number, f"NaN or infinite texture coordinate: {line[:60]!r}")
             uvs.append(uv)
@@ -479,8 +482,10 @@ def atomic_write_files(items):
 
     Every temporary file is written and synced before the first rename, so
     a failure while writing (a full disk, an error in the data) leaves all
-    the previous files in place; the renames come last, together. A
-    symbolic link is followed: its target is replaced, the link kept.
+    the previous files in place; the renames come last, together, and a
+    rename that fails (or an interrupt between two) undoes the ones made,
+    from hard links to the previous files (where the file system has them).
+    A symbolic link is followed: its target is replaced, the link kept.
 
     Parameters
     ----------
@@ -499,18 +504,48 @@ def atomic_write_files(items):
             if not folder.is_dir():
                 raise FileNotFoundError(f"cannot write {path}: no folder {folder}")
             mode = _new_file_mode(path)
-            fd, tmp = tempfile.mkstemp(dir=folder, prefix=_temporary_prefix(path.name),
-                                       suffix=".tmp")
+            try:
+                fd, tmp = tempfile.mkstemp(dir=folder, prefix=_temporary_prefix(path.name),
+                                           suffix=".tmp")
+            except OSError as exc:  # (its message named the hidden temporary file)
+                raise type(exc)(exc.errno, f"cannot write {path}: {exc.strerror} "
+                                f"(in folder {folder})") from exc
             staged.append((tmp, path))
             with os.fdopen(fd, "wb") as fh:
                 fh.write(data)
                 fh.flush()
                 os.fsync(fh.fileno())
             os.chmod(tmp, mode)  # mkstemp creates 0o600 files
-        while staged:
-            tmp, path = staged[0]
-            os.replace(tmp, path)
-            staged.pop(0)
+        # A hard link keeps each previous file until every rename is done: a
+        # rename that fails (a file another user owns, an interrupt) puts the
+        # ones already made back, instead of leaving new files beside old ones.
+        backups = [(path, _backup_link(path)) for _, path in staged]
+        done = []
+        try:
+            while staged:
+                tmp, path = staged[0]
+                os.replace(tmp, path)
+                staged.pop(0)
+                done.append(path)
+        except BaseException:
+            for path, backup in backups:
+                if path not in done:
+                    continue
+                try:
+                    if backup is not None:
+                        os.replace(backup, path)
+                    else:
+                        os.unlink(path)  # it had no previous file
+                except OSError:
+                    pass
+            raise
+        finally:
+            for _, backup in backups:
+                if backup is not None:
+                    try:
+                        os.unlink(backup)
+                    except OSError:
+                        pass
     except BaseException:
         for tmp, _ in staged:
             try:
@@ -518,6 +553,23 @@ def atomic_write_files(items):
             except OSError:
                 pass
         raise
+
+
+def _backup_link(path):
+    """A hidden hard link to the file at ``path`` in its folder, or None when
+    there is no file (or the file system has no hard links)."""
+    if not path.exists():
+        return None
+    for _ in range(100):
+        backup = path.with_name(_temporary_prefix(path.name) + secrets.token_hex(4) + ".bak")
+        try:
+            os.link(path, backup)
+            return backup
+        except FileExistsError:
+            continue
+        except OSError:
+            return None
+    return None
 
 
 def atomic_write_bytes(path, data):

@@ -462,3 +462,28 @@ def test_downloads_are_not_logged_during_a_run():
     with _downloads_unlogged():
         assert logger.level == logging.WARNING
     assert logger.level == before
+
+
+def test_bad_output_folders_are_bad_options_at_once(tmp_path):
+    """A dangling symlink, or a file on the way, as -o ran the whole job and
+    failed at the end with 'File exists' / 'Not a directory'."""
+    afile = tmp_path / "afile"
+    afile.write_text("x")
+    (tmp_path / "dangling").symlink_to(tmp_path / "nowhere")
+    for out, message in ((tmp_path / "dangling", "is a broken symbolic link"),
+                         (afile / "sub", "is a file, not a folder")):
+        code, err = run(["nefertiti", "-o", out, "-q"])
+        assert code == 2 and message in err, err
+
+
+def test_only_the_outputs_of_this_run_are_checked_against_the_inputs(tmp_path):
+    """A previous run's NAME_render.png as --texture was refused by a run that
+    writes no render."""
+    out = tmp_path / "out"
+    code, _ = run(["nefertiti", "-o", out, "-q", "--render"])
+    assert code == 0
+    render = out / "nefertiti_render.png"
+    code, err = run(["nefertiti", "-o", out, "-q", "--texture", render])
+    assert code == 0, err
+    code, err = run(["nefertiti", "-o", out, "-q", "--texture", render, "--render"])
+    assert code == 2 and "would replace the input" in err

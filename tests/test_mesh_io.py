@@ -315,7 +315,7 @@ def test_bad_off_body(tmp_path, old, new, line, message):
         ("v 1 1 0", "v 1 nan 0", 4, "NaN or infinite vertex coordinate"),
         ("v 1 1 0", "v 1 1e999 0", 4, "NaN or infinite vertex coordinate"),
         ("vt 1 1", "vt 1 nan", 8, "NaN or infinite texture coordinate"),
-        ("vt 1 1", "vt 1", 8, "a texture coordinate needs 2 values"),
+        ("vt 1 1", "vt", 8, "a texture coordinate needs a value"),
         ("vt 1 1", "vt 1 u", 8, "non-numeric texture coordinate"),
         ("f 1/1 3/3 4/4", "f 1/1 3/3 5/4", 11, "face refers to vertex 5, out of range for 4 vertices"),
         ("f 1/1 3/3 4/4", "f 1/1 3/3 0/4", 11, "face refers to vertex 0"),
@@ -606,3 +606,49 @@ def test_atomic_writes_of_long_file_names(tmp_path):
         np.testing.assert_array_equal(nt.read_mesh(path)[1], F)
     assert sorted(p.name for p in tmp_path.iterdir()) == sorted(
         ["m" * 251 + ".obj", "é" * 125 + "x.off"])
+
+
+def test_a_failed_rename_puts_the_previous_files_back(tmp_path, monkeypatch):
+    """The renames came one by one and a failure between two (a file another
+    user owns, an interrupt) left a new file beside old ones."""
+    paths = [tmp_path / "m.obj", tmp_path / "m.mtl", tmp_path / "m.png"]
+    for p in paths[:2]:  # m.png has no previous version
+        p.write_bytes(b"old " + p.name.encode())
+    real = os.replace
+    calls = []
+
+    def flaky(src, dst):
+        calls.append(dst)
+        if len(calls) == 2:
+            raise PermissionError(1, "Operation not permitted", str(dst))
+        return real(src, dst)
+
+    monkeypatch.setattr(mesh_io.os, "replace", flaky)
+    with pytest.raises(PermissionError):
+        mesh_io.atomic_write_files([(p, b"new") for p in paths])
+    assert [p.read_bytes() for p in paths[:2]] == [b"old m.obj", b"old m.mtl"]
+    assert sorted(q.name for q in tmp_path.iterdir()) == ["m.mtl", "m.obj"]  # nothing else
+    monkeypatch.setattr(mesh_io.os, "replace", real)
+    mesh_io.atomic_write_files([(p, b"new") for p in paths])
+    assert [p.read_bytes() for p in paths] == [b"new"] * 3
+    assert sorted(q.name for q in tmp_path.iterdir()) == ["m.mtl", "m.obj", "m.png"]
+
+
+def test_obj_texture_coordinates_with_one_value(tmp_path):
+    """'vt u' is valid OBJ (v defaults to 0); it was refused, even without UV."""
+    path = write(tmp_path, "u.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0.5\nvt 1\nvt 0 1\nf 1/1 2/2 3/3\n")
+    V, F, UV = nt.read_mesh(path, return_uv=True)
+    np.testing.assert_array_equal(UV, [[0.5, 0.0], [1.0, 0.0], [0.0, 1.0]])
+    assert nt.read_mesh(path)[1].tolist() == [[0, 1, 2]]
+
+
+def test_a_folder_that_refuses_files_is_named(tmp_path, monkeypatch):
+    """The error named the hidden temporary file mkstemp could not create."""
+    def refuse(*args, **kwargs):
+        raise PermissionError(13, "Permission denied", str(tmp_path / ".a.off1234.tmp"))
+
+    monkeypatch.setattr(mesh_io.tempfile, "mkstemp", refuse)
+    target = tmp_path / "a.off"
+    with pytest.raises(PermissionError, match=f"cannot write {re.escape(str(target))}: "
+                       f"Permission denied \\(in folder {re.escape(str(tmp_path))}\\)"):
+        nt.write_mesh(target, np.eye(3), np.array([[0, 1, 2]]))
