@@ -104,9 +104,13 @@ def _resolve(args):
     if not fixed:
         wrong = [k for k in ("boundary", "spacing", "shift", "weights", "clamp") if k in given]
         if wrong:
+            applies = {"weights": "--method harmonic",
+                       "clamp": "--method harmonic --weights cotan-clamped"}.get(
+                wrong[0], "the fixed-boundary methods (" + ", ".join(
+                    k for k, v in METHODS.items() if v[2]) + ")")
             raise CLIError(
                 f"--{wrong[0]} does not apply to --method {args.method} (a free-boundary "
-                "method); it applies to " + ", ".join(k for k, v in METHODS.items() if v[2])
+                f"method); it applies to {applies}"
             )
     elif args.method != "harmonic" and "weights" in given:
         raise CLIError(f"--weights applies to --method harmonic only; --method {args.method} fixes its weights")
@@ -122,7 +126,8 @@ def _resolve(args):
     if args.on_flip == "fallback" and not fixed:
         raise CLIError(f"--on-flip fallback applies to fixed-boundary methods only, not to --method {args.method}")
     if args.geometry_image is not None and args.boundary != "square":
-        raise CLIError("--geometry-image needs --boundary square (a geometry image samples the square)")
+        raise CLIError("--geometry-image needs a fixed-boundary --method with --boundary square "
+                       "(a geometry image samples the square)")
 
 
 def _parameterize(V, F, B, args):

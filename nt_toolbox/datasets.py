@@ -121,6 +121,11 @@ def mesh_path(name):
     entry = _entry(name)
     fname, url, sha = entry["file"], entry["url"], entry["sha256"]
     local = os.environ.get(DATA_ENV)
+    if local and not Path(local).is_dir():  # (a typo was silently ignored, or downloaded past)
+        raise ValueError(
+            f"{DATA_ENV} is {local!r}, which is not a folder: point it at the folder "
+            "holding the meshes, or unset it to use the cache and the pinned URLs"
+        )
     if local:
         candidate = Path(local) / fname
         if candidate.is_file():

@@ -147,7 +147,8 @@ def write_textured_obj(path, V, F, UV, texture, *, material="material0"):
     p = Path(os.fspath(path))
     folder = p.parent if str(p.parent) else Path(".")
     if p.suffix.lower() == ".obj" and not folder.is_dir():
-        raise ValueError(f"path {str(p)!r}: the folder {str(folder)!r} does not exist")
+        what = "is a file, not a folder" if folder.exists() else "does not exist"
+        raise ValueError(f"path {str(p)!r}: the folder {str(folder)!r} {what}")
     items, paths = _textured_obj_items(path, V, F, UV, texture, material)
     atomic_write_files(items)
     return paths

@@ -429,6 +429,9 @@ def write_mesh(path, V, F, *, UV=None):
     ------
     ValueError
         Unknown extension, bad arrays, or ``UV`` given for an OFF file.
+    FileNotFoundError, NotADirectoryError, IsADirectoryError
+        No folder at ``path``'s parent, a file in its place, or a folder
+        at ``path`` itself (nothing is written then).
     """
     p = Path(os.fspath(path))
     ext = p.suffix.lower()
@@ -502,6 +505,8 @@ def atomic_write_files(items):
                 path = Path(os.path.realpath(path))
             folder = path.parent if str(path.parent) else Path(".")
             if not folder.is_dir():
+                if folder.exists():
+                    raise NotADirectoryError(f"cannot write {path}: {folder} is a file, not a folder")
                 raise FileNotFoundError(f"cannot write {path}: no folder {folder}")
             mode = _new_file_mode(path)
             try:

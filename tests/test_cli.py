@@ -241,7 +241,13 @@ def test_help_and_version(capsys):
         (["-o", "{tmp}", "--clamp", "nan"], "argument --clamp: expected a finite number"),
         (["-o", "{tmp}", "--clamp", "0"], "argument --clamp: expected a number > 0; got '0'"),
         (["nefertiti", "-o", "{tmp}", "--boundary", "circle", "--geometry-image", "8"],
-         "--geometry-image needs --boundary square"),
+         "--geometry-image needs a fixed-boundary --method with --boundary square"),
+        (["nefertiti", "-o", "{tmp}", "--method", "lscm", "--clamp", "1"],
+         "--clamp does not apply to --method lscm (a free-boundary method); it applies to "
+         "--method harmonic --weights cotan-clamped"),
+        (["nefertiti", "-o", "{tmp}", "--method", "arap", "--weights", "uniform"],
+         "--weights does not apply to --method arap (a free-boundary method); it applies to "
+         "--method harmonic"),
         (["nefertiti", "-o", "{tmp}", "--clamp", "0.1"], "--clamp applies to --weights cotan-clamped only"),
         (["nefertiti", "-o", "{tmp}", "--method", "lscm", "--shift", "3"],
          "--shift does not apply to --method lscm"),

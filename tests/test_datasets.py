@@ -169,3 +169,14 @@ def test_texture_and_landmarks():
 def test_unknown_texture(name, error):
     with pytest.raises(error, match="texture"):
         nt.load_texture(name)
+
+
+def test_a_data_variable_that_names_no_folder_is_an_error(tiny_registry, monkeypatch, tmp_path):
+    """It was silently ignored (online: a download past the user's typo)."""
+    afile = tmp_path / "afile"
+    afile.write_text("x")
+    for value in (afile, tmp_path / "missing"):
+        monkeypatch.setenv(datasets.DATA_ENV, str(value))
+        with pytest.raises(ValueError, match=re.escape(f"NT_TOOLBOX_DATA is {str(value)!r}, "
+                                                       "which is not a folder")):
+            nt.mesh_path("tiny")

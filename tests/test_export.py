@@ -140,3 +140,13 @@ def test_a_folder_in_the_way_changes_nothing(tmp_path):
     with pytest.raises(IsADirectoryError, match="it is a folder"):
         nt.write_textured_obj(tmp_path / "m.obj", V, F, V[:, :2], np.ones((2, 2)))
     assert {p.name: p.read_bytes() for p in tmp_path.iterdir() if p.is_file()} == before
+
+
+def test_a_file_in_place_of_the_folder_is_named(tmp_path):
+    afile = tmp_path / "afile"
+    afile.write_text("x")
+    V, F = np.eye(3), np.array([[0, 1, 2]])
+    with pytest.raises(ValueError, match="is a file, not a folder"):
+        nt.write_textured_obj(afile / "m.obj", V, F, V[:, :2], np.zeros((4, 4, 3)))
+    with pytest.raises(NotADirectoryError, match="is a file, not a folder"):
+        nt.write_mesh(afile / "m.off", V, F)
