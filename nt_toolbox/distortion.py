@@ -25,7 +25,7 @@ import warnings
 import numpy as np
 
 from ._validate import as_faces, as_vertices
-from .operators import DegenerateFaceWarning, _exponent, _to_unit, _unit_scale
+from .operators import DegenerateFaceWarning, _to_unit
 
 __all__ = ["Distortion", "DistortionSummary", "distortion", "distortion_table"]
 

@@ -9,13 +9,12 @@ and renamed into place, so a failure never leaves a half-written file.
 """
 
 import io
-import os
 from pathlib import Path
 
 import numpy as np
 
 from ._validate import as_faces, as_vertices
-from .mesh_io import atomic_write_files
+from .mesh_io import _as_path, atomic_write_files
 
 __all__ = ["write_textured_obj", "encode_png"]
 
@@ -144,7 +143,7 @@ def write_textured_obj(path, V, F, UV, texture, *, material="material0"):
     >>> nt.write_textured_obj("nefertiti.obj", V, F, UV,
     ...                       nt.load_texture())          # doctest: +SKIP
     """
-    p = Path(os.fspath(path))
+    p = _as_path(path)
     folder = p.parent if str(p.parent) else Path(".")
     if p.suffix.lower() == ".obj" and not folder.is_dir():
         what = "is a file, not a folder" if folder.exists() else "does not exist"
@@ -157,7 +156,7 @@ def write_textured_obj(path, V, F, UV, texture, *, material="material0"):
 def _textured_obj_items(path, V, F, UV, texture, material="material0"):
     """The checked contents of :func:`write_textured_obj`'s three files:
     ``[(path, bytes), ...]`` in the order of writing, and the paths dict."""
-    p = Path(os.fspath(path))
+    p = _as_path(path)
     if p.suffix.lower() != ".obj":
         raise ValueError(f"path must end in '.obj'; got {str(p)!r}")
     if not isinstance(material, str) or not material or any(ch.isspace() for ch in material):

@@ -23,12 +23,22 @@ __all__ = ["read_mesh", "write_mesh"]
 _OFF_HEADER = re.compile(r"^(ST)?(C)?(N)?(4)?(n)?OFF$")
 
 
+def _as_path(path, name="path"):
+    """A Path from a str, bytes or os.PathLike; TypeError naming ``name`` else
+    (pathlib refuses bytes with a message that names no argument)."""
+    try:
+        raw = os.fspath(path)
+    except TypeError:
+        raise TypeError(f"{name} must be a str or os.PathLike; got {type(path).__name__}") from None
+    return Path(os.fsdecode(raw))
+
+
 def _line_error(path, number, message):
     return ValueError(f"{path}, line {number}: {message}")
 
 
 def _read_text(path):
-    path = Path(os.fspath(path))
+    path = _as_path(path)
     if path.is_dir():
         raise ValueError(f"{path} is a directory, not a mesh file")
     if not path.exists():
@@ -390,7 +400,7 @@ def read_mesh(path, *, return_uv=False):
     ((299, 3), (562, 3))
     """
     return_uv = check_bool(return_uv, "return_uv")
-    p = Path(os.fspath(path))
+    p = _as_path(path)
     reader = _READERS.get(p.suffix.lower())
     if reader is None:
         raise ValueError(
@@ -433,7 +443,7 @@ def write_mesh(path, V, F, *, UV=None):
         No folder at ``path``'s parent, a file in its place, or a folder
         at ``path`` itself (nothing is written then).
     """
-    p = Path(os.fspath(path))
+    p = _as_path(path)
     ext = p.suffix.lower()
     if ext not in _READERS:
         raise ValueError(f"{p}: unknown mesh extension {p.suffix!r}; expected one of {sorted(_READERS)}")

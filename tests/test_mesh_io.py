@@ -652,3 +652,14 @@ def test_a_folder_that_refuses_files_is_named(tmp_path, monkeypatch):
     with pytest.raises(PermissionError, match=f"cannot write {re.escape(str(target))}: "
                        f"Permission denied \\(in folder {re.escape(str(tmp_path))}\\)"):
         nt.write_mesh(target, np.eye(3), np.array([[0, 1, 2]]))
+
+
+def test_paths_may_be_bytes_and_bad_paths_are_named(tmp_path):
+    V, F = np.eye(3), np.array([[0, 1, 2]])
+    target = os.fsencode(tmp_path / "b.off")
+    nt.write_mesh(target, V, F)
+    np.testing.assert_array_equal(nt.read_mesh(target)[1], F)
+    nt.write_textured_obj(os.fsencode(tmp_path / "b.obj"), V, F, V[:, :2], np.zeros((4, 4, 3)))
+    for call in (lambda: nt.read_mesh(None), lambda: nt.write_mesh(3, V, F)):
+        with pytest.raises(TypeError, match="path must be a str or os.PathLike; got"):
+            call()
