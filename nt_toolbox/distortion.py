@@ -493,7 +493,7 @@ def distortion(V, F, UV):
         scale = float(np.ldexp(scale, eu - ev))
         area_3d = np.ldexp(area_3d, 2 * ev)
         area_uv = np.ldexp(area_uv, 2 * eu)
-    d = Distortion(
+    return Distortion(
         sigma1=_readonly(s1),
         sigma2=_readonly(s2),
         conformal=_readonly(conformal),
@@ -512,4 +512,3 @@ def distortion(V, F, UV):
         stretch_linf_mesh=linf_mesh,
         _weights=_readonly(weights),
     )
-    return d

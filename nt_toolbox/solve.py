@@ -588,9 +588,12 @@ def _floating_components(A, L_IB):
     """Interior components that touch no fixed vertex and have zero row sums
     (each row's sum small against its own entries: the rounding of a sum
     grows with the size of a group, 72k vertices defeated a global test)."""
-    A, L_IB = A.copy(), L_IB.copy()
-    A.eliminate_zeros()  # a stored 0.0 is no edge
-    L_IB.eliminate_zeros()
+    if not A.data.all():  # a stored 0.0 is no edge (copies: the arrays are the caller's)
+        A = A.copy()
+        A.eliminate_zeros()
+    if not L_IB.data.all():
+        L_IB = L_IB.copy()
+        L_IB.eliminate_zeros()
     ncomp, label = csgraph.connected_components(A, directed=False)
     touches = np.zeros(ncomp, dtype=bool)
     touches[label[np.diff(L_IB.indptr) > 0]] = True
