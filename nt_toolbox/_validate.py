@@ -163,3 +163,17 @@ def as_square_sparse(M, name):
         M = M.copy()
         M.sum_duplicates()
     return M
+
+
+def check_real(value, name, *, allow_none=False):
+    """Return ``value`` as a finite float; TypeError unless it is a real
+    number (not a bool, nor a string), ValueError if NaN or inf. ``None``
+    passes through when ``allow_none``."""
+    if value is None and allow_none:
+        return None
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+        expected = "a number or None" if allow_none else "a number"
+        raise TypeError(f"{name} must be {expected}; got {type(value).__name__}")
+    if not np.isfinite(value):
+        raise ValueError(f"{name} must be finite; got {value}")
+    return float(value)

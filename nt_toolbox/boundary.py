@@ -13,7 +13,7 @@ import numbers
 import numpy as np
 
 from ._validate import as_index_array, as_vertices
-from .operators import _exponent
+from ._geometry import exponent as _exponent
 
 __all__ = ["map_to_circle", "map_to_square", "map_to_polygon"]
 

@@ -27,7 +27,7 @@ import scipy.sparse as sp
 from scipy.sparse.csgraph import connected_components
 
 from ._validate import as_faces, as_vertices, check_bool
-from .operators import _double_areas, _unit_scale
+from ._geometry import double_areas, unit_scale
 from .topology import (
     _duplicate_faces,
     _fans,
@@ -270,8 +270,8 @@ def check_mesh(V, F, *, disk=True):
 
         ok_geom = np.all(finite[H], axis=1)
         if ok_geom.any():
-            P = _unit_scale(np.where(finite[:, None], V, 0.0), H[ok_geom])[H[ok_geom]]
-            _, zero = _double_areas(P)
+            P = unit_scale(np.where(finite[:, None], V, 0.0), H[ok_geom])[H[ok_geom]]
+            _, zero = double_areas(P)
             if zero.any():
                 ids = H_ids[ok_geom][zero]
                 add("zero_area_faces", ids.size, ids,

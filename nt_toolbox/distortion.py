@@ -25,14 +25,10 @@ import warnings
 
 import numpy as np
 
+from ._geometry import DegenerateFaceWarning, corner_angles, double_areas, face_frames, to_unit
 from ._validate import _user_stacklevel, as_faces, as_vertices
-from .operators import DegenerateFaceWarning, _to_unit
 
 __all__ = ["Distortion", "DistortionSummary", "distortion", "distortion_table"]
-
-# A triangle is degenerate when twice its area is below this fraction of its
-# longest squared edge (the test used by cotangent_weights).
-_RTOL = 1e-12
 
 #: Per-face measures, in the order of the summary table, with their labels.
 MEASURES = {
@@ -49,24 +45,6 @@ def _readonly(a):
     a = np.ascontiguousarray(a)
     a.flags.writeable = False
     return a
-
-
-def _corner_angles(P):
-    """Unsigned angle at each corner of each triangle, (m, 3), no arccos.
-
-    ``P`` is (m, 3, d): the corners of each triangle in dimension d = 2 or 3.
-    """
-    out = np.empty(P.shape[:2])
-    for k in range(3):
-        u = P[:, (k + 1) % 3] - P[:, k]
-        v = P[:, (k + 2) % 3] - P[:, k]
-        dot = np.einsum("ij,ij->i", u, v)
-        if P.shape[2] == 3:
-            cross = np.linalg.norm(np.cross(u, v), axis=1)
-        else:
-            cross = np.abs(u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0])
-        out[:, k] = np.arctan2(cross, dot)
-    return out
 
 
 @dataclasses.dataclass(frozen=True, eq=False, repr=False)
@@ -408,64 +386,28 @@ def distortion(V, F, UV):
         raise ValueError(
             f"UV must have one row per vertex of V ({len(V)}); got {len(UV)} rows"
         )
+    return _distortion(V, F, UV)
+
+
+def _distortion(V, F, UV):
+    """:func:`distortion` of validated arrays (no checks)."""
     # Exact power-of-two rescaling: V = ldexp(Vs, ev), UV = ldexp(UVs, eu).
-    (Vs, ev), (UVs, eu) = _to_unit(V, F), _to_unit(UV, F)  # rows in no face do not count
+    (Vs, ev), (UVs, eu) = to_unit(V, F), to_unit(UV, F)  # rows in no face do not count
     P = Vs[F]  # (m, 3, 3)
     T = UVs[F]  # (m, 3, 2)
-
-    # 3D triangle in a frame of its plane.
-    e1 = P[:, 1] - P[:, 0]
-    e2 = P[:, 2] - P[:, 0]
-    double_a3 = np.linalg.norm(np.cross(e1, e2), axis=1)
-    long3 = np.max([np.einsum("ij,ij->i", e, e) for e in (e1, e2, P[:, 2] - P[:, 1])], axis=0)
-    bad3 = double_a3 <= _RTOL * long3
-    if bad3.all():
-        raise ValueError(f"every face of (V, F) has zero area ({len(F)} faces)")
-    if bad3.any():
-        warnings.warn(
-            f"{int(bad3.sum())} of {len(F)} faces have zero 3D area; their distortion "
-            "is NaN (see Distortion.degenerate_3d)",
-            DegenerateFaceWarning,
-            stacklevel=_user_stacklevel(),
-        )
-    len1 = np.linalg.norm(e1, axis=1)
-    safe_len1 = np.where(bad3, 1.0, len1)
-    safe_a3 = np.where(bad3, 1.0, double_a3)
-    qa = np.einsum("ij,ij->i", e1, e2) / safe_len1  # q1 = (len1, 0), q2 = (qa, qb)
-    qb = safe_a3 / safe_len1
-
-    # UV triangle.
-    f1 = T[:, 1] - T[:, 0]
-    f2 = T[:, 2] - T[:, 0]
-    double_auv = f1[:, 0] * f2[:, 1] - f1[:, 1] * f2[:, 0]  # signed
-    longuv = np.max([np.einsum("ij,ij->i", e, e) for e in (f1, f2, T[:, 2] - T[:, 1])], axis=0)
-    bad_uv = (np.abs(double_auv) <= _RTOL * longuv) & ~bad3
-
-    # J = U Q^-1 with Q^-1 = [[qb, -qa], [0, len1]] / (len1 qb).
-    det_q = np.where(bad3, 1.0, safe_len1 * qb)
-    J00 = f1[:, 0] * qb / det_q
-    J10 = f1[:, 1] * qb / det_q
-    J01 = (f2[:, 0] * safe_len1 - f1[:, 0] * qa) / det_q
-    J11 = (f2[:, 1] * safe_len1 - f1[:, 1] * qa) / det_q
-    conf_part = np.hypot((J00 + J11) / 2, (J10 - J01) / 2)
-    anti_part = np.hypot((J00 - J11) / 2, (J10 + J01) / 2)
-    s1 = conf_part + anti_part
-    # sigma1 sigma2 = |det J| = |UV area| / 3-D area, from the two areas:
-    # |conf - anti| cancels on stretched faces (7.6e-6 off for
-    # diag(5e5, 2e-6), so that sigma1 sigma2 was not the area ratio)
-    ratio = np.abs(double_auv) / safe_a3
-    s2 = np.where(bad_uv, 0.0, ratio / np.where(s1 > 0, s1, 1.0))
-    # a conformal face (no anti-conformal part, ratio = s1**2) rounds to s2
-    # one ulp above s1: sigma2 <= sigma1 holds exactly, conformal >= 1
-    np.minimum(s2, s1, out=s2)
-
-    area_3d = double_a3 / 2
-    area_uv = double_auv / 2
+    Q, double_a3, bad3 = face_frames(P)  # the 3D triangle in a frame of its plane
+    _check_areas_3d(bad3)
+    double_auv, bad_uv = double_areas(T)  # signed
+    bad_uv &= ~bad3
     good = ~bad3 & ~bad_uv
     if not good.any():
         raise ValueError(
             f"UV collapses every face to zero area ({len(F)} faces); its distortion is undefined"
         )
+    s1, s2 = _singular_values(Q, T, double_a3, double_auv, bad3, bad_uv)
+
+    area_3d = double_a3 / 2
+    area_uv = double_auv / 2
     # Over the faces the statistics use: with collapsed faces' 3D area in
     # the total, the mean of `area` would not be 1, nor stretch_l2_mesh >= 1.
     total_3d = area_3d[good].sum()
@@ -477,10 +419,10 @@ def distortion(V, F, UV):
     inv2 = np.divide(1.0, n2, out=np.full_like(n2, np.inf), where=good)
     conformal = np.divide(s1, s2, out=np.full_like(s1, np.inf), where=good)
     area = n1 * n2
-    stretch_l2 = np.sqrt((inv1**2 + inv2**2) / 2)
-    stretch_linf = inv2.copy()
-    sym_dir = n1**2 + inv1**2 + n2**2 + inv2**2
-    angle_error = np.abs(_corner_angles(T) - _corner_angles(P))
+    stretch_l2 = np.sqrt((inv1**2 + inv2**2) / 2)  # Sander et al. 2001, eq. 3
+    stretch_linf = inv2.copy()  # Sander et al. 2001: 1 / sigma2
+    sym_dir = n1**2 + inv1**2 + n2**2 + inv2**2  # Smith & Schaefer 2015
+    angle_error = np.abs(corner_angles(T) - corner_angles(P))
     flipped = (double_auv < 0) & good
 
     for a in (s1, s2, conformal, area, stretch_l2, stretch_linf, sym_dir):
@@ -519,3 +461,48 @@ def distortion(V, F, UV):
         stretch_linf_mesh=linf_mesh,
         _weights=_readonly(weights),
     )
+
+
+def _check_areas_3d(bad3):
+    """Refuse a mesh whose every face has zero area; warn for some."""
+    if bad3.all():
+        raise ValueError(f"every face of (V, F) has zero area ({len(bad3)} faces)")
+    if bad3.any():
+        warnings.warn(
+            f"{int(bad3.sum())} of {len(bad3)} faces have zero 3D area; their distortion "
+            "is NaN (see Distortion.degenerate_3d)",
+            DegenerateFaceWarning,
+            stacklevel=_user_stacklevel(),
+        )
+
+
+def _singular_values(Q, T, double_a3, double_auv, bad3, bad_uv):
+    """``sigma1 >= sigma2`` of each face's Jacobian ``J = U Q^-1``.
+
+    ``Q`` (m, 3, 2) holds the 3D faces in their frames (``q1 = (l1, 0)``,
+    ``q2 = (qa, qb)``), ``T`` (m, 3, 2) the UV faces, ``U = [u1 - u0, u2 - u0]``.
+    In closed form: ``sigma1 = |(E, H)| + |(F, G)|`` (the conformal and
+    anti-conformal parts of ``J``), and ``sigma2 = |det J| / sigma1``.
+    """
+    len1, qa, qb = Q[:, 1, 0], Q[:, 2, 0], Q[:, 2, 1]
+    safe_len1 = np.where(bad3, 1.0, len1)
+    safe_a3 = np.where(bad3, 1.0, double_a3)
+    f1 = T[:, 1] - T[:, 0]
+    f2 = T[:, 2] - T[:, 0]
+    # J = U Q^-1 with Q^-1 = [[qb, -qa], [0, len1]] / (len1 qb).
+    det_q = np.where(bad3, 1.0, safe_len1 * qb)
+    J00 = f1[:, 0] * qb / det_q
+    J10 = f1[:, 1] * qb / det_q
+    J01 = (f2[:, 0] * safe_len1 - f1[:, 0] * qa) / det_q
+    J11 = (f2[:, 1] * safe_len1 - f1[:, 1] * qa) / det_q
+    conf_part = np.hypot((J00 + J11) / 2, (J10 - J01) / 2)  # |(E, H)|
+    anti_part = np.hypot((J00 - J11) / 2, (J10 + J01) / 2)  # |(F, G)|
+    s1 = conf_part + anti_part
+    # sigma1 sigma2 = |det J| = |UV area| / 3-D area, from the two areas:
+    # |conf - anti| cancels on stretched faces.
+    ratio = np.abs(double_auv) / safe_a3
+    s2 = np.where(bad_uv, 0.0, ratio / np.where(s1 > 0, s1, 1.0))
+    # a conformal face (no anti-conformal part, ratio = s1**2) rounds to s2
+    # one ulp above s1: sigma2 <= sigma1 holds exactly, conformal >= 1
+    np.minimum(s2, s1, out=s2)
+    return s1, s2

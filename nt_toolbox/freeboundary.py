@@ -16,7 +16,8 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from ._validate import _user_stacklevel, as_faces, as_index_array, as_vertices, check_bool
-from .operators import _exponent, _to_unit, _used_rows, cotangent_weights, laplacian
+from ._geometry import double_areas, exponent as _exponent, face_frames, to_unit as _to_unit, used_rows as _used_rows
+from .operators import cotangent_weights, laplacian
 from .solve import _ILL_TOL, _PROBE_TOL, IllConditionedWarning
 from .topology import _pieces, boundary_loop, boundary_loops
 
@@ -31,22 +32,12 @@ def _local_frames(V, F):
     origin, corner 1 on the positive x axis, corner 2 above it), and the
     areas (m,).
     """
-    P = V[F]
-    e1 = P[:, 1] - P[:, 0]
-    e2 = P[:, 2] - P[:, 0]
-    l1 = np.linalg.norm(e1, axis=1)
-    cross = np.linalg.norm(np.cross(e1, e2), axis=1)
-    safe = np.where(l1 > 0, l1, 1.0)
-    X = np.zeros((len(F), 3, 2))
-    X[:, 1, 0] = l1
-    X[:, 2, 0] = np.einsum("ij,ij->i", e1, e2) / safe
-    X[:, 2, 1] = cross / safe
-    return X, cross / 2
+    X, double_area, _ = face_frames(V[F])
+    return X, double_area / 2
 
 
 def _check_degenerate(area, V, F):
-    longest = np.max(np.linalg.norm(V[F] - V[np.roll(F, 1, axis=1)], axis=2), axis=1)
-    bad = 2 * area <= 1e-12 * longest**2  # as cotangent_weights and check_mesh
+    bad = double_areas(V[F])[1]  # 2 area <= 1e-12 longest**2, as everywhere
     if bad.any():
         raise ValueError(
             f"F holds {int(bad.sum())} faces of zero area (e.g. face "

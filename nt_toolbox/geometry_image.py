@@ -32,7 +32,7 @@ from scipy import ndimage
 from scipy.spatial import cKDTree
 
 from ._validate import as_faces, as_vertices, check_bool
-from .operators import _double_areas, _exponent, _unit_scale, _used_rows
+from ._geometry import double_areas, exponent, face_normals, unit_scale, used_rows
 from .render import interpolate, rasterize
 
 __all__ = [
@@ -73,8 +73,7 @@ def vertex_normals(V, F):
     """
     V = as_vertices(V)
     F = as_faces(F, len(V))
-    V = _unit_scale(V, F)  # a power of two: the cross products neither overflow nor underflow
-    N = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])
+    N = face_normals(unit_scale(V, F)[F])  # |N| = 2 area: the area weights
     VN = np.zeros_like(V)
     for k in range(3):
         VN += np.stack(
@@ -296,7 +295,7 @@ def mesh_from_geometry_image(G):
 def _sample_surface(V, F, count, rng, name):
     """Area-uniform random points on a triangle mesh (``name``: its arguments, for the error)."""
     T = V[F]
-    area = 0.5 * np.linalg.norm(np.cross(T[:, 1] - T[:, 0], T[:, 2] - T[:, 0]), axis=1)
+    area = double_areas(T)[0] / 2
     total = area.sum()
     if total <= 0:
         raise ValueError(f"the surface {name} has zero area: nothing to sample")
@@ -419,7 +418,7 @@ def surface_distance(VA, FA, VB, FB, *, samples=20_000, seed=0):
     # Both meshes times one power of two (exact): areas and squared distances
     # then neither underflow (zero area below 1e-154) nor overflow (NaN
     # probabilities above 1e154); the distances are scaled back exactly.
-    e = max(_exponent(VA, FA), _exponent(VB, FB))
+    e = max(exponent(VA, FA), exponent(VB, FB))
     VA, VB = np.ldexp(VA, -e), np.ldexp(VB, -e)
     rng = np.random.default_rng(seed)
     SA = _sample_surface(VA, FA, int(samples), rng, "VA, FA")
@@ -479,7 +478,7 @@ def geometry_image_error(V, F, UV, sizes, *, samples=20_000, seed=0):
     sizes = [_check_size(s, "sizes") for s in np.atleast_1d(np.asarray(sizes, dtype=object)).tolist()]
     if not sizes:
         raise ValueError("sizes must hold at least one size; got an empty sequence")
-    if not _double_areas(_unit_scale(V, F)[F])[0].sum() > 0:
+    if not double_areas(unit_scale(V, F)[F])[0].sum() > 0:
         raise ValueError("the surface V, F has zero area: nothing to sample")
     haus, rms = [], []
     for s in sizes:
@@ -499,7 +498,7 @@ def _diagonal(V, F):
     """Bounding-box diagonal of the vertices in faces (those the errors
     measure), times a power of two first: no overflow at 1e200, no
     underflow at 1e-200."""
-    U = V[_used_rows(len(V), F)]
-    e = _exponent(U)
+    U = V[used_rows(len(V), F)]
+    e = exponent(U)
     U = np.ldexp(U, -e)
     return float(np.ldexp(np.linalg.norm(U.max(axis=0) - U.min(axis=0)), e))

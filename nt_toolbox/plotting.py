@@ -11,7 +11,7 @@ import numpy as np
 
 from ._validate import as_faces, as_index_array, as_vertices, check_bool
 from .geometry_image import vertex_normals
-from .operators import _unit_scale
+from ._geometry import unit_scale as _unit_scale
 from .render import _check_angles, _edge_functions, _nearest_faces, view_matrix
 from .topology import edges
 from .texture import _BLOCK, _as_float_image, _bilinear_block, _pad_edges, uv_to_pixel

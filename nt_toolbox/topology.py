@@ -257,27 +257,25 @@ def _next_in_face(h):
     return h + 1 - 3 * (h % 3 == 2)
 
 
-def _loops_and_euler(F):
-    """Boundary loops and Euler characteristic of F, checked as in boundary_loops.
+def _half_edge_table(F):
+    """The twin of every half-edge: the package's one half-edge table.
 
-    F has been validated by ``as_faces``. One sort of the
-    half-edges by undirected edge gives the edge count, the twin of every
-    interior half-edge and the boundary half-edges; an edge with more than
-    two half-edges, or two running the same way, is an error (the messages
-    come from the slower helpers that check_mesh shares). Then each vertex
-    walks its fan of corners once, corner to next corner across the twin
-    edges: a vertex whose walk misses some of its corners has two or more
-    fans (a bowtie). Indices are 32-bit when they fit, and no (3m,) array
-    is made that is not needed.
+    Half-edge ``3 f + k`` runs ``F[f, k] -> F[f, k+1]``; its twin runs the
+    other way along the same edge, in the neighbouring face. F has been
+    validated by ``as_faces`` and repeats no vertex in a face. Returns
+    ``(twin, boundary, n_edges, tail)``: ``twin`` (3m,) with -1 on the
+    boundary, ``boundary`` the boundary half-edges, the number of undirected
+    edges, and ``tail[h]``, the vertex half-edge ``h`` leaves. Indices are
+    32-bit when they fit.
+
+    Raises ValueError for an edge of three or more half-edges or two running
+    the same way (the messages of :func:`_boundary_half_edges`): the mesh
+    is not an oriented edge-manifold.
+
+    What it optimizes: one sort of the half-edges by undirected edge
+    (:func:`_edge_groups`) gives the twins, the edge count and the boundary,
+    without (3m,) temporaries that are not needed.
     """
-    bad = _repeated_vertex_faces(F)
-    if bad.size:
-        f = int(bad[0])
-        raise ValueError(
-            f"F has {bad.size} degenerate face{'' if bad.size == 1 else 's'} "
-            f"(a vertex used twice), e.g. face {f} = {F[f].tolist()}; remove them "
-            "(see check_mesh)"
-        )
     m = len(F)
     H = 3 * m
     n = int(F.max()) + 1
@@ -295,21 +293,41 @@ def _loops_and_euler(F):
     del cont, first
     h1, h2 = h[: H - 1][pair], h[1:][pair]
     del h, pair
-    # half-edge 3 f + k leaves corner 3 f + k, at vertex a[3 f + k]; 32-bit
-    # when the vertex indices fit (the gathers below move half the memory:
-    # 0.03 instead of 0.06 s for the orientation test at 2.3M faces)
-    a = F.reshape(-1).astype(np.int32 if n < 2**31 else np.int64)
-    if np.any(a[h1] == a[h2]):
+    tail = F.reshape(-1).astype(np.int32 if n < 2**31 else np.int64)
+    if np.any(tail[h1] == tail[h2]):
         _boundary_half_edges(F)  # raises: duplicate face or orientation
         raise ValueError("F is not an edge-manifold, consistently oriented mesh")
-    idx = np.int32 if H < 2**31 else np.int64
-    # Corner c's next corner around its vertex: across the half-edge that
-    # arrives at c (3 f + k - 1), to the corner its twin leaves; -1 at the
-    # end of an open fan. Scatter the twins, then roll each face's three.
-    twin = np.full(H, -1, dtype=idx)
+    twin = np.full(H, -1, dtype=np.int32 if H < 2**31 else np.int64)
     twin[h1] = h2
     twin[h2] = h1
-    del h1, h2
+    return twin, boundary, n_edges, tail
+
+
+def _loops_and_euler(F):
+    """Boundary loops and Euler characteristic of F, checked as in boundary_loops.
+
+    F has been validated by ``as_faces``. The half-edge table
+    (:func:`_half_edge_table`) gives the edge count, the twins and the
+    boundary half-edges. Then each vertex walks its fan of corners once,
+    corner to next corner across the twin edges: a vertex whose walk misses
+    some of its corners has two or more fans (a bowtie).
+    """
+    bad = _repeated_vertex_faces(F)
+    if bad.size:
+        f = int(bad[0])
+        raise ValueError(
+            f"F has {bad.size} degenerate face{'' if bad.size == 1 else 's'} "
+            f"(a vertex used twice), e.g. face {f} = {F[f].tolist()}; remove them "
+            "(see check_mesh)"
+        )
+    m = len(F)
+    H = 3 * m
+    n = int(F.max()) + 1
+    twin, boundary, n_edges, a = _half_edge_table(F)  # a[h]: the vertex at corner h
+    idx = twin.dtype
+    # Corner c's next corner around its vertex: across the half-edge that
+    # arrives at c (3 f + k - 1), to the corner its twin leaves; -1 at the
+    # end of an open fan. Roll each face's three twins.
     t3 = twin.reshape(m, 3)  # rolled in place to columns 2, 0, 1 (a fancy index is 5x slower)
     last = t3[:, 2].copy()
     t3[:, 2] = t3[:, 1]
@@ -467,3 +485,21 @@ def boundary_loop(F):
             "(a disk has 1 loop and characteristic 1)"
         )
     return loops[0]
+
+
+def _boundary_loop_reference(F):
+    """The boundary loop of a disk by a dictionary walk (a reference).
+
+    A directed edge ``(a, b)`` of a face is on the boundary when no face has
+    ``(b, a)``; each boundary vertex starts exactly one such edge, so
+    ``next[a] = b`` chains them into the loop, started at its smallest
+    vertex. :func:`boundary_loop` gives the same loop, vectorised and with
+    every topological check (the tests hold them together).
+    """
+    directed = {(int(f[k]), int(f[(k + 1) % 3])) for f in F for k in range(3)}
+    nxt = {a: b for a, b in directed if (b, a) not in directed}
+    start = min(nxt)
+    loop = [start]
+    while nxt[loop[-1]] != start:
+        loop.append(nxt[loop[-1]])
+    return np.array(loop, dtype=np.int64)

@@ -26,8 +26,9 @@ from collections import deque
 import numpy as np
 import scipy.sparse as sp
 
+from ._geometry import DegenerateFaceWarning, corner_cotangents_from_lengths, double_areas, to_unit
 from ._validate import _user_stacklevel, as_faces, as_vertices, check_bool
-from .operators import DegenerateFaceWarning, _double_areas, _to_unit
+from .topology import _half_edge_table
 
 __all__ = ["uniform_weights", "mean_value_weights", "intrinsic_delaunay_cotangent_weights"]
 
@@ -157,7 +158,7 @@ def mean_value_weights(V, F):
     V = as_vertices(V)
     F = as_faces(F, len(V))
     # On a unit-size copy (a power of two, exact): W(2**e X) = W(X) / 2**e.
-    Vs, ev = _to_unit(V, F)
+    Vs, ev = to_unit(V, F)
     P = Vs[F]  # (m, 3, 3)
     rows, cols, vals = [], [], []
     half_tan = np.empty(F.shape)
@@ -172,7 +173,7 @@ def mean_value_weights(V, F):
         # as a nears pi: 80% off at a height of 1e-8)
         with np.errstate(divide="ignore", invalid="ignore"):
             half_tan[:, k] = np.where(dot >= 0, cr / (nu * nv + dot), (nu * nv - dot) / cr)
-    _, bad = _double_areas(P)  # degenerate as cotangent_weights judges it
+    _, bad = double_areas(P)  # degenerate as cotangent_weights judges it
     if bad.any():
         warnings.warn(
             f"{int(bad.sum())} of {len(F)} faces have zero area; they "
@@ -193,40 +194,6 @@ def mean_value_weights(V, F):
     if ev:
         W.data = np.ldexp(W.data, -ev)
     return W
-
-
-def _sixteen_area_squared(lengths):
-    """(4 area)^2 of triangles from their edge lengths, rows (m, 3).
-
-    Kahan's arrangement of Heron's formula, on the lengths sorted
-    ``a >= b >= c``: ``(a + (b + c)) (c - (a - b)) (c + (a - b)) (a + (b - c))``.
-    Heron's own product cancels for a thin triangle (``b + c - a`` is lost to
-    rounding): a valid triangle of height 1e-9 came out of zero area, and
-    its edge was never flipped. Negative when the lengths break the
-    triangle inequality.
-    """
-    S = np.sort(lengths, axis=1)
-    c, b, a = S[:, 0], S[:, 1], S[:, 2]
-    return (a + (b + c)) * (c - (a - b)) * (c + (a - b)) * (a + (b - c))
-
-
-def _corner_cot_from_lengths(lengths):
-    """Cotangents of the corners of triangles given by their edge lengths.
-
-    ``lengths[f, k]`` is the length of the edge opposite corner ``k``.
-    Returns ``cot`` (m, 3) and a mask of degenerate (zero-area) faces.
-    """
-    s2 = _sixteen_area_squared(lengths)  # (4 area)^2
-    longest = lengths.max(axis=1)
-    # 2 area <= 1e-12 longest^2, as cotangent_weights and check_mesh
-    degenerate = s2 <= 4e-24 * longest**4
-    four_area = np.sqrt(np.where(degenerate, 1.0, s2))
-    sq = lengths**2
-    cot = np.empty_like(lengths)
-    for k in range(3):
-        cot[:, k] = (sq[:, (k + 1) % 3] + sq[:, (k + 2) % 3] - sq[:, k]) / four_area
-    cot[degenerate] = 0.0
-    return cot, degenerate
 
 
 def _layout_apex(l_base, l_left, l_right):
@@ -325,44 +292,69 @@ def intrinsic_delaunay_cotangent_weights(V, F, *, return_triangulation=False):
     """
     return_triangulation = check_bool(return_triangulation, "return_triangulation")
     V = as_vertices(V)
-    F = as_faces(F, len(V)).copy()
-    n, m = len(V), len(F)
+    F = as_faces(F, len(V))
+    W, F_int, lengths = _intrinsic_delaunay(V, F)
+    if return_triangulation:
+        return W, F_int, lengths
+    return W
+
+
+def _intrinsic_delaunay(V, F):
+    """``(W, F_intrinsic, lengths)`` of :func:`intrinsic_delaunay_cotangent_weights`
+    on validated ``V``, ``F`` (no checks): lengths and twins, the edges that
+    are not Delaunay, the flips, the weights."""
+    n = len(V)
+    _refuse_repeated_vertices(F)
     # Lengths of a unit-size copy (a power of two, exact): Heron's formula
-    # squares them twice, which overflowed or underflowed past 1e+-77; the
-    # cotangents do not depend on the scale, the lengths are scaled back.
-    V, ev = _to_unit(V, F)
-    # Halfedge h = 3 f + k is the edge of face f opposite its corner k,
-    # running F[f, k+1] -> F[f, k+2].
-    tail = F[:, [1, 2, 0]].ravel()
-    head = F[:, [2, 0, 1]].ravel()
-    lengths = np.linalg.norm(V[tail] - V[head], axis=1).reshape(m, 3)
+    # squares them twice; the cotangents do not depend on the scale, the
+    # lengths are scaled back.
+    Vs, ev = to_unit(V, F)
+    Fr = F.ravel().copy()  # the flips rewrite the faces
+    L, twin = _half_edge_lengths_and_twins(Vs, F)
+    _flip_to_delaunay(Fr, L, twin, _non_delaunay_edges(L.reshape(-1, 3), twin))
+    F_int, lengths = Fr.reshape(-1, 3), L.reshape(-1, 3)
+    return _weights_from_lengths(F_int, lengths, n), F_int, np.ldexp(lengths, ev)
+
+
+def _refuse_repeated_vertices(F):
     repeated = (F[:, 0] == F[:, 1]) | (F[:, 1] == F[:, 2]) | (F[:, 2] == F[:, 0])
-    if repeated.any():  # (its directed edges looked like a wrong orientation)
+    if repeated.any():  # (its directed edges would look like a wrong orientation)
         f = int(np.argmax(repeated))
         raise ValueError(
             f"F has {int(repeated.sum())} faces that repeat a vertex, e.g. face {f} = "
             f"{F[f].tolist()}: the intrinsic flips need a manifold mesh; remove them "
             "(see check_mesh)"
         )
-    key = tail * n + head
-    order = np.argsort(key, kind="stable")
-    sorted_key = key[order]
-    if np.any(sorted_key[1:] == sorted_key[:-1]):
-        raise ValueError(
-            "F must be a consistently oriented manifold: some directed edge "
-            "appears in two faces"
-        )
-    twin = np.full(3 * m, -1, dtype=np.int64)
-    rev = head * n + tail
-    pos = np.searchsorted(sorted_key, rev)
-    pos = np.minimum(pos, len(sorted_key) - 1)
-    found = sorted_key[pos] == rev
-    twin[found] = order[pos[found]]
 
-    cot, flat = _corner_cot_from_lengths(lengths)
+
+def _half_edge_lengths_and_twins(V, F):
+    """Length and twin of each half-edge, in this module's numbering.
+
+    Half-edge ``h = 3 f + k`` is the edge of face ``f`` opposite its corner
+    ``k``, running ``F[f, k+1] -> F[f, k+2]``: topology's half-edge
+    ``3 f + (k + 1) % 3``, whose twin comes from the shared table
+    (:func:`nt_toolbox.topology._half_edge_table`, which raises for a mesh
+    that is not an oriented edge-manifold). Returns ``L`` (3m,) and ``twin``
+    (3m,), -1 on the boundary.
+    """
+    m = len(F)
+    tail = F[:, [1, 2, 0]].ravel()
+    head = F[:, [2, 0, 1]].ravel()
+    L = np.linalg.norm(V[tail] - V[head], axis=1)
+    h = np.arange(3 * m)
+    twin_t = _half_edge_table(F)[0].astype(np.int64)[h - h % 3 + (h % 3 + 1) % 3]
+    twin = np.where(twin_t < 0, -1, twin_t - twin_t % 3 + (twin_t % 3 + 2) % 3)
+    return L, twin
+
+
+def _non_delaunay_edges(lengths, twin):
+    """Interior half-edges (one per edge) whose two opposite cotangents sum
+    below ``-1e-12 max(1, |cot a|, |cot b|)``: the first flips to make."""
+    m = len(lengths)
+    cot, flat = corner_cotangents_from_lengths(lengths)
     # A face flat to rounding (lengths alone cannot tell a height of 1e-9
     # over a base of 0.25 from none) has an angle of pi opposite its longest
-    # edge, cotangent -inf: that edge is flipped first (as cot_at says).
+    # edge, cotangent -inf: that edge is flipped first (as _cot_at says).
     # (Only with three edges of nonzero length: a face with coincident
     # corners keeps weight 0, as its flip would need a base of length 0.)
     flat &= lengths.min(axis=1) > 0
@@ -372,32 +364,36 @@ def intrinsic_delaunay_cotangent_weights(V, F, *, return_triangulation=False):
         cot[rows, np.argmax(lengths[rows], axis=1)] = -np.inf  # one edge, the first longest
     cotf = cot.ravel()
     interior = np.flatnonzero((twin > np.arange(3 * m)))
-    # Delaunay test per edge, relative to its own two cotangents: a global
-    # scale let one needle face anywhere (cot 3e11) excuse cot a + cot b =
-    # -0.2 on every other edge. Infinite cotangents (flat faces) count as 0
-    # in the scale, so that their -inf still flips.
+    # Relative to the edge's own two cotangents, so that one needle face
+    # does not excuse a negative weight elsewhere; infinite cotangents (flat
+    # faces) count as 0 in the scale, so that their -inf still flips.
     ca, cb = cotf[interior], cotf[twin[interior]]
     big = np.maximum(np.abs(np.where(np.isfinite(ca), ca, 0.0)),
                      np.abs(np.where(np.isfinite(cb), cb, 0.0)))
     with np.errstate(invalid="ignore"):  # inf - inf on two flat faces: not flipped
-        bad = interior[ca + cb < -1e-12 * np.maximum(1.0, big)]
+        return interior[ca + cb < -1e-12 * np.maximum(1.0, big)]
 
-    L = lengths.ravel()
-    Fr = F.ravel()
+
+def _cot_at(L, h):
+    """Cotangent of the corner opposite half-edge ``h``, from its face's
+    lengths: ``(b^2 + c^2 - a^2) / (4 area)``, Kahan's Heron for the area."""
+    f, k = divmod(h, 3)
+    a, b, c = L[3 * f + k], L[3 * f + (k + 1) % 3], L[3 * f + (k + 2) % 3]
+    z, y, x = sorted((a, b, c))  # x >= y >= z
+    s2 = (x + (y + z)) * (z - (x - y)) * (z + (x - y)) * (x + (y - z))
+    if s2 <= 4e-24 * x**4:  # flat: pi opposite the (first) longest edge, 0 at the others
+        if z > 0 and int(np.argmax(L[3 * f:3 * f + 3])) == k:
+            return -np.inf
+        return np.inf
+    return (b * b + c * c - a * a) / np.sqrt(s2)
+
+
+def _flip_to_delaunay(Fr, L, twin, bad):
+    """Flip intrinsically, in place in ``Fr`` (faces, raveled), ``L`` and
+    ``twin``, every interior edge that is not Delaunay, starting from the
+    half-edges ``bad``; a queue of the edges next to each flip."""
+    m = len(L) // 3
     queue = deque(int(h) for h in bad)
-
-    def cot_at(h):
-        # cotangent of the corner opposite halfedge h, from its face's lengths
-        f, k = divmod(h, 3)
-        a, b, c = L[3 * f + k], L[3 * f + (k + 1) % 3], L[3 * f + (k + 2) % 3]
-        z, y, x = sorted((a, b, c))  # Kahan's stable Heron, x >= y >= z
-        s2 = (x + (y + z)) * (z - (x - y)) * (z + (x - y)) * (x + (y - z))
-        if s2 <= 4e-24 * x**4:  # flat: pi opposite the (first) longest edge, 0 at the others
-            if z > 0 and int(np.argmax(L[3 * f:3 * f + 3])) == k:
-                return -np.inf
-            return np.inf
-        return (b * b + c * c - a * a) / np.sqrt(s2)
-
     flips = 0
     max_flips = 50 * (3 * m) + 1000
     while queue:
@@ -405,56 +401,64 @@ def intrinsic_delaunay_cotangent_weights(V, F, *, return_triangulation=False):
         h1 = int(twin[h0])
         if h1 < 0:
             continue
-        c0, c1 = cot_at(h0), cot_at(h1)
+        c0, c1 = _cot_at(L, h0), _cot_at(L, h1)
         total = c0 + c1
         if not total < -1e-12:  # the threshold is never above -1e-12: most pops stop here
             continue
         big = max(abs(c0) if math.isfinite(c0) else 0.0, abs(c1) if math.isfinite(c1) else 0.0)
         if not total < -1e-12 * max(1.0, big):
             continue
-        f0, k0 = divmod(h0, 3)
-        f1, k1 = divmod(h1, 3)
-        a = Fr[3 * f0 + k0]
-        b = Fr[3 * f0 + (k0 + 1) % 3]
-        c = Fr[3 * f0 + (k0 + 2) % 3]
-        d = Fr[3 * f1 + k1]
-        h_ab, h_ca = 3 * f0 + (k0 + 2) % 3, 3 * f0 + (k0 + 1) % 3
-        h_bd, h_dc = 3 * f1 + (k1 + 1) % 3, 3 * f1 + (k1 + 2) % 3
-        outer = (h_bd, h_ab, h_ca, h_dc)
-        new = (3 * f0 + 0, 3 * f0 + 2, 3 * f1 + 0, 3 * f1 + 2)  # bd, ab, ca, dc
-        # An outer edge whose twin is another outer edge (the two faces share
-        # a second edge: a vertex of degree 2 between them) keeps that twin
-        # in its new slot: the flip gives a self-folded triangle, as in a
-        # Delta-complex (Fisher et al. 2007).
-        moved = dict(zip(outer, new))
-        t = [moved.get(int(twin[h]), int(twin[h])) for h in outer]
-        l_bc, l_ab, l_ca = L[h0], L[h_ab], L[h_ca]
-        l_bd, l_dc = L[h_bd], L[h_dc]
-        # Lay the quad a, b, d, c out in the plane: b at 0, c on the x axis,
-        # a above (face f0) and d below (face f1).
-        ax, ay = _layout_apex(l_bc, l_ab, l_ca)
-        dx, dy = _layout_apex(l_bc, l_bd, l_dc)
-        l_ad = float(np.hypot(ax - dx, ay + dy))
-        # New faces f0 = (a, b, d), f1 = (d, c, a); slots k hold the edge
-        # opposite corner k.
-        Fr[3 * f0 : 3 * f0 + 3] = (a, b, d)
-        Fr[3 * f1 : 3 * f1 + 3] = (d, c, a)
-        new_len = (l_bd, l_ab, l_ca, l_dc)
-        for hn, ln, tw in zip(new, new_len, t):
-            L[hn] = ln
-            twin[hn] = tw
-            if tw >= 0:
-                twin[tw] = hn
-        L[3 * f0 + 1] = L[3 * f1 + 1] = l_ad
-        twin[3 * f0 + 1], twin[3 * f1 + 1] = 3 * f1 + 1, 3 * f0 + 1
-        queue.extend(new)
+        queue.extend(_flip(Fr, L, twin, h0, h1))
         flips += 1
         if flips > max_flips:  # pragma: no cover - guards against round-off cycling
             break
 
-    F_int = Fr.reshape(m, 3)
-    lengths = L.reshape(m, 3)
-    cot, degenerate = _corner_cot_from_lengths(lengths)
+
+def _flip(Fr, L, twin, h0, h1):
+    """Flip the edge b-c of faces f0 = (a, b, c) and f1 = (d, c, b) (h0, h1
+    its two half-edges) to a-d, in place; returns the four outer half-edges."""
+    f0, k0 = divmod(h0, 3)
+    f1, k1 = divmod(h1, 3)
+    a = Fr[3 * f0 + k0]
+    b = Fr[3 * f0 + (k0 + 1) % 3]
+    c = Fr[3 * f0 + (k0 + 2) % 3]
+    d = Fr[3 * f1 + k1]
+    h_ab, h_ca = 3 * f0 + (k0 + 2) % 3, 3 * f0 + (k0 + 1) % 3
+    h_bd, h_dc = 3 * f1 + (k1 + 1) % 3, 3 * f1 + (k1 + 2) % 3
+    outer = (h_bd, h_ab, h_ca, h_dc)
+    new = (3 * f0 + 0, 3 * f0 + 2, 3 * f1 + 0, 3 * f1 + 2)  # bd, ab, ca, dc
+    # An outer edge whose twin is another outer edge (the two faces share
+    # a second edge: a vertex of degree 2 between them) keeps that twin
+    # in its new slot: the flip gives a self-folded triangle, as in a
+    # Delta-complex (Fisher et al. 2007).
+    moved = dict(zip(outer, new))
+    t = [moved.get(int(twin[h]), int(twin[h])) for h in outer]
+    l_bc, l_ab, l_ca = L[h0], L[h_ab], L[h_ca]
+    l_bd, l_dc = L[h_bd], L[h_dc]
+    # Lay the quad a, b, d, c out in the plane: b at 0, c on the x axis,
+    # a above (face f0) and d below (face f1).
+    ax, ay = _layout_apex(l_bc, l_ab, l_ca)
+    dx, dy = _layout_apex(l_bc, l_bd, l_dc)
+    l_ad = float(np.hypot(ax - dx, ay + dy))
+    # New faces f0 = (a, b, d), f1 = (d, c, a); slots k hold the edge
+    # opposite corner k.
+    Fr[3 * f0 : 3 * f0 + 3] = (a, b, d)
+    Fr[3 * f1 : 3 * f1 + 3] = (d, c, a)
+    for hn, ln, tw in zip(new, (l_bd, l_ab, l_ca, l_dc), t):
+        L[hn] = ln
+        twin[hn] = tw
+        if tw >= 0:
+            twin[tw] = hn
+    L[3 * f0 + 1] = L[3 * f1 + 1] = l_ad
+    twin[3 * f0 + 1], twin[3 * f1 + 1] = 3 * f1 + 1, 3 * f0 + 1
+    return new
+
+
+def _weights_from_lengths(F_int, lengths, n):
+    """``W[i, j]`` = the sum of the cotangents opposite the intrinsic edges
+    between ``i`` and ``j`` (law of cosines on the edge lengths)."""
+    m = len(F_int)
+    cot, degenerate = corner_cotangents_from_lengths(lengths)
     if degenerate.any():
         warnings.warn(
             f"{int(degenerate.sum())} of {m} faces have zero area; they "
@@ -469,6 +473,4 @@ def intrinsic_delaunay_cotangent_weights(V, F, *, return_triangulation=False):
     i, j, w = i[keep], j[keep], w[keep]
     W = _edge_matrix(np.concatenate([i, j]), np.concatenate([j, i]), np.concatenate([w, w]), n)
     W.eliminate_zeros()  # (a collinear face's right angle), as cotangent_weights
-    if return_triangulation:
-        return W, F_int, np.ldexp(lengths, ev)
     return W

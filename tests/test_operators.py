@@ -85,7 +85,7 @@ def test_clamp_makes_weights_positive():
 def test_blocks_of_faces_give_the_same_weights(monkeypatch, block):
     # the cotangents are computed one block of faces at a time; blocks that do
     # not divide m, and zero-area faces in several blocks, change nothing
-    from nt_toolbox import operators
+    from nt_toolbox import _geometry
 
     V, F = bumpy(9)
     F = np.vstack([F, F[:3, [0, 2, 1]]])  # three half-edges shared the same way
@@ -93,7 +93,7 @@ def test_blocks_of_faces_give_the_same_weights(monkeypatch, block):
     n = len(V)
     reference = igl.cotmatrix(V, F).toarray()  # (libigl's is NaN on zero-area faces)
     F = np.vstack([F[:100], [[n - 3, n - 2, n - 1]], F[100:], [[n - 1, n - 2, n - 3]]])
-    monkeypatch.setattr(operators, "_BLOCK", block)
+    monkeypatch.setattr(_geometry, "_BLOCK", block)
     with pytest.warns(DegenerateFaceWarning, match=f"2 of {len(F)} faces have zero area"):
         W = nt.cotangent_weights(V, F)
     assert W.has_canonical_format
@@ -239,7 +239,7 @@ def test_intrinsic_delaunay_flag_delegates_to_weights():
 @pytest.mark.parametrize("flag", [1, 0, "yes", None, 1.0])
 def test_bad_intrinsic_delaunay(flag):
     V, F = grid_disk(3)
-    with pytest.raises(TypeError, match=f"intrinsic_delaunay must be a bool; got {type(flag).__name__}"):
+    with pytest.raises(TypeError, match=f"intrinsic_delaunay must be True or False; got {type(flag).__name__}"):
         nt.cotangent_weights(V, F, intrinsic_delaunay=flag)
 
 
@@ -262,3 +262,37 @@ def test_intrinsic_delaunay_is_not_combined_with_clamp():
 def test_bad_weight_matrix(W, error, message):
     with pytest.raises(error, match=message):
         nt.laplacian(W)
+
+
+# -- the fast kernel against the tour's plain loop ------------------------------
+
+def _reference_meshes():
+    from _meshes import punctured_torus
+
+    meshes = {"grid": grid_disk(5), "bumpy": bumpy(9), "punctured torus": punctured_torus()}
+    if DATA:
+        for name in ("nefertiti", "mannequin", "torus"):
+            meshes[name] = nt.read_mesh(Path(DATA) / f"{name}.off")
+    return meshes
+
+
+@pytest.mark.parametrize("name", list(_reference_meshes()))
+def test_cotangent_weights_equal_the_tours_reference(name):
+    from nt_toolbox.operators import _cotangent_weights_reference
+
+    V, F = _reference_meshes()[name]
+    W = nt.cotangent_weights(V, F)
+    R = _cotangent_weights_reference(V, F)
+    assert abs(W - R).max() <= 1e-12 * abs(R).max()
+    # and both with the clamp, which the reference leaves to the caller
+    Wc = nt.cotangent_weights(V, F, clamp=1e-2)
+    assert Wc.data.min() > 0 and (Wc != W).nnz > 0 or W.data.min() >= 1e-2
+
+
+def test_corner_cotangents_are_those_of_the_angles():
+    from nt_toolbox._geometry import corner_angles, corner_cotangents
+
+    V, F = bumpy(7)
+    cot, degenerate = corner_cotangents(V, F)
+    assert not degenerate.any()
+    np.testing.assert_allclose(cot.T, 1 / np.tan(corner_angles(V[F])), rtol=1e-10, atol=1e-12)

@@ -327,3 +327,39 @@ def test_boundary_loop_does_not_check_connectivity_as_documented():
     assert nt.check_mesh(V2, F2)["several_components"].count == 2
     with pytest.raises(ValueError, match="got 2 connected pieces"):
         nt.parameterize(V2, F2)
+
+
+# -- the vectorised loop against the dictionary walk -----------------------------
+
+def _disks():
+    from _meshes import fan
+
+    meshes = {"grid": grid_disk(6), "fan": (None, fan(7)), "open fan": (None, fan(7, closed=False))}
+    if DATA:
+        for name in ("nefertiti", "mannequin", "nefertiti-dense"):
+            meshes[name] = load(name)
+    return meshes
+
+
+@pytest.mark.parametrize("name", list(_disks()))
+def test_boundary_loop_equals_the_dictionary_walk(name):
+    from nt_toolbox.topology import _boundary_loop_reference
+
+    F = _disks()[name][1]
+    np.testing.assert_array_equal(nt.boundary_loop(F), _boundary_loop_reference(F))
+
+
+@pytest.mark.parametrize("name", ["grid", "fan"])
+def test_half_edge_table_pairs_each_half_edge_with_its_reverse(name):
+    from nt_toolbox.topology import _half_edge_table
+
+    F = _disks()[name][1]
+    twin, boundary, n_edges, tail = _half_edge_table(F)
+    h = np.arange(3 * len(F))
+    head = tail[h - h % 3 + (h % 3 + 1) % 3]
+    inner = twin >= 0
+    np.testing.assert_array_equal(tail[twin[inner]], head[inner])
+    np.testing.assert_array_equal(head[twin[inner]], tail[inner])
+    np.testing.assert_array_equal(twin[twin[inner]], h[inner])
+    assert set(boundary.tolist()) == set(h[~inner].tolist())
+    assert n_edges == len(nt.edges(F))

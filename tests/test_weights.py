@@ -168,7 +168,7 @@ def test_intrinsic_delaunay_flips_a_thin_rhombus():
 def test_intrinsic_delaunay_rejects_inconsistent_orientation():
     V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0]])
     F = np.array([[0, 1, 2], [1, 2, 3]])  # edge 1 -> 2 used twice
-    with pytest.raises(ValueError, match="consistently oriented manifold"):
+    with pytest.raises(ValueError, match="not consistently oriented"):
         nt.intrinsic_delaunay_cotangent_weights(V, F)
 
 
