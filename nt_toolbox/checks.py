@@ -27,16 +27,15 @@ import scipy.sparse as sp
 from scipy.sparse.csgraph import connected_components
 
 from ._validate import as_faces, as_vertices, check_bool
-from ._geometry import double_areas, unit_scale
+from ._geometry import double_areas, unit_scale, used_rows
 from .topology import (
     _duplicate_faces,
     _fans,
     _half_edges,
-    _boundary_half_edges,
+    _loops_and_euler,
     _repeated_vertex_faces,
-    _trace_loops,
+    _topology_description,
     _unique,
-    euler_characteristic,
 )
 
 __all__ = ["check_mesh", "MeshReport", "MeshProblem", "remove_unreferenced"]
@@ -57,6 +56,12 @@ PROBLEMS = {
     "unreferenced_vertices": "vertices are in no face (remove_unreferenced drops them)",
     "several_components": "the faces form more than one connected piece",
     "not_a_disk": "the mesh is not a topological disk (one boundary loop, Euler characteristic 1)",
+}
+
+#: What check_mesh notes without calling it a problem.
+NOTES = {
+    "seam_vertices": "boundary vertices at the position of another, in no common face: a seam "
+    "(the two sides of a cut, as in a mesh cut to a disk or a texture atlas)",
 }
 
 
@@ -107,6 +112,11 @@ class MeshReport:
         V - E + F over the vertices used by faces; None as above.
     components : int
         Connected pieces of the faces.
+    notes : list of MeshProblem
+        What is worth knowing but is not a problem, in the order of
+        ``NOTES``: ``"seam_vertices"``, boundary vertices at the position
+        of another with no face in common (a mesh cut open along a seam).
+        They do not make ``ok`` False.
 
     Examples
     --------
@@ -128,6 +138,7 @@ class MeshReport:
     boundary_loops: object = None
     euler_characteristic: object = None
     components: int = 0
+    notes: list = field(default_factory=list)
 
     @property
     def ok(self):
@@ -160,11 +171,12 @@ class MeshReport:
             f"{_say(self.n_faces, 'face', 'faces')}, "
             f"{self.components} component{'' if self.components == 1 else 's'}, {topo}: "
         )
+        notes = ["  note - " + str(p) for p in self.notes]
         if self.ok:
-            return head + "no problems found"
+            return "\n".join([head + "no problems found"] + notes)
         lines = [head + f"{len(self.problems)} problem{'' if len(self.problems) == 1 else 's'}"]
         lines += ["  - " + str(p) for p in self.problems]
-        return "\n".join(lines)
+        return "\n".join(lines + notes)
 
 
 def _examples(items):
@@ -232,129 +244,189 @@ def check_mesh(V, F, *, disk=True):
     """
     disk = check_bool(disk, "disk")
     V = as_vertices(V, finite=False)
+    F = _as_faces_any_index(F)
+    n, m = len(V), len(F)
+    found = _Findings()
+    finite = np.all(np.isfinite(V), axis=1)
+    if not finite.all():
+        bad = np.flatnonzero(~finite)
+        found.add("non_finite_vertices", bad.size, bad,
+                  _say(bad.size, "vertex has", "vertices have") + " NaN or inf coordinates")
+    in_range = np.all((F >= 0) & (F < n), axis=1)
+    if not in_range.all():
+        bad = np.flatnonzero(~in_range)
+        found.add("out_of_range_indices", bad.size, bad,
+                  _say(bad.size, "face refers", "faces refer") + f" to vertices outside [0, {n}); the other checks ignore them")
+    G = F[in_range]
+    components = 0
+    loops = chi = None
+    if len(G):
+        face_ids = np.flatnonzero(in_range)
+        H, H_ids = _check_faces(found, V, G, face_ids, finite)
+        used = used_rows(n, G)
+        _check_coincident(found, V, G, used & finite)
+        if len(H):
+            loops, chi = _check_topology(found, H, H_ids, n)
+        unref = np.flatnonzero(~used)
+        if unref.size:
+            found.add("unreferenced_vertices", unref.size, unref,
+                      _say(unref.size, "vertex is", "vertices are") + " in no face")
+        components = _check_components(found, G, used)
+        if disk and loops is not None and (loops != 1 or chi != 1 or components != 1):
+            what = "a closed surface" if loops == 0 else (
+                "several boundary loops" if loops > 1 else "a handle or several pieces")
+            found.add("not_a_disk", 1, (),
+                      _topology_description(loops, chi, components, kind=what).removeprefix("it has "))
+    return MeshReport(n, m, found.sorted(PROBLEMS), loops, chi, components, found.sorted(NOTES, notes=True))
+
+
+class _Findings:
+    """The problems and notes of check_mesh, as they are found."""
+
+    def __init__(self):
+        self.problems, self.notes = [], []
+
+    def add(self, name, count, examples, message, *, note=False):
+        (self.notes if note else self.problems).append(
+            MeshProblem(name, int(count), _examples(examples), message))
+
+    def sorted(self, table, notes=False):
+        order = {name: k for k, name in enumerate(table)}
+        return sorted(self.notes if notes else self.problems, key=lambda p: order[p.name])
+
+
+def _as_faces_any_index(F):
+    """F as (m, 3) int64, indices out of range kept (reported), those beyond
+    int64 made -1."""
     A = np.asarray(F)
     if A.dtype.kind == "u" and A.size and int(A.max()) > np.iinfo(np.int64).max:  # any byte order
         big = A > np.iinfo(np.int64).max  # beyond int64: out of range, reported below
         A = A.astype(np.int64)
         A[big] = -1
-    F = as_faces(A, check_range=False)
-    n, m = len(V), len(F)
-    problems = []
+    return as_faces(A, check_range=False)
 
-    def add(name, count, examples, message):
-        problems.append(MeshProblem(name, int(count), _examples(examples), message))
 
-    finite = np.all(np.isfinite(V), axis=1)
-    if not finite.all():
-        bad = np.flatnonzero(~finite)
-        add("non_finite_vertices", bad.size, bad, _say(bad.size, "vertex has", "vertices have") + " NaN or inf coordinates")
+def _check_faces(found, V, G, face_ids, finite):
+    """Faces that repeat a vertex, then zero-area faces; returns the faces
+    with three distinct vertices and their ids."""
+    repeated = _repeated_vertex_faces(G)
+    if repeated.size:
+        found.add("repeated_vertex_faces", repeated.size, face_ids[repeated],
+                  _say(repeated.size, "face uses", "faces use") + " a vertex twice")
+    proper = np.ones(len(G), dtype=bool)
+    proper[repeated] = False
+    H, H_ids = G[proper], face_ids[proper]
+    ok_geom = np.all(finite[H], axis=1)
+    if ok_geom.any():
+        P = unit_scale(np.where(finite[:, None], V, 0.0), H[ok_geom])[H[ok_geom]]
+        _, zero = double_areas(P)
+        if zero.any():
+            ids = H_ids[ok_geom][zero]
+            found.add("zero_area_faces", ids.size, ids,
+                      _say(ids.size, "face has", "faces have") + " zero area (collinear or coincident corners)")
+    return H, H_ids
 
-    in_range = np.all((F >= 0) & (F < n), axis=1)
-    if not in_range.all():
-        bad = np.flatnonzero(~in_range)
-        add("out_of_range_indices", bad.size, bad,
-            _say(bad.size, "face refers", "faces refer") + f" to vertices outside [0, {n}); the other checks ignore them")
-    G = F[in_range]
-    components = 0
-    loops = chi = None
-    if len(G):
-        repeated = _repeated_vertex_faces(G)
-        face_ids = np.flatnonzero(in_range)
-        if repeated.size:
-            add("repeated_vertex_faces", repeated.size, face_ids[repeated],
-                _say(repeated.size, "face uses", "faces use") + " a vertex twice")
-        proper = np.ones(len(G), dtype=bool)
-        proper[repeated] = False
-        H = G[proper]  # faces with three distinct vertices
-        H_ids = face_ids[proper]
 
-        ok_geom = np.all(finite[H], axis=1)
-        if ok_geom.any():
-            P = unit_scale(np.where(finite[:, None], V, 0.0), H[ok_geom])[H[ok_geom]]
-            _, zero = double_areas(P)
-            if zero.any():
-                ids = H_ids[ok_geom][zero]
-                add("zero_area_faces", ids.size, ids,
-                    _say(ids.size, "face has", "faces have") + " zero area (collinear or coincident corners)")
+def _check_coincident(found, V, G, candidates):
+    """Distinct used vertices at one position: a problem, unless both are on
+    the boundary and in no common face, the two sides of a cut (a seam),
+    which is a note."""
+    cand = np.flatnonzero(candidates)
+    if cand.size < 2:
+        return
+    X = V[cand] + 0.0  # -0.0 -> 0.0
+    order = np.lexsort(X.T[::-1])
+    same = np.all(X[order][1:] == X[order][:-1], axis=1)
+    if not same.any():
+        return
+    k = np.flatnonzero(same)
+    pairs = np.column_stack([cand[order[k]], cand[order[k + 1]]])
+    group = np.concatenate([[0], np.cumsum(~same)])  # of each sorted vertex: its position
+    seam = _seam_pairs(pairs, group[k], cand[order], group, G, len(V))
+    if seam.any():
+        found.add("seam_vertices", int(seam.sum()), pairs[seam],
+                  _say(int(seam.sum()), "boundary vertex sits", "boundary vertices sit")
+                  + " at the position of another in no common face: the two sides of a seam", note=True)
+    if (~seam).any():
+        rest = pairs[~seam]
+        found.add("coincident_vertices", len(rest), rest,
+                  _say(len(rest), "vertex sits", "vertices sit") + " at the position of an earlier vertex")
 
-        used = np.zeros(n, dtype=bool)
-        used[G.ravel()] = True
-        cand = np.flatnonzero(used & finite)
-        if cand.size > 1:
-            X = V[cand] + 0.0  # -0.0 -> 0.0
-            order = np.lexsort(X.T[::-1])
-            Xs = X[order]
-            same = np.all(Xs[1:] == Xs[:-1], axis=1)
-            if same.any():
-                k = np.flatnonzero(same)
-                pairs = np.column_stack([cand[order[k]], cand[order[k + 1]]])
-                add("coincident_vertices", k.size, pairs,
-                    _say(k.size, "vertex sits", "vertices sit") + " at the position of an earlier vertex")
 
-        clean = True
-        if len(H):
-            dup = _duplicate_faces(H)
-            if len(dup):
-                add("duplicate_faces", len(dup), H_ids[dup],
-                    _say(len(dup), "face repeats", "faces repeat") + " the vertices of an earlier face")
-            keep = np.ones(len(H), dtype=bool)
-            keep[dup[:, 1]] = False
-            K = H[keep]  # distinct faces with distinct vertices
-            Hh = _half_edges(K)
-            und = np.minimum(Hh[:, 0], Hh[:, 1]) * n + np.maximum(Hh[:, 0], Hh[:, 1])
-            ukey, ucount = _unique(und, return_counts=True)
-            many = ukey[ucount > 2]
-            if many.size:
-                clean = False
-                add("non_manifold_edges", many.size, np.column_stack(np.divmod(many, n)),
-                    _say(many.size, "edge is", "edges are") + " shared by more than two faces")
-            dkey, dcount = _unique(Hh[:, 0] * n + Hh[:, 1], return_counts=True)
-            twice = dkey[dcount > 1]
-            # only edges with exactly two faces: more is the non-manifold case
-            two = ukey[ucount == 2]
-            both = np.minimum(*np.divmod(twice, n)) * n + np.maximum(*np.divmod(twice, n))
-            pos = np.minimum(np.searchsorted(two, both), max(len(two) - 1, 0))
-            flipped = twice[two[pos] == both] if len(two) else twice[:0]  # np.isin, fast
-            if flipped.size:
-                clean = False
-                add("inconsistent_orientation", flipped.size, np.column_stack(np.divmod(flipped, n)),
-                    _say(flipped.size, "edge is", "edges are") + " traversed in the same direction by two faces")
-            fans = _fans(K, n)
-            pinched = np.flatnonzero(fans > 1)
-            if pinched.size:
-                clean = False
-                add("non_manifold_vertices", pinched.size, pinched,
-                    _say(pinched.size, "vertex joins", "vertices join") + " fans of faces that share no edge there")
-            if clean:
-                loops = len(_trace_loops(_boundary_half_edges(K)))
-                chi = euler_characteristic(K)
+def _seam_pairs(pairs, pair_group, members, member_group, G, n):
+    """(k,) mask of the coincident pairs on a seam: not joined by an edge,
+    at a position where every vertex is on the boundary (of an edge in one
+    face)."""
+    E = np.concatenate([G[:, [0, 1]], G[:, [1, 2]], G[:, [2, 0]]])
+    E = E[E[:, 0] != E[:, 1]]
+    key, count = _unique(np.minimum(E[:, 0], E[:, 1]) * n + np.maximum(E[:, 0], E[:, 1]), return_counts=True)
+    on_boundary = np.zeros(n, dtype=bool)
+    on_boundary[np.divmod(key[count == 1], n)[0]] = True
+    on_boundary[np.divmod(key[count == 1], n)[1]] = True
+    a, b = np.minimum(pairs[:, 0], pairs[:, 1]), np.maximum(pairs[:, 0], pairs[:, 1])
+    pk = a * n + b
+    pos = np.minimum(np.searchsorted(key, pk), len(key) - 1)
+    joined = key[pos] == pk
+    inner = np.bincount(member_group, weights=~on_boundary[members]) > 0  # a position with an inner vertex
+    return ~inner[pair_group] & ~joined
 
-        unref = np.flatnonzero(~used)
-        if unref.size:
-            add("unreferenced_vertices", unref.size, unref,
-                _say(unref.size, "vertex is", "vertices are") + " in no face")
 
-        E = np.concatenate([G[:, [0, 1]], G[:, [1, 2]], G[:, [2, 0]]])
-        A = sp.coo_array((np.ones(len(E), dtype=np.int8), (E[:, 0], E[:, 1])), shape=(n, n))
-        ncomp, labels = connected_components(A, directed=False)
-        components = int(ncomp - unref.size)
-        if components > 1:
-            ids = np.flatnonzero(used)
-            first = np.full(ncomp, n)
-            np.minimum.at(first, labels[ids], ids)
-            add("several_components", components, np.sort(first[first < n]),
-                f"the faces form {components} connected pieces (examples: one vertex of each)")
+def _check_topology(found, H, H_ids, n):
+    """Duplicate faces, non-manifold edges and vertices, orientation; the
+    boundary loops and Euler characteristic when none of those remain
+    (else None, None)."""
+    dup = _duplicate_faces(H)
+    if len(dup):
+        found.add("duplicate_faces", len(dup), H_ids[dup],
+                  _say(len(dup), "face repeats", "faces repeat") + " the vertices of an earlier face")
+    keep = np.ones(len(H), dtype=bool)
+    keep[dup[:, 1]] = False
+    K = H[keep]  # distinct faces with distinct vertices
+    Hh = _half_edges(K)
+    und = np.minimum(Hh[:, 0], Hh[:, 1]) * n + np.maximum(Hh[:, 0], Hh[:, 1])
+    ukey, ucount = _unique(und, return_counts=True)
+    clean = True
+    many = ukey[ucount > 2]
+    if many.size:
+        clean = False
+        found.add("non_manifold_edges", many.size, np.column_stack(np.divmod(many, n)),
+                  _say(many.size, "edge is", "edges are") + " shared by more than two faces")
+    dkey, dcount = _unique(Hh[:, 0] * n + Hh[:, 1], return_counts=True)
+    twice = dkey[dcount > 1]
+    # only edges with exactly two faces: more is the non-manifold case
+    two = ukey[ucount == 2]
+    both = np.minimum(*np.divmod(twice, n)) * n + np.maximum(*np.divmod(twice, n))
+    pos = np.minimum(np.searchsorted(two, both), max(len(two) - 1, 0))
+    flipped = twice[two[pos] == both] if len(two) else twice[:0]  # np.isin, fast
+    if flipped.size:
+        clean = False
+        found.add("inconsistent_orientation", flipped.size, np.column_stack(np.divmod(flipped, n)),
+                  _say(flipped.size, "edge is", "edges are") + " traversed in the same direction by two faces")
+    pinched = np.flatnonzero(_fans(K, n) > 1)
+    if pinched.size:
+        clean = False
+        found.add("non_manifold_vertices", pinched.size, pinched,
+                  _say(pinched.size, "vertex joins", "vertices join") + " fans of faces that share no edge there")
+    if not clean:
+        return None, None
+    loops, chi = _loops_and_euler(K)  # K is an oriented manifold: it does not raise
+    return len(loops), chi
 
-        if disk and loops is not None and (loops != 1 or chi != 1 or components != 1):
-            what = "a closed surface" if loops == 0 else (
-                "several boundary loops" if loops > 1 else "a handle or several pieces")
-            add("not_a_disk", 1, (),
-                _say(loops, "boundary loop", "boundary loops") + f" and Euler characteristic {chi} ({what}); "
-                "a disk has 1 loop and characteristic 1")
 
-    order = {name: k for k, name in enumerate(PROBLEMS)}
-    problems.sort(key=lambda p: order[p.name])
-    return MeshReport(n, m, problems, loops, chi, components)
+def _check_components(found, G, used):
+    """Connected pieces of the faces (vertices in no face not counted)."""
+    n = len(used)
+    E = np.concatenate([G[:, [0, 1]], G[:, [1, 2]], G[:, [2, 0]]])
+    A = sp.coo_array((np.ones(len(E), dtype=np.int8), (E[:, 0], E[:, 1])), shape=(n, n))
+    ncomp, labels = connected_components(A, directed=False)
+    components = int(ncomp - np.count_nonzero(~used))
+    if components > 1:
+        ids = np.flatnonzero(used)
+        first = np.full(ncomp, n)
+        np.minimum.at(first, labels[ids], ids)
+        found.add("several_components", components, np.sort(first[first < n]),
+                  f"the faces form {components} connected pieces (examples: one vertex of each)")
+    return components
 
 
 def remove_unreferenced(V, F):

@@ -479,12 +479,32 @@ def boundary_loop(F):
     F = as_faces(F)
     loops, chi = _loops_and_euler(F)
     if len(loops) != 1 or chi != 1:
-        raise ValueError(
-            f"the mesh is not a disk: it has {len(loops)} boundary loop"
-            f"{'' if len(loops) == 1 else 's'} and Euler characteristic {chi} "
-            "(a disk has 1 loop and characteristic 1)"
-        )
+        raise ValueError(f"the mesh is not a disk: {_topology_description(len(loops), chi, _pieces(F))}")
     return loops[0]
+
+
+def _topology_description(n_loops, chi, components, *, kind=""):
+    """What a mesh that is not a disk is, and what to do with it.
+
+    ``"it has 2 boundary loops and Euler characteristic 0, genus 0, 1
+    component; a disk has ...: "`` and the next step (``kind``, e.g. "a
+    closed surface", is put in brackets after the characteristic). For an oriented surface of ``c``
+    components, ``chi = 2 c - 2 g - b``, so the genus (summed over the
+    components) is ``g = (2 c - b - chi) / 2``.
+    """
+    genus = (2 * components - n_loops - chi) // 2
+    if components > 1:
+        step = "parameterize each piece on its own, or split the mesh into charts with nt.atlas"
+    elif n_loops == 0:
+        step = "cut it open with nt.cut_to_disk, or split it into charts with nt.atlas"
+    else:  # holes or handles
+        step = "cut it to a disk with nt.cut_to_disk, or split it into charts with nt.atlas"
+    return (
+        f"it has {n_loops} boundary loop{'' if n_loops == 1 else 's'} and Euler characteristic {chi}"
+        f"{f' ({kind})' if kind else ''}, genus {genus}, {components} "
+        f"component{'' if components == 1 else 's'}; a disk has 1 loop, characteristic 1, genus 0 "
+        f"and 1 component: {step}"
+    )
 
 
 def _boundary_loop_reference(F):

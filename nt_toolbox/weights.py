@@ -26,7 +26,7 @@ from collections import deque
 import numpy as np
 import scipy.sparse as sp
 
-from ._geometry import DegenerateFaceWarning, corner_cotangents_from_lengths, double_areas, to_unit
+from ._geometry import DegenerateFaceWarning, corner_cotangents_from_lengths, double_areas, edge_vectors, to_unit
 from ._validate import _user_stacklevel, as_faces, as_vertices, check_bool
 from .topology import _half_edge_table
 
@@ -160,12 +160,13 @@ def mean_value_weights(V, F):
     # On a unit-size copy (a power of two, exact): W(2**e X) = W(X) / 2**e.
     Vs, ev = to_unit(V, F)
     P = Vs[F]  # (m, 3, 3)
+    E = edge_vectors(P)  # E[:, k] opposite corner k
+    length = np.linalg.norm(E, axis=2)
     rows, cols, vals = [], [], []
     half_tan = np.empty(F.shape)
     for k in range(3):
-        u = P[:, (k + 1) % 3] - P[:, k]
-        v = P[:, (k + 2) % 3] - P[:, k]
-        nu, nv = np.linalg.norm(u, axis=1), np.linalg.norm(v, axis=1)
+        u, v = E[:, (k + 2) % 3], -E[:, (k + 1) % 3]  # P[k+1] - P[k], P[k+2] - P[k]
+        nu, nv = length[:, (k + 2) % 3], length[:, (k + 1) % 3]
         cr = np.linalg.norm(np.cross(u, v), axis=1)
         dot = np.einsum("ij,ij->i", u, v)
         # tan(a/2) = sin a / (1 + cos a) = (1 - cos a) / sin a: the first
@@ -185,10 +186,10 @@ def mean_value_weights(V, F):
     for k in range(3):
         for s in (1, 2):
             j = (k + s) % 3
-            length = np.linalg.norm(P[:, j] - P[:, k], axis=1)
+            l_kj = length[:, (k + 2 * s) % 3]  # |P[j] - P[k]|: the edge opposite the third corner
             rows.append(F[:, k])
             cols.append(F[:, j])
-            vals.append(half_tan[:, k] / np.where(length > 0, length, 1.0))
+            vals.append(half_tan[:, k] / np.where(l_kj > 0, l_kj, 1.0))
     W = _edge_matrix(np.concatenate(rows), np.concatenate(cols), np.concatenate(vals), len(V))
     W.eliminate_zeros()
     if ev:

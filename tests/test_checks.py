@@ -285,3 +285,38 @@ def test_unsigned_indices_are_reported_as_given():
 def test_report_counts_are_singular_when_one():
     report = nt.check_mesh(np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0]]), np.array([[0, 1, 2]]))
     assert str(report).startswith("mesh with 3 vertices, 1 face, 1 component, ")
+
+
+def test_a_seam_is_a_note_not_a_problem():
+    """A grid slit from its bottom edge up to its centre: the two sides'
+    vertices sit at the same positions, on the boundary, in no common face."""
+    V, F = grid_disk(5)
+    V = np.vstack([V, V[[2, 7]]])  # copies of the slit's vertices at x = 0.5, y = 0, 0.25
+    right = np.all(V[F, 0] >= 0.5 - 1e-12, axis=1) & np.all(V[F, 1] <= 0.5 + 1e-12, axis=1)
+    F = F.copy()
+    F[right] = np.where(F[right] == 2, 25, np.where(F[right] == 7, 26, F[right]))
+    report = nt.check_mesh(V, F)
+    assert report.ok, str(report)
+    assert (report.boundary_loops, report.euler_characteristic) == (1, 1)
+    assert [p.name for p in report.notes] == ["seam_vertices"]
+    assert report.notes[0].count == 2 and "seam" in str(report)
+    assert "coincident_vertices" not in report
+
+
+def test_coincident_vertices_with_an_inner_one_are_a_problem():
+    V, F = grid_disk(3)
+    V = np.vstack([V, V[4], V[4]])  # on the inner vertex 4
+    F = np.vstack([F, [[1, 2, 9], [2, 5, 10]]])
+    report = nt.check_mesh(V, F, disk=False)
+    assert report["coincident_vertices"].count == 2 and not report.notes
+
+
+def test_not_a_disk_gives_genus_loops_components_and_the_next_step():
+    from _meshes import punctured_torus
+
+    V, F = punctured_torus()
+    p = nt.check_mesh(V, F)["not_a_disk"]
+    for phrase in ("1 boundary loop", "Euler characteristic -1", "genus 1", "1 component", "nt.cut_to_disk"):
+        assert phrase in p.message
+    with pytest.raises(ValueError, match="genus 1, 1 component.*nt.atlas"):
+        nt.boundary_loop(F)
