@@ -28,10 +28,11 @@ two that brings their largest coordinate into [0.5, 1) (:func:`to_unit`).
 That is exact, so the ratios (cotangents, angles, distortion) are unchanged,
 and meshes from 1e-300 to 1e300 in size give the same answers as meshes of
 size 1, at the cost of one multiplication per coordinate. What rounding
-limits is the *relative* size of the features: a face of size ``s`` at
-distance ``D`` from the origin has edges known to about ``1e-16 D``, so faces
-smaller than about ``1e-8 D`` (edges of 1 at 1e8 from the origin) can be
-found degenerate by the zero-area test. Translate such meshes towards the
+limits is the *relative* size of the faces: a face of size ``s`` at distance
+``D`` from the origin has its corners rounded to about ``1e-16 D``, so its
+angles, areas and cotangents keep about ``1e-16 D / s`` of relative accuracy
+(8 digits for edges of 1 at 1e8 from the origin), and a face of a few
+``1e-16 D`` can be found degenerate by the zero-area test. Translate such meshes towards the
 origin first.
 """
 
