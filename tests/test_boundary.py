@@ -62,3 +62,55 @@ def test_coincident_boundary_vertices_are_rejected_at_every_scale():
             nt.map_to_circle(s * V, B, spacing="arclength")
         with pytest.raises(ValueError, match="boundary vertices 6 and 7 coincide"):
             nt.map_to_square(s * V, B, spacing="arclength")
+
+
+# -- documented promises found by a mutation audit (were test_promises_boundary.py) --
+
+def test_square_arclength_corners_when_the_length_sits_in_one_edge():
+    # guards against the corner search running into the room left for the
+    # later corners (the last search got an empty range and crashed)
+    V = np.array([[0, 0, 0], [1, 0, 0], [2, 0, 0], [3, 0, 0], [1.5, -100, 0.0]])
+    Z = nt.map_to_square(V, np.arange(5), spacing="arclength")
+    np.testing.assert_array_equal(Z[[0, 2, 3, 4]], [[0, 0], [1, 0], [1, 1], [0, 1]])
+    np.testing.assert_array_equal(Z[1], [0.5, 0.0])
+
+
+def test_square_arclength_corners_are_nearest_to_the_quarters():
+    # guards against a change the suite missed: the docstring's rule "corners at the vertices whose
+    # arclength is nearest to 0, 1/4, 1/2, 3/4 of the perimeter"
+    rng = np.random.default_rng(0)
+    p = 40
+    lengths = rng.uniform(0.2, 3.0, p)
+    ang = 2 * np.pi * np.concatenate([[0], np.cumsum(lengths)[:-1]]) / lengths.sum()
+    V = np.column_stack([np.cos(ang), np.sin(ang), np.zeros(p)])  # any loop: only lengths matter
+    B = np.arange(p)
+    D = np.linalg.norm(V[np.roll(B, -1)] - V[B], axis=1)
+    t = np.concatenate([[0], np.cumsum(D)[:-1]]) / D.sum()
+    expected = [0] + [int(np.argmin(np.abs(t - q))) for q in (0.25, 0.5, 0.75)]
+    Z = nt.map_to_square(V, B, spacing="arclength")
+    np.testing.assert_array_equal(Z[expected], [[0, 0], [1, 0], [1, 1], [0, 1]])
+
+
+def test_map_to_polygon_rejects_a_negative_corner():
+    # guards against a change the suite missed: [-1, 2, 4] is strictly increasing, so only the
+    # range check stops it; without it a silent map is returned
+    V, B = np.zeros((8, 3)), np.arange(8)
+    with pytest.raises(ValueError, match=r"positions in B and must lie in \[0, 7\]; got values in \[-1, 4\]"):
+        nt.map_to_polygon(V, B, [-1, 2, 4])
+
+
+# -- documented promises found by a mutation audit (were test_promises_errors.py) --
+
+def _documented_errors_of_boundary():
+    return [
+    ("polygon_nan", lambda: nt.map_to_polygon(np.zeros((8, 3)), np.arange(8), [0, 2, 4],
+                                              polygon=[[0, 0], [1, 0], [np.nan, 1]]),
+     ValueError, r"polygon must be finite; it holds NaN or inf"),
+    ]
+
+
+@pytest.mark.parametrize("case", _documented_errors_of_boundary(), ids=lambda c: c[0])
+def test_documented_error_paths_of_boundary(case):
+    _, call, error, match = case
+    with pytest.raises(error, match=match):
+        call()

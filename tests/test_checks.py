@@ -320,3 +320,38 @@ def test_not_a_disk_gives_genus_loops_components_and_the_next_step():
         assert phrase in p.message
     with pytest.raises(ValueError, match="genus 1, 1 component.*nt.atlas"):
         nt.boundary_loop(F)
+
+
+# -- documented promises found by a mutation audit (were test_promises_checks.py) --
+
+def test_a_disk_and_a_closed_torus_is_not_a_disk():
+    # guards against a change the suite missed: one loop and characteristic 1 (1 + 0), so only the
+    # component count says it; check_mesh documents not_a_disk for "several
+    # components", and no test has a disjoint piece that keeps chi = 1
+    from _meshes import punctured_torus
+
+    V, F = grid_disk(4)
+    TV, TF = punctured_torus()
+    TF = np.vstack([TF, [[0, 6, 7]]])  # the removed face back: a closed torus
+    V2, F2 = np.vstack([V, TV + [10, 0, 0]]), np.vstack([F, TF + len(V)])
+    assert nt.euler_characteristic(F2) == 1 and len(nt.boundary_loops(F2)) == 1
+    report = nt.check_mesh(V2, F2)
+    assert report.names == ["several_components", "not_a_disk"]
+
+
+# -- documented promises found by a mutation audit (were test_promises_errors.py) --
+
+def _documented_errors_of_checks():
+    from _meshes import grid_disk
+
+    V, F = grid_disk(4)
+    return [
+    ("report_key", lambda: nt.check_mesh(V, F)["nosuch"], KeyError, r"no problem 'nosuch' in this report; found \[\]"),
+    ]
+
+
+@pytest.mark.parametrize("case", _documented_errors_of_checks(), ids=lambda c: c[0])
+def test_documented_error_paths_of_checks(case):
+    _, call, error, match = case
+    with pytest.raises(error, match=match):
+        call()

@@ -11,6 +11,7 @@ import pkgutil
 import pytest
 
 import nt_toolbox
+import nt_toolbox as nt
 
 FINDER = doctest.DocTestFinder()
 WITH_EXAMPLES = [
@@ -59,3 +60,18 @@ def test_skipped_examples_run_with_the_datasets(name, tmp_path, monkeypatch, nef
             e.options.pop(doctest.SKIP, None)
     failed, ran = _run(skipped)
     assert failed == [] and ran > 0
+
+
+# -- documented promises found by a mutation audit (were test_promises_errors.py) --
+
+def _documented_errors_of_examples():
+    return [
+    ("module_attribute", lambda: nt.nosuch, AttributeError, r"module 'nt_toolbox' has no attribute 'nosuch'"),
+    ]
+
+
+@pytest.mark.parametrize("case", _documented_errors_of_examples(), ids=lambda c: c[0])
+def test_documented_error_paths_of_examples(case):
+    _, call, error, match = case
+    with pytest.raises(error, match=match):
+        call()

@@ -209,3 +209,15 @@ def test_a_bytes_path_that_is_not_utf8_and_the_material_type(tmp_path):
     assert b"mtllib t\xe9te.mtl" in Path(paths["obj"]).read_bytes()
     with pytest.raises(TypeError, match="material must be a string; got int"):
         nt.write_textured_obj(tmp_path / "m.obj", V, F, V[:, :2], np.ones((2, 2)), material=3)
+
+
+# -- documented promises found by a mutation audit (were test_promises_misc.py) --
+
+def test_write_textured_obj_uses_the_material_name(tmp_path):
+    # guards against a change the suite missed: only the default name is ever written
+    V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0]])
+    F = np.array([[0, 1, 2]])
+    paths = nt.write_textured_obj(tmp_path / "m.obj", V, F, V[:, :2], np.zeros((2, 2)), material="skin_1")
+    assert "usemtl skin_1\n" in paths["obj"].read_text()
+    assert "newmtl skin_1\n" in paths["mtl"].read_text()
+    assert "material0" not in paths["obj"].read_text() + paths["mtl"].read_text()

@@ -429,3 +429,29 @@ def test_lscm_refines_until_the_corrections_stop_shrinking():
         UV = nt.lscm(V, F)
     res, _ = _similarity_residual(V[:, :2], UV)
     assert res < 1e-10 * np.ptp(UV[:, 0])
+
+
+# -- documented promises found by a mutation audit (were test_promises_more.py) --
+
+def test_arap_keeps_vertex_0_where_the_initial_map_put_it():
+    # arap's docstring: "Vertex 0 keeps its initial position"
+    from _meshes import grid_disk
+
+    V, F = grid_disk(5, z=lambda x, y: 0.3 * np.sin(3 * x))
+    init = 2.0 * V[:, :2] + [10.0, -3.0]
+    UV = nt.arap(V, F, init=init, iterations=5)
+    assert not np.allclose(UV, init)
+    np.testing.assert_array_equal(UV[0], init[0])
+
+
+def test_arap_stops_at_the_documented_relative_decrease():
+    # arap's tol: "stop when the energy decreases by less than tol times its
+    # value"; no test looks at where it stops (tol ignored)
+    from _meshes import grid_disk
+
+    V, F = grid_disk(6, z=lambda x, y: 0.4 * (x - 0.5) ** 2 + 0.3 * y**2)
+    for tol in (1e-1, 1e-3, 1e-6):
+        _, E = nt.arap(V, F, init="tutte", iterations=500, tol=tol, return_energies=True)
+        drops = [(a - b) / a for a, b in zip(E[:-1], E[1:])]
+        assert len(E) < 501, tol
+        assert drops[-1] <= tol and all(d > tol for d in drops[:-1]), (tol, drops)

@@ -346,3 +346,55 @@ def test_one_large_face_does_not_make_every_face_a_candidate(monkeypatch):
     real = gi._point_triangle_distance
     brute = np.min([real(P, *np.broadcast_to(VB[f][:, None], (3, len(P), 3))) for f in FB], axis=0)
     np.testing.assert_allclose(got, brute, rtol=0, atol=1e-15)
+
+
+# -- documented promises found by a mutation audit (were test_promises_geometry_image.py) --
+
+def test_geometry_image_tolerates_rounding_only():
+    # guards against a change the suite missed: only a disk map in [-1, 1]^2 is tested, so a tolerance
+    # of 1e-2 instead of 1e-9 passes; geometry_image documents "outside the
+    # unit square (beyond rounding)"
+    V = np.array([[0.0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]])
+    F = np.array([[0, 1, 2], [0, 2, 3]])
+    assert nt.geometry_image(V, F, V[:, :2] * (1 + 1e-12), 4).shape == (4, 4, 3)
+    for s in (1.001, 1 + 1e-6):
+        with pytest.raises(ValueError, match=r"UV must lie in the unit square \[0, 1\]\^2"):
+            nt.geometry_image(V, F, V[:, :2] * s, 4)
+    with pytest.raises(ValueError, match=r"UV must lie in the unit square"):
+        nt.geometry_image(V, F, V[:, :2] - 1e-6, 4)
+
+
+def test_grid_faces_are_the_documented_triangles():
+    # guards against a change the suite missed: the docstring gives the two triangles of each cell, the
+    # diagonal and the orientation; no test looks at them
+    from nt_toolbox.geometry_image import grid_faces
+
+    np.testing.assert_array_equal(grid_faces(2, 3), [[0, 3, 4], [1, 4, 5], [0, 4, 1], [1, 5, 2]])
+
+
+def _square(k, warp=lambda t: t, lift=lambda x, y: 0 * x):
+    """The k x k grid of _meshes, its columns at warp(x), lifted to z = lift(x, y)."""
+    from _meshes import grid_disk
+
+    V, F = grid_disk(k)
+    V[:, 0] = warp(V[:, 0])
+    V[:, 2] = lift(V[:, 0], V[:, 1])
+    return V, F
+
+
+def test_surface_distance_one_sided_maxima_and_rms():
+    # guards against a_to_b and b_to_a swapped (the only test used a symmetric
+    # pair, and its "symmetric" check compared two identical calls) and the
+    # vertices counted in the RMS (documented as over the area samples)
+    VA, FA = _square(3)                                   # [0, 1]^2 at z = 0
+    VB, FB = _square(3)
+    VB = 3 * VB - [1, 1, 0]                               # [-1, 2]^2 at z = 0, contains A
+    d = nt.surface_distance(VA, FA, VB, FB, samples=200, seed=0)
+    assert d["a_to_b"] == 0.0
+    assert d["b_to_a"] == pytest.approx(np.sqrt(2), rel=1e-12)  # corner (-1, -1), a vertex
+    # A flat, B the plane z = x over it: distances c x and c x / sqrt(2), so
+    # rms^2 = (1/3 + 1/6) / 2 = 1/4 over area samples; vertices crowd near x = 0
+    VA, FA = _square(30, warp=lambda t: t**3)
+    VB, FB = _square(30, warp=lambda t: t**3, lift=lambda x, y: x)
+    d = nt.surface_distance(VA, FA, VB, FB, samples=3000, seed=1)
+    assert d["rms"] == pytest.approx(0.5, rel=0.03)

@@ -688,3 +688,11 @@ def test_paths_may_be_bytes_and_bad_paths_are_named(tmp_path):
     for call in (lambda: nt.read_mesh(None), lambda: nt.write_mesh(3, V, F)):
         with pytest.raises(TypeError, match="path must be a str or os.PathLike; got"):
             call()
+
+
+# -- documented promises found by a mutation audit (were test_promises_misc.py) --
+
+def test_read_mesh_path_of_wrong_type_names_path():
+    # tests/test_mesh_io.py::test_path_of_wrong_type has no match=
+    with pytest.raises(TypeError, match=r"path must be a str or os.PathLike; got int"):
+        nt.read_mesh(42)

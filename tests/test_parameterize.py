@@ -360,3 +360,27 @@ def test_free_boundary_flips_do_not_suggest_the_fallback(monkeypatch):
     with pytest.raises(nt.FlippedTrianglesError,
                        match=r"by method='lscm'; pass on_flip='warn' or 'ignore'$"):
         nt.parameterize(V, F, method="lscm")
+
+
+# -- documented promises found by a mutation audit (were test_promises_errors.py) --
+
+def _documented_errors_of_parameterize():
+    import scipy.sparse as sp
+
+    from _meshes import grid_disk
+
+    V, F = grid_disk(4)
+    B = nt.boundary_loop(F)
+    return [
+    ("weights_shape", lambda: nt.parameterize(V, F, weights=sp.csr_array((3, 3))),
+     ValueError, r"weights must have shape \(16, 16\); got \(3, 3\)"),
+    ("array_boundary_options", lambda: nt.parameterize(V, F, boundary=nt.map_to_circle(V, B), spacing="arclength"),
+     ValueError, r"\['spacing'\] do not apply when boundary is an array of positions"),
+    ]
+
+
+@pytest.mark.parametrize("case", _documented_errors_of_parameterize(), ids=lambda c: c[0])
+def test_documented_error_paths_of_parameterize(case):
+    _, call, error, match = case
+    with pytest.raises(error, match=match):
+        call()

@@ -332,3 +332,24 @@ def test_2d_frames_ignore_vertices_in_no_face():
     nt.plot_parameterization(UV, F, ax=ax)
     assert ax.get_xlim()[1] < 2
     plt.close("all")
+
+
+# -- documented promises found by a mutation audit (were test_promises_errors.py) --
+
+def _documented_errors_of_plotting():
+    from _meshes import grid_disk
+
+    V, F = grid_disk(4)
+    return [
+    ("no_landmarks", lambda: nt.plot_image_landmarks(np.zeros((4, 4)), np.zeros((0, 2))),
+     ValueError, r"points must hold at least one \(row, col\) landmark; got none"),
+    ("histogram_colors", lambda: nt.plot_distortion_histogram(nt.distortion(V, F, V[:, :2]), colors=[]),
+     ValueError, r"colors must be a colour or a non-empty list of colours; got \[\]"),
+    ]
+
+
+@pytest.mark.parametrize("case", _documented_errors_of_plotting(), ids=lambda c: c[0])
+def test_documented_error_paths_of_plotting(case):
+    _, call, error, match = case
+    with pytest.raises(error, match=match):
+        call()

@@ -418,3 +418,20 @@ def test_background_none_string_is_transparent():
     b = nt.render_textured_mesh(V, F, V[:, :2], np.ones((4, 4)), size=20, zoom=0.5)
     np.testing.assert_array_equal(a, b)
     assert a[0, 0, 3] == 0
+
+
+# -- documented promises found by a mutation audit (were test_promises_errors.py) --
+
+def _documented_errors_of_render():
+    return [
+    ("interpolate_face", lambda: nt.render.interpolate(np.array([[5]]), np.ones((1, 1, 3)) / 3,
+                                                       np.array([[0, 1, 2]]), np.zeros((3, 1))),
+     ValueError, r"face holds indices outside \[-1, 1\): not rasterize's output for F"),
+    ]
+
+
+@pytest.mark.parametrize("case", _documented_errors_of_render(), ids=lambda c: c[0])
+def test_documented_error_paths_of_render(case):
+    _, call, error, match = case
+    with pytest.raises(error, match=match):
+        call()

@@ -769,3 +769,24 @@ def test_the_ill_conditioned_warning_points_at_the_callers_line():
         with pytest.warns(nt.IllConditionedWarning) as record:
             call()
         assert record[0].filename == __file__
+
+
+# -- documented promises found by a mutation audit (were test_promises_misc.py) --
+
+def test_auto_order_with_the_geometric_ordering():
+    # guards against a change the suite missed: the documented thresholds with V
+    # (50,000 and 1,200,000 free vertices) are never checked
+    assert nt_solve._auto_order(60_000, True, geometric=True)[0] == "pardiso"
+    assert nt_solve._auto_order(60_000, True, geometric=False)[0] == "cholmod"
+    assert "amg" not in nt_solve._auto_order(1_000_000, True, geometric=True)
+    assert "amg" in nt_solve._auto_order(1_000_000, True, geometric=False)
+    assert nt_solve._auto_order(1_200_000, True, geometric=True) == ("pardiso", "cholmod", "amg", "superlu")
+
+
+def test_auto_order_of_a_general_block_is_superlu_then_pardiso_below_100k():
+    # guards against a change the suite missed: the docstring "SuperLU's, or PARDISO's above 100,000";
+    # the current test only compares sets
+    assert nt_solve._auto_order(99_999, False) == ("superlu", "pardiso")
+    assert nt_solve._auto_order(100_000, False) == ("pardiso", "superlu")
+    assert nt_solve._auto_order(99_999, True)[0] == "cholmod"
+    assert nt_solve._auto_order(100_000, True)[0] == "pardiso"

@@ -256,3 +256,74 @@ def test_image_similitude_refuses_coincident_dst_and_odd_images():
         nt.image_similitude(np.zeros((6, 6, 0)), src, src)
     with pytest.raises(TypeError, match="image must hold real numbers; got dtype complex128"):
         nt.image_similitude(im + 0j, src, src)
+
+
+# -- documented promises found by a mutation audit (were test_promises_errors.py) --
+
+def _documented_errors_of_texture():
+    return [
+    ("image_not_numeric", lambda: nt.image_similitude(np.array([["a"]]), [[0, 0], [0, 1], [1, 0]], [[0, 0], [0, 1], [1, 0]]),
+     TypeError, r"image must hold real numbers; got dtype <U1"),
+    ("checkerboard_size", lambda: nt.checkerboard(0, 1), ValueError, r"size and squares must be positive; got 0 and 1"),
+    ]
+
+
+@pytest.mark.parametrize("case", _documented_errors_of_texture(), ids=lambda c: c[0])
+def test_documented_error_paths_of_texture(case):
+    _, call, error, match = case
+    with pytest.raises(error, match=match):
+        call()
+
+
+# -- documented promises found by a mutation audit (were test_promises_misc.py) --
+
+def test_image_similitude_modes_sample_outside_as_documented():
+    # guards against a change the suite missed: no test passes mode='reflect' or 'edge'
+    image = np.tile(np.arange(5.0) + 1, (5, 1))  # value = column + 1 (no 0 at the edge)
+    src = [[0, 0], [0, 1], [1, 0]]
+    dst = [[0, 2], [0, 3], [1, 2]]  # what was at column c appears at c + 2
+    out = {m: nt.image_similitude(image, src, dst, mode=m, order=1)[0] for m in ("edge", "constant", "reflect")}
+    np.testing.assert_allclose(out["edge"], [1, 1, 1, 2, 3], atol=1e-12)  # the nearest edge pixel
+    np.testing.assert_allclose(out["constant"], [0, 0, 1, 2, 3], atol=1e-12)  # 0 outside
+    np.testing.assert_allclose(out["reflect"], [3, 2, 1, 2, 3], atol=1e-12)  # a mirror image
+
+
+def test_image_similitude_refuses_collinear_dst():
+    # the error "the fitted map is singular" has no test
+    # (det compared with 0: rounding leaves det ~1e-17 for collinear dst)
+    src = [[0.0, 0.0], [0.0, 1.0], [1.0, 0.0]]
+    # three points of one line, not exactly representable: det(A) = 5.5e-17
+    dst = np.array([0.3, 0.7]) + np.array([0.1, 0.45, 0.8])[:, None] * np.array([1 / 3, 2**0.5])
+    with pytest.raises(ValueError, match=r"the fitted map is singular \(dst points collinear\)"):
+        nt.image_similitude(np.zeros((5, 5)), src, dst)
+
+
+def test_similarity_needs_two_distinct_src_points():
+    # the two error paths of fit_affine(kind='similarity') have no test
+    with pytest.raises(ValueError, match="a similarity needs at least 2 point pairs; got 1"):
+        nt.fit_affine([[1.0, 2.0]], [[0.0, 0.0]], kind="similarity")
+    with pytest.raises(ValueError, match="src points coincide: the similarity is not determined"):
+        nt.fit_affine([[1.0, 2.0], [1.0, 2.0]], [[0.0, 0.0], [1.0, 1.0]], kind="similarity")
+
+
+def test_image_similitude_of_a_boolean_mask():
+    # image_similitude accepts bool images (texture.py:143) as 0 and 1; no
+    # test passes one (bool then refused as "must hold numbers")
+    mask = np.zeros((6, 6), dtype=bool)
+    mask[2:4, 1:3] = True
+    P = [[0.0, 0.0], [0.0, 5.0], [5.0, 0.0]]
+    out = nt.image_similitude(mask, P, P, order=0)
+    assert out.dtype == np.float64
+    np.testing.assert_array_equal(out, mask.astype(float))
+
+
+# -- documented promises found by a mutation audit (were test_promises_more.py) --
+
+def test_checkerboard_values_and_layout():
+    # checkerboard's docstring: light and dark grey 0.92 and 0.25, squares
+    # along each side; the top-left square is dark
+    board = nt.checkerboard(8, 2)
+    np.testing.assert_array_equal(board[:4, :4], 0.25)
+    np.testing.assert_array_equal(board[:4, 4:], 0.92)
+    np.testing.assert_array_equal(board[4:, :4], 0.92)
+    assert board.shape == (8, 8, 3) and np.all(board[..., 0] == board[..., 2])

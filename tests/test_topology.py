@@ -363,3 +363,15 @@ def test_half_edge_table_pairs_each_half_edge_with_its_reverse(name):
     np.testing.assert_array_equal(twin[twin[inner]], h[inner])
     assert set(boundary.tolist()) == set(h[~inner].tolist())
     assert n_edges == len(nt.edges(F))
+
+
+# -- documented promises found by a mutation audit (were test_promises_topology.py) --
+
+@pytest.mark.parametrize("offset", [0, 2_000_000])  # 2M: _duplicate_faces' lexsort branch
+def test_duplicate_face_is_named_past_two_million_vertices(offset):
+    # guards against a change the suite missed: the branch for n >= 2,000,000 is never run; with a
+    # sort on two columns the duplicate went unseen and the error blamed a
+    # non-manifold edge
+    F = np.array([[0, 1, 2], [1, 0, 3], [2, 0, 1]]) + offset
+    with pytest.raises(ValueError, match=r"F has 1 duplicate face: faces 0 and 2 use the same vertices"):
+        nt.boundary_loops(F)
