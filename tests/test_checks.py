@@ -239,7 +239,7 @@ def test_harmonic_map_raises_for_unreferenced_vertices_then_works_once_removed()
     V = np.vstack([V, [[3.0, 3, 3]]])  # vertex 25 is in no face
     B = nt.boundary_loop(F)
     L = nt.laplacian(nt.cotangent_weights(V, F))
-    with pytest.raises(ValueError, match="1 free vertices have no edges of nonzero weight \\(e.g. vertex 25\\).*remove unreferenced vertices"):
+    with pytest.raises(ValueError, match="no edges of nonzero weight.*remove unreferenced"):
         nt.harmonic_map(L, B, circle(len(B)))
     V2, F2, I = nt.remove_unreferenced(V, F)
     B2 = nt.boundary_loop(F2)

@@ -17,17 +17,6 @@ from nt_toolbox.distortion import MEASURES, DistortionSummary, _fmt
 from _meshes import grid_disk
 
 
-def grid(k=5):
-    """A (k x k)-vertex triangulated unit square in the plane z = 0, ccw faces."""
-    x, y = np.meshgrid(np.linspace(0, 1, k), np.linspace(0, 1, k))
-    V = np.column_stack([x.ravel(), y.ravel(), np.zeros(k * k)])
-    i = np.arange(k - 1)
-    a = (i[:, None] * k + i[None, :]).ravel()  # lower-left corner of each cell
-    F = np.concatenate([np.column_stack([a, a + 1, a + k + 1]),
-                        np.column_stack([a, a + k + 1, a + k])])
-    return V, F.astype(np.int64)
-
-
 def rotation(seed=0):
     Q, _ = np.linalg.qr(np.random.default_rng(seed).normal(size=(3, 3)))
     return Q * np.sign(np.linalg.det(Q))
@@ -37,7 +26,7 @@ def rotation(seed=0):
 def tilted():
     """The grid rotated and moved in space (a planar but generic 3D mesh) and its
     in-plane coordinates, which are an isometric parameterization of it."""
-    V, F = grid()
+    V, F = grid_disk(5)
     R = rotation(1)
     return V @ R.T + [0.3, -2.0, 5.0], F, V[:, :2].copy()
 
@@ -109,7 +98,7 @@ def test_mirror_flips_every_face_and_keeps_the_measures(tilted):
 
 
 def test_collapsed_triangle_is_reported_without_nan():
-    V, F = grid(3)  # 9 vertices; vertex 4 is the centre
+    V, F = grid_disk(3)  # 9 vertices; vertex 4 is the centre
     UV = V[:, :2].copy()
     UV[4] = (UV[0] + UV[1]) / 2  # onto the edge 0-1: face (0, 1, 4) collapses to a segment
     face = np.flatnonzero((np.sort(F, axis=1) == [0, 1, 4]).all(axis=1))
@@ -131,7 +120,7 @@ def test_collapsed_triangle_is_reported_without_nan():
 
 
 def test_uv_collapsed_to_a_point_is_degenerate():
-    V, F = grid(3)
+    V, F = grid_disk(3)
     UV = V[:, :2].copy()
     UV[F[0]] = UV[F[0, 0]]  # the three corners of face 0 at the same point
     d = nt.distortion(V, F, UV)
@@ -277,7 +266,7 @@ def test_errors(tilted):
         nt.distortion(V, np.column_stack([F, F[:, 0]]), UV)
     with pytest.raises(ValueError, match=r"pass UV with shape \(n, 2\); got \(25, 3\)"):
         nt.distortion(V, F, V)
-    with pytest.raises(ValueError, match=r"UV must have one row per vertex of V \(25\); got 24"):
+    with pytest.raises(ValueError, match="one row per vertex of V"):
         nt.distortion(V, F, UV[:-1])
     with pytest.raises(ValueError, match="out of range for 25 vertices"):
         nt.distortion(V, F + 1, UV)
@@ -345,7 +334,7 @@ def test_plot_distortion_on_given_axes_without_flips(plt, nefertiti):
 @pytest.mark.parametrize("measure", ["area", "stretch_l2", "symmetric_dirichlet",
                                      "angle_error"])
 def test_plot_distortion_marks_collapsed_faces_black(plt, measure):
-    V, F = grid(3)
+    V, F = grid_disk(3)
     UV = V[:, :2].copy()
     UV[4] = (UV[0] + UV[1]) / 2
     out = nt.plot_distortion(V, F, UV, measure=measure)

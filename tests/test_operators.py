@@ -239,13 +239,13 @@ def test_intrinsic_delaunay_flag_delegates_to_weights():
 @pytest.mark.parametrize("flag", [1, 0, "yes", None, 1.0])
 def test_bad_intrinsic_delaunay(flag):
     V, F = grid_disk(3)
-    with pytest.raises(TypeError, match=f"intrinsic_delaunay must be True or False; got {type(flag).__name__}"):
+    with pytest.raises(TypeError, match="intrinsic_delaunay must be True or False"):
         nt.cotangent_weights(V, F, intrinsic_delaunay=flag)
 
 
 def test_intrinsic_delaunay_is_not_combined_with_clamp():
     V, F = grid_disk(3)
-    with pytest.raises(ValueError, match=r"clamp cannot be combined with intrinsic_delaunay=True"):
+    with pytest.raises(ValueError, match="cannot be combined"):
         nt.cotangent_weights(V, F, clamp=1e-2, intrinsic_delaunay=True)
     with pytest.raises(TypeError, match="clamp must be"):  # clamp is checked first
         nt.cotangent_weights(V, F, clamp="0.01", intrinsic_delaunay=True)

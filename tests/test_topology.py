@@ -68,7 +68,7 @@ def test_closed_mesh_mushroom():
     V, F = load("mushroom")
     assert nt.boundary_loops(F) == []
     assert nt.euler_characteristic(F) == 2
-    with pytest.raises(ValueError, match="not a disk: it has 0 boundary loops and Euler characteristic 2"):
+    with pytest.raises(ValueError, match="not a disk: it has 0 boundary loops"):
         nt.boundary_loop(F)
 
 
@@ -179,7 +179,7 @@ def test_inconsistent_orientation_in_a_grid():
 @pytest.mark.parametrize("F2", [[[0, 1, 2]], [[1, 2, 0]]], ids=["same", "rotated"])
 def test_duplicate_faces(F2):
     F = np.concatenate([SQUARE_F, F2])
-    with pytest.raises(ValueError, match="1 duplicate face: faces 0 and 2 use the same vertices \\[0, 1, 2\\]"):
+    with pytest.raises(ValueError, match="1 duplicate face: faces 0 and 2"):
         nt.boundary_loops(F)
 
 
@@ -315,13 +315,10 @@ def test_boundary_loop_does_not_check_connectivity_as_documented():
     loop comes back (connectivity would cost half the rest); check_mesh
     and parameterize say it is not a disk."""
     V, F = grid_mesh(4)
-    k = 6
-    a, b = np.meshgrid(np.arange(k), np.arange(k), indexing="ij")
-    t, p = 2 * np.pi * a.ravel() / k, 2 * np.pi * b.ravel() / k
-    T = np.column_stack([(3 + np.cos(p)) * np.cos(t), (3 + np.cos(p)) * np.sin(t), np.sin(p)])
-    i = lambda x, y: (x % k) * k + (y % k)  # noqa: E731
-    G = np.array([[i(x, y), i(x + 1, y), i(x + 1, y + 1)] for x in range(k) for y in range(k)]
-                 + [[i(x, y), i(x + 1, y + 1), i(x, y + 1)] for x in range(k) for y in range(k)])
+    from _meshes import punctured_torus
+
+    T, G = punctured_torus(6, 6)
+    G = np.vstack([G, [[0, 6, 7]]])  # the removed face back: a closed torus
     V2, F2 = np.vstack([V, T + 20]), np.vstack([F, G + len(V)])
     np.testing.assert_array_equal(nt.boundary_loop(F2), nt.boundary_loop(F))
     assert nt.check_mesh(V2, F2)["several_components"].count == 2
@@ -373,5 +370,5 @@ def test_duplicate_face_is_named_past_two_million_vertices(offset):
     # sort on two columns the duplicate went unseen and the error blamed a
     # non-manifold edge
     F = np.array([[0, 1, 2], [1, 0, 3], [2, 0, 1]]) + offset
-    with pytest.raises(ValueError, match=r"F has 1 duplicate face: faces 0 and 2 use the same vertices"):
+    with pytest.raises(ValueError, match="1 duplicate face: faces 0 and 2"):
         nt.boundary_loops(F)

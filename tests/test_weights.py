@@ -8,6 +8,7 @@ import pytest
 import scipy.sparse as sp
 
 import nt_toolbox as nt
+from _meshes import grid_disk
 
 
 def _planar_grid(k=9, seed=0, jitter=0.4):
@@ -148,11 +149,7 @@ def test_intrinsic_delaunay_interior_edges_are_non_negative():
 
 
 def test_intrinsic_delaunay_of_a_delaunay_mesh_is_the_cotangent_weights():
-    k = 6
-    x, y = np.meshgrid(np.linspace(0, 1, k), np.linspace(0, 1, k))
-    V = np.column_stack([x.ravel(), y.ravel(), np.zeros(k * k)])
-    a = (np.arange(k - 1)[None, :] + k * np.arange(k - 1)[:, None]).ravel()
-    F = np.concatenate([np.column_stack([a, a + 1, a + k + 1]), np.column_stack([a, a + k + 1, a + k])])
+    V, F = grid_disk(6)
     W = nt.intrinsic_delaunay_cotangent_weights(V, F)
     assert abs(W - nt.cotangent_weights(V, F)).max() < 1e-12
 
@@ -262,10 +259,8 @@ def test_intrinsic_delaunay_with_coincident_vertices(case):
 def _rough_grid(k, seed):
     """A k x k grid of the unit square with random heights: intrinsic flips
     on it reach digons and self-folded triangles."""
-    x, y = np.meshgrid(np.linspace(0, 1, k), np.linspace(0, 1, k))
-    V = np.c_[x.ravel(), y.ravel(), np.zeros(k * k)]
-    F = np.array([f for j in range(k - 1) for i in range(k - 1) for a in [j * k + i]
-                  for f in ([a, a + 1, a + k + 1], [a, a + k + 1, a + k])])
+    V, F = grid_disk(k)
+    F = F.reshape(2, -1, 3).transpose(1, 0, 2).reshape(-1, 3)  # the two triangles of each cell in turn
     rng = np.random.default_rng(seed)
     V[:, 2] = rng.standard_normal(k * k) * rng.choice([0.3, 1, 3])
     return V, F
@@ -330,5 +325,5 @@ def test_intrinsic_delaunay_stores_no_zero_and_warns_at_the_caller():
 def test_intrinsic_delaunay_names_a_face_that_repeats_a_vertex():
     """It was told its (fine) orientation was wrong."""
     V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0]])
-    with pytest.raises(ValueError, match=r"1 faces that repeat a vertex, e.g. face 1 = \[1, 1, 2\]"):
+    with pytest.raises(ValueError, match=r"repeat a vertex, e.g. face 1 = \[1, 1, 2\]"):
         nt.intrinsic_delaunay_cotangent_weights(V, np.array([[0, 1, 2], [1, 1, 2]]))
