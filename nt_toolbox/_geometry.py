@@ -117,8 +117,14 @@ def double_areas(P):
         double_area = np.linalg.norm(np.cross(e1, e2), axis=1)  # |face_normals(P)|
     else:
         double_area = e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0]
-    longest2 = np.max([np.einsum("ij,ij->i", e, e) for e in (e1, e2, P[:, 2] - P[:, 1])], axis=0)
-    return double_area, np.abs(double_area) <= ZERO_AREA_RTOL * longest2
+    return double_area, np.abs(double_area) <= ZERO_AREA_RTOL * longest_squared_edges(P)
+
+
+def longest_squared_edges(P):
+    """(m,) squared length of the longest edge of each face of ``P`` (m, 3, d)."""
+    e1 = P[:, 1] - P[:, 0]
+    e2 = P[:, 2] - P[:, 0]
+    return np.max([np.einsum("ij,ij->i", e, e) for e in (e1, e2, P[:, 2] - P[:, 1])], axis=0)
 
 
 def face_normals(P):

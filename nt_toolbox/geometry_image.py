@@ -32,7 +32,7 @@ from scipy import ndimage
 from scipy.spatial import cKDTree
 
 from ._validate import as_faces, as_vertices, check_bool
-from ._geometry import double_areas, exponent, face_normals, unit_scale, used_rows
+from ._geometry import double_areas, exponent, face_normals, longest_squared_edges, unit_scale, used_rows
 from .render import interpolate, rasterize
 
 __all__ = [
@@ -73,6 +73,10 @@ def vertex_normals(V, F):
     """
     V = as_vertices(V)
     F = as_faces(F, len(V))
+    return _vertex_normals(V, F)
+
+
+def _vertex_normals(V, F):
     N = face_normals(unit_scale(V, F)[F])  # |N| = 2 area: the area weights
     VN = np.zeros_like(V)
     for k in range(3):
@@ -162,14 +166,24 @@ def geometry_image(V, F, UV, size, *, normals=False, fill="nearest"):
     array([0., 0., 0.])
     """
     normals = check_bool(normals, "normals")
+    V, F, UV = _check_mesh_and_map(V, F, UV)
+    size = _check_size(size)
+    if not isinstance(fill, str) or fill not in _FILLS:
+        raise ValueError(f"fill must be one of {sorted(_FILLS)}; got {fill!r}")
+    return _geometry_image(V, F, UV, size, normals, fill)
+
+
+def _check_mesh_and_map(V, F, UV):
     V = as_vertices(V)
     F = as_faces(F, len(V))
     UV = as_vertices(UV, "UV", dim=2)
     if len(UV) != len(V):
         raise ValueError(f"UV must have one row per vertex ({len(V)}); got {len(UV)} rows")
-    size = _check_size(size)
-    if not isinstance(fill, str) or fill not in _FILLS:
-        raise ValueError(f"fill must be one of {sorted(_FILLS)}; got {fill!r}")
+    return V, F, UV
+
+
+def _geometry_image(V, F, UV, size, normals, fill):
+    """:func:`geometry_image` of validated arguments (no checks)."""
     used = np.unique(F)
     lo, hi = UV[used].min(0), UV[used].max(0)
     if lo.min() < -1e-9 or hi.max() > 1 + 1e-9:
@@ -186,10 +200,8 @@ def geometry_image(V, F, UV, size, *, normals=False, fill="nearest"):
     # also covers (it put samples 0.84 away from their parameter point).
     P = np.column_stack([_grid_pixels(UV, size), np.zeros(len(V))])
     T = P[F, :2]
-    e1, e2 = T[:, 1] - T[:, 0], T[:, 2] - T[:, 0]
-    double_area = np.abs(e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0])
-    longest2 = np.max([np.einsum("ij,ij->i", e, e) for e in (e1, e2, T[:, 2] - T[:, 1])], axis=0)
-    shape = double_area / np.where(longest2 > 0, longest2, 1.0)
+    longest2 = longest_squared_edges(T)
+    shape = np.abs(double_areas(T)[0]) / np.where(longest2 > 0, longest2, 1.0)
     order = np.argsort(-shape, kind="stable")
     face, bary = rasterize(P, F[order], (size, size))
     face = np.where(face >= 0, order[np.maximum(face, 0)], -1)
@@ -200,7 +212,7 @@ def geometry_image(V, F, UV, size, *, normals=False, fill="nearest"):
             f"between the samples (UV in [{lo[0]:g}, {hi[0]:g}] x [{lo[1]:g}, {hi[1]:g}]); "
             "take a larger size"
         )
-    values = V if not normals else np.hstack([V, vertex_normals(V, F)])
+    values = V if not normals else np.hstack([V, _vertex_normals(V, F)])
     out = interpolate(face, bary, F, values)
     if not hit.all():
         if fill == "nearest":
@@ -410,11 +422,20 @@ def surface_distance(VA, FA, VB, FB, *, samples=20_000, seed=0):
     """
     VA, VB = as_vertices(VA, "VA"), as_vertices(VB, "VB")
     FA, FB = as_faces(FA, len(VA), "FA"), as_faces(FB, len(VB), "FB")
+    _check_samples(samples)
+    _check_seed(seed)
+    return _surface_distance(VA, FA, VB, FB, samples, seed)
+
+
+def _check_samples(samples):
     if isinstance(samples, bool) or not isinstance(samples, numbers.Integral):
         raise TypeError(f"samples must be a positive integer; got {type(samples).__name__}")
     if samples < 1:
         raise ValueError(f"samples must be a positive integer; got {samples!r}")
-    _check_seed(seed)
+
+
+def _surface_distance(VA, FA, VB, FB, samples, seed):
+    """:func:`surface_distance` of validated arguments (no checks)."""
     # Both meshes times one power of two (exact): areas and squared distances
     # then neither underflow (zero area below 1e-154) nor overflow (NaN
     # probabilities above 1e154); the distances are scaled back exactly.
@@ -473,8 +494,8 @@ def geometry_image_error(V, F, UV, sizes, *, samples=20_000, seed=0):
     >>> err = nt.geometry_image_error(V, F, UV, [16, 32, 64])      # doctest: +SKIP
     """
     _check_seed(seed)
-    V = as_vertices(V)
-    F = as_faces(F, len(V))
+    V, F, UV = _check_mesh_and_map(V, F, UV)
+    _check_samples(samples)
     sizes = [_check_size(s, "sizes") for s in np.atleast_1d(np.asarray(sizes, dtype=object)).tolist()]
     if not sizes:
         raise ValueError("sizes must hold at least one size; got an empty sequence")
@@ -482,8 +503,8 @@ def geometry_image_error(V, F, UV, sizes, *, samples=20_000, seed=0):
         raise ValueError("the surface V, F has zero area: nothing to sample")
     haus, rms = [], []
     for s in sizes:
-        Vg, Fg = mesh_from_geometry_image(geometry_image(V, F, UV, s))
-        d = surface_distance(V, F, Vg, Fg, samples=samples, seed=seed)
+        Vg, Fg = mesh_from_geometry_image(_geometry_image(V, F, UV, s, False, "nearest"))
+        d = _surface_distance(V, F, Vg, Fg, samples, seed)
         haus.append(d["hausdorff"])
         rms.append(d["rms"])
     return {

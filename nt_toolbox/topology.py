@@ -43,7 +43,11 @@ def edges(F):
     E : (e, 2) int64 array
         Each edge once, with ``E[:, 0] < E[:, 1]``, sorted lexicographically.
     """
-    F = as_faces(F)
+    return _edges(as_faces(F))
+
+
+def _edges(F):
+    """:func:`edges` of validated faces (no checks)."""
     H = _half_edges(F)
     n = int(F.max()) + 1
     lo, hi = np.minimum(H[:, 0], H[:, 1]), np.maximum(H[:, 0], H[:, 1])
@@ -70,7 +74,7 @@ def euler_characteristic(F):
     """
     F = as_faces(F)
     used = len(_unique(F.ravel()))
-    return int(used - len(edges(F)) + len(F))
+    return int(used - len(_edges(F)) + len(F))
 
 
 def _repeated_vertex_faces(F):

@@ -157,6 +157,11 @@ def mean_value_weights(V, F):
     """
     V = as_vertices(V)
     F = as_faces(F, len(V))
+    return _mean_value_weights(V, F)
+
+
+def _mean_value_weights(V, F):
+    """:func:`mean_value_weights` of validated ``V``, ``F`` (no checks)."""
     # On a unit-size copy (a power of two, exact): W(2**e X) = W(X) / 2**e.
     Vs, ev = to_unit(V, F)
     P = Vs[F]  # (m, 3, 3)
