@@ -167,19 +167,18 @@ def _mean_value_weights(V, F):
     P = Vs[F]  # (m, 3, 3)
     E = edge_vectors(P)  # E[:, k] opposite corner k
     length = np.linalg.norm(E, axis=2)
+    cr, bad = double_areas(P)  # |u x v|, the same at the three corners; degenerate faces
     rows, cols, vals = [], [], []
     half_tan = np.empty(F.shape)
     for k in range(3):
         u, v = E[:, (k + 2) % 3], -E[:, (k + 1) % 3]  # P[k+1] - P[k], P[k+2] - P[k]
         nu, nv = length[:, (k + 2) % 3], length[:, (k + 1) % 3]
-        cr = np.linalg.norm(np.cross(u, v), axis=1)
         dot = np.einsum("ij,ij->i", u, v)
         # tan(a/2) = sin a / (1 + cos a) = (1 - cos a) / sin a: the first
         # for acute corners, the second for obtuse ones (the first cancels
         # as a nears pi: 80% off at a height of 1e-8)
         with np.errstate(divide="ignore", invalid="ignore"):
             half_tan[:, k] = np.where(dot >= 0, cr / (nu * nv + dot), (nu * nv - dot) / cr)
-    _, bad = double_areas(P)  # degenerate as cotangent_weights judges it
     if bad.any():
         warnings.warn(
             f"{int(bad.sum())} of {len(F)} faces have zero area; they "
