@@ -187,7 +187,7 @@ def _geometry_image(V, F, UV, size, normals, fill):
     used = np.unique(F)
     lo, hi = UV[used].min(0), UV[used].max(0)
     if lo.min() < -1e-9 or hi.max() > 1 + 1e-9:
-        # a disk map in [-1, 1]^2 gave a quarter of the surface, silently
+        # (a disk map in [-1, 1]^2 would give a quarter of the surface)
         raise ValueError(
             "UV must lie in the unit square [0, 1]^2 (rescale it first, e.g. "
             f"(UV + 1) / 2 for a disk map); got UV in [{lo[0]:.17g}, {hi[0]:.17g}] x "
@@ -197,7 +197,7 @@ def _geometry_image(V, F, UV, size, normals, fill):
     # rasterizer keeps the lowest index; the faces go in order of their
     # shape, fattest first, so that a UV sliver (whose barycentric
     # coordinates are rounding) never wins a sample that a well-shaped face
-    # also covers (it put samples 0.84 away from their parameter point).
+    # also covers (its interpolated position can be far from the sample's).
     P = np.column_stack([_grid_pixels(UV, size), np.zeros(len(V))])
     T = P[F, :2]
     longest2 = longest_squared_edges(T)
@@ -349,9 +349,8 @@ def _distance_to_mesh(P, V, F, surface_points):
     from above, which limits the triangles to examine to those whose
     bounding sphere reaches within that bound. The faces are searched in
     classes of radius within a factor of 2 (smallest first, each with its
-    own largest radius, and the bound tightened as it goes): with one
-    search radius for all, one large face made every face a candidate for
-    every point (13 s instead of 0.1 s for 7,000 faces).
+    own largest radius, and the bound tightened as it goes), so that one
+    large face does not make every face a candidate for every point.
     """
     T = V[F]
     centre = T.mean(axis=1)

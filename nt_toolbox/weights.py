@@ -176,7 +176,7 @@ def _mean_value_weights(V, F):
         dot = np.einsum("ij,ij->i", u, v)
         # tan(a/2) = sin a / (1 + cos a) = (1 - cos a) / sin a: the first
         # for acute corners, the second for obtuse ones (the first cancels
-        # as a nears pi: 80% off at a height of 1e-8)
+        # as a nears pi, where 1 + cos a vanishes)
         with np.errstate(divide="ignore", invalid="ignore"):
             half_tan[:, k] = np.where(dot >= 0, cr / (nu * nv + dot), (nu * nv - dot) / cr)
     if bad.any():
