@@ -176,6 +176,14 @@ print(f"equal to the formula up to rounding (relative gap < 1e-12): {gap < 1e-12
 print(f"{W.nnz // 2} edges, weights in [{W.data.min():.3f}, {W.data.max():.3f}]")
 
 # %% [markdown]
+# The loop above is kept in the package beside its fast kernel, as
+# `_cotangent_weights_reference` in
+# [`nt_toolbox/operators.py`](../nt_toolbox/operators.py), and the tests hold the two
+# together; the kernel itself (`corner_cotangents` in
+# [`nt_toolbox/_geometry.py`](../nt_toolbox/_geometry.py)) computes the same
+# $\cot = \langle u, v\rangle / \|u \times v\|$ one block of faces at a time.
+
+# %% [markdown]
 # The Laplacian is $L = D - W$ with $D = \mathrm{diag}_i\big(\sum_j W_{ij}\big)$. It is
 # symmetric and each of its rows sums to zero (constant functions are harmonic).
 
