@@ -110,6 +110,8 @@ def double_areas(P):
     ``|e1 x e2|`` with ``e1 = p1 - p0``, ``e2 = p2 - p0``; in 2D it is the
     signed ``e1_x e2_y - e1_y e2_x`` (positive for counter-clockwise faces).
     A face is degenerate when ``|2 area| <= ZERO_AREA_RTOL * longest edge**2``.
+    Pass unit-size corners (:func:`to_unit`): the products of coordinates
+    of 1e-200 would underflow.
     """
     e1 = P[:, 1] - P[:, 0]
     e2 = P[:, 2] - P[:, 0]

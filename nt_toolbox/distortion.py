@@ -414,14 +414,7 @@ def _distortion(V, F, UV):
     total_uv = np.abs(area_uv[good]).sum()
     scale = float(np.sqrt(total_uv / total_3d))
 
-    n1, n2 = s1 / scale, s2 / scale  # normalised singular values
-    inv1 = np.divide(1.0, n1, out=np.full_like(n1, np.inf), where=good)
-    inv2 = np.divide(1.0, n2, out=np.full_like(n2, np.inf), where=good)
-    conformal = np.divide(s1, s2, out=np.full_like(s1, np.inf), where=good)
-    area = n1 * n2
-    stretch_l2 = np.sqrt((inv1**2 + inv2**2) / 2)  # Sander et al. 2001, eq. 3
-    stretch_linf = inv2.copy()  # Sander et al. 2001: 1 / sigma2
-    sym_dir = n1**2 + inv1**2 + n2**2 + inv2**2  # Smith & Schaefer 2015
+    conformal, area, stretch_l2, stretch_linf, sym_dir = _measures(s1, s2, scale, good)
     angle_error = np.abs(corner_angles(T) - corner_angles(P))
     flipped = (double_auv < 0) & good
 
@@ -461,6 +454,20 @@ def _distortion(V, F, UV):
         stretch_linf_mesh=linf_mesh,
         _weights=_readonly(weights),
     )
+
+
+def _measures(s1, s2, scale, good):
+    """Per-face measures from the singular values, normalised by the global
+    ``scale`` (inf where ``good`` is False)."""
+    n1, n2 = s1 / scale, s2 / scale  # normalised singular values
+    inv1 = np.divide(1.0, n1, out=np.full_like(n1, np.inf), where=good)
+    inv2 = np.divide(1.0, n2, out=np.full_like(n2, np.inf), where=good)
+    conformal = np.divide(s1, s2, out=np.full_like(s1, np.inf), where=good)
+    area = n1 * n2
+    stretch_l2 = np.sqrt((inv1**2 + inv2**2) / 2)  # Sander et al. 2001
+    stretch_linf = inv2.copy()  # Sander et al. 2001: 1 / sigma2
+    sym_dir = n1**2 + inv1**2 + n2**2 + inv2**2  # Smith & Schaefer 2015
+    return conformal, area, stretch_l2, stretch_linf, sym_dir
 
 
 def _check_areas_3d(bad3):

@@ -296,3 +296,21 @@ def test_corner_cotangents_are_those_of_the_angles():
     cot, degenerate = corner_cotangents(V, F)
     assert not degenerate.any()
     np.testing.assert_allclose(cot.T, 1 / np.tan(corner_angles(V[F])), rtol=1e-10, atol=1e-12)
+
+
+def test_the_fast_kernel_and_double_areas_agree_on_degenerate_faces():
+    """One zero-area test: the blocked kernel's mask is double_areas' on faces
+    whose height straddles the 1e-12 threshold, at any scale."""
+    from nt_toolbox._geometry import corner_cotangents, double_areas, unit_scale
+
+    h = np.geomspace(1e-14, 1e-10, 41)  # apex heights over a base of 1: 2 area = h
+    m = len(h)
+    V = np.concatenate([np.column_stack([np.zeros(m), np.zeros(m), np.zeros(m)]),
+                        np.column_stack([np.ones(m), np.zeros(m), np.zeros(m)]),
+                        np.column_stack([np.full(m, 0.5), h, np.zeros(m)])])
+    F = np.column_stack([np.arange(m), np.arange(m) + m, np.arange(m) + 2 * m])
+    for s in (1e-200, 1.0, 3e150):
+        _, mask = double_areas(unit_scale(s * V)[F])  # (it expects unit-size input)
+        _, degenerate = corner_cotangents(s * V, F)
+        assert 0 < mask.sum() < m
+        np.testing.assert_array_equal(degenerate, mask)
