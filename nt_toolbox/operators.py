@@ -12,14 +12,15 @@ from .weights import _intrinsic_delaunay
 __all__ = ["cotangent_weights", "laplacian", "DegenerateFaceWarning"]
 
 
-def _cotangent_weights_reference(V, F):
+def _cotangent_weights_reference(V, F, clamp=None):
     """The cotangent weights in the Numerical Tours' few lines (a reference).
 
     For each corner ``i`` of each face, with ``u, v`` the two edges leaving
-    it, ``cot = <u, v> / |u x v|`` is added to the weight of the opposite
-    edge ``(j, l)``, both ways. :func:`cotangent_weights` computes the same
-    sums (the tests hold them together), faster and with degenerate faces
-    skipped; this one has no such care: use it to read the formula.
+    it, ``cot = <u, v> / |u x v|`` (at least ``clamp``, when given) is added
+    to the weight of the opposite edge ``(j, l)``, both ways.
+    :func:`cotangent_weights` computes the same sums (the tests hold them
+    together), faster and with degenerate faces skipped; this one has no
+    such care: use it to read the formula.
     """
     n = len(V)
     W = sp.csr_array((n, n))
@@ -27,6 +28,8 @@ def _cotangent_weights_reference(V, F):
         i, j, l = F[:, k], F[:, (k + 1) % 3], F[:, (k + 2) % 3]
         u, v = V[j] - V[i], V[l] - V[i]
         cot = np.sum(u * v, axis=1) / np.linalg.norm(np.cross(u, v), axis=1)
+        if clamp is not None:
+            cot = np.maximum(cot, clamp)  # the tour's clamp
         W += sp.csr_array((cot, (j, l)), shape=(n, n))
         W += sp.csr_array((cot, (l, j)), shape=(n, n))
     return W

@@ -284,9 +284,10 @@ def test_cotangent_weights_equal_the_tours_reference(name):
     W = nt.cotangent_weights(V, F)
     R = _cotangent_weights_reference(V, F)
     assert abs(W - R).max() <= 1e-12 * abs(R).max()
-    # and both with the clamp, which the reference leaves to the caller
     Wc = nt.cotangent_weights(V, F, clamp=1e-2)
-    assert Wc.data.min() > 0 and (Wc != W).nnz > 0 or W.data.min() >= 1e-2
+    Rc = _cotangent_weights_reference(V, F, clamp=1e-2)
+    assert abs(Wc - Rc).max() <= 1e-12 * abs(Rc).max()
+    assert Wc.data.min() > 0
 
 
 def test_corner_cotangents_are_those_of_the_angles():
