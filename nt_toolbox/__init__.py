@@ -15,6 +15,7 @@ matplotlib nor ipywidgets.
 
 from .boundary import map_to_circle, map_to_polygon, map_to_square
 from .checks import MeshProblem, MeshReport, check_mesh, remove_unreferenced
+from .cut import cut_graph, cut_to_disk
 from .datasets import (
     dataset_names,
     load_mesh,
@@ -71,6 +72,8 @@ __all__ = [
     "MeshReport",
     "MeshProblem",
     "remove_unreferenced",
+    "cut_to_disk",
+    "cut_graph",
     "cotangent_weights",
     "laplacian",
     "DegenerateFaceWarning",

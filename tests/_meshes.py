@@ -51,3 +51,27 @@ def punctured_torus(n=8, m=6):
     c, d = (((i + 1) % n) * m + (j + 1) % m).ravel(), (i * m + (j + 1) % m).ravel()
     F = np.concatenate([np.column_stack([a, b, c]), np.column_stack([a, c, d])])
     return V, F[1:]  # one face removed: one boundary loop, Euler characteristic -1
+
+
+def tori(genus=2, resolution=0.08):
+    """A closed surface of the given genus: the union of ``genus`` tori in a
+    row (major radius 1, minor 0.35, centres 2 apart so that neighbours
+    overlap), meshed by marching cubes of its signed distance.
+
+    Returns V (n, 3), F (m, 3), oriented with outward normals.
+    """
+    from skimage.measure import marching_cubes
+
+    h = resolution
+    x = np.arange(-1.6, 2 * (genus - 1) + 1.6 + h, h)
+    y = np.arange(-1.6, 1.6 + h, h)
+    z = np.arange(-0.6, 0.6 + h, h)
+    X, Y, Z = np.meshgrid(x, y, z, indexing="ij")
+    d = np.full(X.shape, np.inf)
+    for k in range(genus):
+        ring = np.hypot(X - 2.0 * k, Y) - 1.0
+        d = np.minimum(d, np.hypot(ring, Z) - 0.35)
+    V, F, _, _ = marching_cubes(d, 0.0, spacing=(h, h, h))
+    V = V + [x[0], y[0], z[0]]
+    # marching_cubes orients its faces towards increasing d (inwards here)
+    return V.astype(np.float64), F[:, ::-1].astype(np.int64)
