@@ -31,9 +31,12 @@ from .geometry_image import (
     geometry_image,
     geometry_image_error,
     grid_faces,
+    map_cut_to_square,
     mesh_from_geometry_image,
+    remesh_geometry_image,
     surface_distance,
     vertex_normals,
+    weld_geometry_image,
 )
 from .mesh_io import read_mesh, write_mesh
 from .operators import DegenerateFaceWarning, cotangent_weights, laplacian
@@ -116,6 +119,9 @@ __all__ = [
     "geometry_image_error",
     "grid_faces",
     "vertex_normals",
+    "map_cut_to_square",
+    "weld_geometry_image",
+    "remesh_geometry_image",
     *sorted(_PLOTTING),
     *sorted(_WIDGETS),
 ]

@@ -42,6 +42,9 @@ __all__ = [
     "geometry_image_error",
     "grid_faces",
     "vertex_normals",
+    "map_cut_to_square",
+    "weld_geometry_image",
+    "remesh_geometry_image",
 ]
 
 _FILLS = {"nearest", "nan"}
@@ -503,3 +506,462 @@ def _diagonal(V, F):
     e = _exponent(U)
     U = np.ldexp(U, -e)
     return float(np.ldexp(np.linalg.norm(U.max(axis=0) - U.min(axis=0)), e))
+
+
+# ---------------------------------------------------------------------------
+# Geometry images of any surface: cut to a disk, seams matched on the square.
+
+
+def _perimeter_point(tau, s):
+    """(u, v) on the unit square's boundary at ``tau`` grid steps (of
+    ``s = size - 1`` per side) counter-clockwise from the corner (0, 0)."""
+    q = np.mod(tau, 4 * s) / s
+    side = np.minimum(np.floor(q), 3).astype(np.int64)
+    f = q - side
+    u = np.choose(side, [f, np.ones_like(f), 1 - f, np.zeros_like(f)])
+    v = np.choose(side, [np.zeros_like(f), f, np.ones_like(f), 1 - f])
+    return np.column_stack([u, v])
+
+
+def _perimeter_tau(Z, s):
+    """Inverse of :func:`_perimeter_point`: steps from (0, 0), in [0, 4 s)."""
+    u, v = Z[:, 0], Z[:, 1]
+    bottom, right, top = v <= 1e-12, u >= 1 - 1e-12, v >= 1 - 1e-12
+    tau = np.where(bottom, u, np.where(right, 1 + v, np.where(top, 3 - u, 4 - v))) * s
+    return np.where(bottom & (u <= 1e-12), 0.0, tau)
+
+
+def _perimeter_sample(k, s):
+    """Flat index ``r * size + c`` of the grid sample at integer step k."""
+    k = np.mod(np.asarray(k, dtype=np.int64), 4 * s)
+    side, f = np.divmod(k, s)
+    c = np.choose(side, [f, np.full_like(f, s), s - f, np.zeros_like(f)])
+    v = np.choose(side, [np.zeros_like(f), f, np.full_like(f, s), s - f])
+    return (s - v) * (s + 1) + c
+
+
+def _allocate(length, twin, total, minimum):
+    """Integer steps K per boundary segment: K proportional to length (largest
+    remainders), K >= minimum, K[twin] == K, sum == total."""
+    ns = len(length)
+    own = twin < 0
+    unit = np.flatnonzero(own | (twin > np.arange(ns)))  # a seam counts once, twice the steps
+    cost = np.where(own[unit], 1, 2)
+    ideal = total * length[unit] * cost / max(float((length[unit] * cost).sum()), 1e-300) / cost
+    K = np.maximum(np.floor(ideal).astype(np.int64), minimum)
+    left = total - int((K * cost).sum())
+    while left != 0:
+        gap = ideal - K
+        if left > 0:
+            fits = cost <= left
+            i = np.flatnonzero(fits)[np.argmax(gap[fits])] if fits.any() else None
+            if i is None:  # one step left and only seams: trade one seam step for two singles
+                break
+            K[i] += 1
+            left -= int(cost[i])
+        else:
+            shrink = K > minimum
+            i = np.flatnonzero(shrink)[np.argmin(gap[shrink])]
+            K[i] -= 1
+            left += int(cost[i])
+    out = np.empty(ns, dtype=np.int64)
+    out[unit] = K
+    out[~own & (twin < np.arange(ns))] = out[twin[~own & (twin < np.arange(ns))]]
+    return out, left
+
+
+def map_cut_to_square(V, F, J, size):
+    """Place the boundary of a cut surface on the square so that seams match at the samples.
+
+    The boundary loop of a disk cut from a surface (by
+    :func:`nt_toolbox.cut_to_disk`) runs along each seam twice, once on each
+    side, in opposite directions. The loop is split at the copies of the
+    seams' branch points and ends (the vertices of the cut whose degree in
+    the cut, together with the surface's own boundary, is not 2) into
+    segments; each segment gets a whole number ``K`` of grid steps along the
+    square's perimeter (``4 (size - 1)`` in all, ``K`` about proportional to
+    its length and at least 3), both sides of a seam the same ``K``, and its
+    vertices are spread by arc length inside it, one side mirroring the
+    other. Then the grid samples on the two sides of a seam are the same
+    points of the surface, and the branch points are grid samples.
+
+    Parameters
+    ----------
+    V : (n, 3) float array
+        Vertices of the cut surface (``Vc`` of :func:`nt_toolbox.cut_to_disk`).
+    F : (m, 3) int array
+        Its faces, a disk.
+    J : (n,) int array
+        The surface vertex that each vertex copies (identity for a disk
+        that was not cut).
+    size : int
+        Side of the geometry image, at least 2.
+
+    Returns
+    -------
+    B : (p,) int64 array
+        The boundary loop, oriented like the faces and starting at a
+        branch point (hence not necessarily at its smallest index).
+    Z : (p, 2) float64 array
+        Its positions on the boundary of the unit square, counter-clockwise.
+    seams : (k, 2) int64 array
+        Pairs of grid samples, flat indices ``r * size + c`` (the sample
+        convention of :func:`geometry_image`), that are one point of the
+        surface: what :func:`mesh_from_geometry_image` welds.
+
+    Raises
+    ------
+    ValueError
+        ``F`` not a disk, ``J`` of the wrong length, or a ``size`` too small
+        to give each segment 3 steps (the message gives the smallest size).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import nt_toolbox as nt
+    >>> V = np.array([[0., 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]])
+    >>> F = np.array([[0, 2, 1], [0, 1, 3], [1, 2, 3], [0, 3, 2]])
+    >>> Vc, Fc, J = nt.cut_to_disk(V, F)
+    >>> B, Z, seams = nt.map_cut_to_square(Vc, Fc, J, 9)
+    >>> J[B]          # the cut 1 - 2 - 3, both sides, from one end
+    array([1, 2, 3, 2])
+    >>> float(Z.min()), float(Z.max())
+    (0.0, 1.0)
+    >>> len(seams)    # its two sides, 16 steps each, matched sample by sample
+    17
+    """
+    V = as_vertices(V)
+    F = as_faces(F, len(V))
+    J = np.asarray(J)
+    if J.ndim != 1 or len(J) != len(V) or not np.issubdtype(J.dtype, np.integer):
+        raise ValueError(f"J must be an int array of length {len(V)} (one per row of V); got "
+                         f"{J.dtype} of shape {J.shape}")
+    J = J.astype(np.int64)
+    size = _check_size(size)
+    s = size - 1
+    from .topology import boundary_loop
+
+    B = boundary_loop(F)
+    p = len(B)
+    a, b = J[B], J[np.roll(B, -1)]
+    nj = int(J.max()) + 1
+    ekey = np.minimum(a, b) * nj + np.maximum(a, b)
+    uniq, inv, count = np.unique(ekey, return_inverse=True, return_counts=True)
+    # degree of each surface vertex in the cut and the surface's boundary
+    ends = np.stack(np.divmod(uniq, nj), axis=1)
+    deg = np.bincount(ends.ravel(), minlength=nj)
+    node = deg[a] != 2
+    if not node.any():
+        node[0] = True
+    shift = int(np.argmax(node))
+    B, a, inv, node = (np.roll(x, -shift) for x in (B, a, inv, node))
+    start = np.flatnonzero(node)  # segment i: loop positions start[i] .. start[i + 1]
+    ns = len(start)
+    stop = np.append(start[1:], p)
+    seg_of_edge = np.repeat(np.arange(ns), stop - start)
+    # a seam's two sides: the segments that hold its first edge
+    twin = np.full(ns, -1, dtype=np.int64)
+    first_edge = inv[start]
+    paired = count[first_edge] == 2
+    holder = {}
+    for k in np.flatnonzero(count[inv] == 2).tolist():
+        holder.setdefault(int(inv[k]), []).append(int(seg_of_edge[k]))
+    for i in np.flatnonzero(paired).tolist():
+        x, y = holder[int(first_edge[i])]
+        twin[i] = y if x == i else x
+    P = V[B]
+    edge_len = np.linalg.norm(np.roll(P, -1, axis=0) - P, axis=1)
+    length = np.bincount(seg_of_edge, weights=edge_len, minlength=ns)
+    total = 4 * s
+    if total < 3 * ns:
+        raise ValueError(
+            f"size {size} is too small for this cut: its {ns} boundary segments need 3 grid "
+            f"steps each; take size >= {(3 * ns + 3) // 4 + 1}"
+        )
+    K, left = _allocate(length, twin, total, 3)
+    if left:
+        raise ValueError(f"size {size} cannot split the perimeter evenly between this cut's seams; "
+                         f"take size {size + 1}")
+    # offset of the first segment: no end of a seam (a fold) on a corner
+    fold = deg[a[start]] == 1
+    rel = np.concatenate([[0], np.cumsum(K)[:-1]])
+    offset = next((o for o in range(total) if not np.any((rel[fold] + o) % s == 0)), 0)
+    tau0 = rel + offset
+    tau = np.empty(p)
+    for i in range(ns):
+        lo, hi = start[i], stop[i]
+        t = twin[i]
+        if t < 0 or t > i:  # canonical side: arc length
+            cum = np.concatenate([[0.0], np.cumsum(edge_len[lo:hi])])
+            local = K[i] * cum / cum[-1] if cum[-1] > 0 else K[i] * np.linspace(0, 1, hi - lo + 1)
+        else:  # mirror of its twin, exactly
+            cum = np.concatenate([[0.0], np.cumsum(edge_len[start[t] : stop[t]])])
+            local_t = K[t] * cum / cum[-1] if cum[-1] > 0 else K[t] * np.linspace(0, 1, stop[t] - start[t] + 1)
+            local = K[i] - local_t[::-1]
+        tau[lo:hi] = tau0[i] + local[:-1]
+    Z = _perimeter_point(tau, s)
+    pairs = []
+    for i in np.flatnonzero((twin >= 0) & (twin > np.arange(ns))).tolist():
+        k = np.arange(K[i] + 1)
+        pairs.append(np.column_stack([_perimeter_sample(tau0[i] + k, s),
+                                      _perimeter_sample(tau0[twin[i]] + K[i] - k, s)]))
+    # the copies of one branch point, one after the other
+    nodes = np.column_stack([a[start], _perimeter_sample(tau0, s)])
+    nodes = nodes[np.lexsort((nodes[:, 1], nodes[:, 0]))]
+    same = nodes[1:, 0] == nodes[:-1, 0]
+    pairs.append(np.column_stack([nodes[:-1, 1][same], nodes[1:, 1][same]]))
+    seams = np.unique(np.sort(np.vstack(pairs), axis=1), axis=0) if pairs else np.zeros((0, 2), np.int64)
+    seams = seams[seams[:, 0] != seams[:, 1]]
+    return B, Z, seams.astype(np.int64)
+
+
+def _split_chords(V, F, on_boundary):
+    """Split at their midpoints the interior edges whose two ends are on the
+    boundary: a face with three vertices on one side of the square would be
+    flat in the parameter domain (and the surface under it never sampled).
+    The midpoint is a point of both faces, so the surface is unchanged."""
+    V, F = V.copy(), F.copy()
+    on = on_boundary.copy()
+    while True:
+        m = len(F)
+        Hs = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
+        face = np.tile(np.arange(m), 3)
+        chord = on[Hs[:, 0]] & on[Hs[:, 1]]
+        lo, hi = np.minimum(Hs[:, 0], Hs[:, 1]), np.maximum(Hs[:, 0], Hs[:, 1])
+        key = lo * len(V) + hi
+        uk, cnt = np.unique(key[chord], return_counts=True)
+        interior = uk[cnt == 2]
+        if not len(interior):
+            return V, F, on
+        used = np.zeros(m, dtype=bool)
+        splits = []
+        hk = key
+        for k in interior.tolist():
+            fs = face[hk == k]
+            if used[fs].any():
+                continue
+            used[fs] = True
+            splits.append((k, fs))
+        newF = []
+        newV = []
+        drop = np.zeros(m, dtype=bool)
+        for k, fs in splits:
+            i, j = divmod(k, len(V))
+            x = len(V) + len(newV)
+            newV.append(0.5 * (V[i] + V[j]))
+            for f in fs.tolist():
+                tri = F[f].tolist()
+                r = next(r for r in range(3) if {tri[r], tri[(r + 1) % 3]} == {i, j})
+                u, w, c = tri[r], tri[(r + 1) % 3], tri[(r + 2) % 3]
+                newF += [[u, x, c], [x, w, c]]
+                drop[f] = True
+        V = np.vstack([V, np.array(newV)])
+        F = np.vstack([F[~drop], np.array(newF, dtype=np.int64)])
+        on = np.concatenate([on, np.zeros(len(newV), dtype=bool)])
+
+
+def _border_samples(V, B, Z, size):
+    """Positions of the grid samples on the square's boundary, interpolated
+    along the boundary loop (linearly in the perimeter coordinate, as the
+    boundary edges' parameterization is): the same for both sides of a seam."""
+    s = size - 1
+    total = 4 * s
+    tau = _perimeter_tau(Z, s)
+    k = np.argmin(tau)
+    tau, P = np.roll(tau, -k), np.roll(V[B], -k, axis=0)
+    tau = np.concatenate([tau, [tau[0] + total]])
+    P = np.vstack([P, P[:1]])
+    steps = np.arange(total)
+    t = np.where(steps < tau[0], steps + total, steps).astype(np.float64)
+    X = np.column_stack([np.interp(t, tau, P[:, d]) for d in range(3)])
+    return _perimeter_sample(steps, s), X
+
+
+def weld_geometry_image(G, seams):
+    """The mesh of a geometry image with the samples of its seams welded.
+
+    Parameters
+    ----------
+    G : (size, size, 3) float array
+        A geometry image.
+    seams : (k, 2) int array
+        Pairs of samples (flat indices ``r * size + c``) that are one point
+        of the surface, from :func:`map_cut_to_square`. Samples joined by a
+        chain of pairs become one vertex, at their mean.
+
+    Returns
+    -------
+    V : (q, 3) float64 array
+        The samples, those of the seams once, in the order of their first
+        sample.
+    F : (2 (size - 1)^2, 3) int64 array
+        The grid's triangles (:func:`grid_faces`) on the welded vertices.
+        For a geometry image of a closed surface made by
+        :func:`remesh_geometry_image`, a closed mesh of the surface's Euler
+        characteristic.
+
+    Raises
+    ------
+    ValueError
+        ``G`` as in :func:`mesh_from_geometry_image`, or samples out of range
+        in ``seams``.
+    """
+    Vg, Fg = mesh_from_geometry_image(G)
+    S = np.asarray(seams)
+    if S.size == 0:
+        return Vg, Fg
+    if S.ndim != 2 or S.shape[1] != 2 or not np.issubdtype(S.dtype, np.integer):
+        raise ValueError(f"seams must be a (k, 2) int array; got {S.dtype} of shape {S.shape}")
+    if S.min() < 0 or S.max() >= len(Vg):
+        raise ValueError(f"seams must index the {len(Vg)} samples of G; got indices in "
+                         f"[{int(S.min())}, {int(S.max())}]")
+    import scipy.sparse as sp
+    from scipy.sparse.csgraph import connected_components
+
+    q = len(Vg)
+    A = sp.coo_array((np.ones(len(S), dtype=np.int8), (S[:, 0], S[:, 1])), shape=(q, q))
+    _, lab = connected_components(A, directed=False)
+    # one vertex per class, numbered in the order of its first sample
+    first = np.full(lab.max() + 1, q, dtype=np.int64)
+    np.minimum.at(first, lab, np.arange(q))
+    order = np.argsort(first)
+    rank = np.empty_like(order)
+    rank[order] = np.arange(len(order))
+    new = rank[lab]
+    counts = np.bincount(new)
+    V = np.stack([np.bincount(new, weights=Vg[:, d]) for d in range(3)], axis=1) / counts[:, None]
+    F = new[Fg]
+    return V, F
+
+
+def remesh_geometry_image(V, F, size, *, clamp=1e-2, augment=8, return_image=False):
+    """Remesh a surface of any genus through a geometry image.
+
+    The surface is cut into a disk (:func:`nt_toolbox.cut_to_disk`), its
+    boundary placed on the square with both sides of every seam at matching
+    samples (:func:`map_cut_to_square`), the interior mapped harmonically
+    (clamped cotangent weights), the disk sampled on the ``size x size``
+    grid (:func:`geometry_image`, with the border samples interpolated
+    along the boundary loop) and the grid welded back along the seams
+    (:func:`weld_geometry_image`).
+
+    Parameters
+    ----------
+    V : (n, 3) float array
+    F : (m, 3) int array
+        A connected oriented manifold mesh, closed or not, of any genus.
+    size : int
+        Side of the geometry image.
+    clamp : float, optional
+        Passed to :func:`nt_toolbox.cotangent_weights`: the weights of the
+        harmonic map are at least this (positive weights keep it one to one
+        on the convex square).
+    augment : int, optional
+        At most this many paths added to the cut, each to the vertex whose
+        area is sampled least (Gu et al. 2002, section 3.2), as long as the
+        worst sampling improves; 0 keeps the shortest cut.
+    return_image : bool, optional
+        Also return the geometry image ``G`` and its ``seams``.
+
+    Returns
+    -------
+    Vg : (q, 3) float64 array
+    Fg : (2 (size - 1)^2, 3) int64 array
+        The remeshed surface: for a closed input, a closed mesh with the
+        input's Euler characteristic.
+    G : (size, size, 3) float64 array, only with ``return_image=True``
+    seams : (k, 2) int64 array, only with ``return_image=True``
+
+    Raises
+    ------
+    ValueError
+        A mesh in several components (remesh each), a non-manifold mesh
+        (from :func:`nt_toolbox.cut_to_disk`), or a size too small for the
+        cut.
+
+    References
+    ----------
+    X. Gu, S. J. Gortler and H. Hoppe, Geometry images, ACM Transactions on
+    Graphics 21(3) (SIGGRAPH 2002), 355-361.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import nt_toolbox as nt
+    >>> V = np.array([[0., 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]])
+    >>> F = np.array([[0, 2, 1], [0, 1, 3], [1, 2, 3], [0, 3, 2]])
+    >>> Vg, Fg = nt.remesh_geometry_image(V, F, 17)
+    >>> nt.boundary_loops(Fg), nt.euler_characteristic(Fg)
+    ([], 2)
+    """
+    import scipy.sparse as sp
+    from scipy.sparse.csgraph import dijkstra
+
+    from .operators import cotangent_weights, laplacian
+    from .solve import harmonic_map
+    from .topology import edges
+
+    return_image = check_bool(return_image, "return_image")
+    V = as_vertices(V)
+    F = as_faces(F, len(V))
+    size = _check_size(size)
+    used, Fu = np.unique(F, return_inverse=True)
+    Vu, Fu = V[used], Fu.reshape(F.shape)
+    from .cut import _components, _cut_along, _cut_graph, _manifold_loops
+
+    C = _cut_graph(Vu, Fu, _manifold_loops(Fu))
+    Vc, Fc, J = _cut_along(Vu, Fu, C)
+    if len(np.unique(_components(len(Vc), Fc)[Fc[:, 0]])) != 1:
+        raise ValueError("remesh_geometry_image needs a connected mesh; F has several components "
+                         "(remesh each one)")
+    # Gu et al. 2002, section 3.2: the harmonic map shrinks the protrusions
+    # far from the cut (the bunny's ears by 400 in area); the cut grows a
+    # shortest path to the vertex least sampled, farther than 5% of the
+    # diagonal from the cut, while that shrinks the worst sampling.
+    E = edges(Fu)
+    w = np.linalg.norm(Vu[E[:, 0]] - Vu[E[:, 1]], axis=1)
+    graph = sp.csr_array((np.concatenate([w, w]), (np.concatenate([E[:, 0], E[:, 1]]),
+                                                     np.concatenate([E[:, 1], E[:, 0]]))),
+                         shape=(len(Vu), len(Vu)))
+    reach = 0.05 * _diagonal(Vu, Fu)
+    best = None
+    for step in range(augment + 1):
+        B, Z, seams = map_cut_to_square(Vc, Fc, J, size)
+        on = np.zeros(len(Vc), dtype=bool)
+        on[B] = True
+        Vs, Fs, _ = _split_chords(Vc, Fc, on)
+        L = laplacian(cotangent_weights(Vs, Fs, clamp=clamp))
+        UV = np.clip(harmonic_map(L, B, Z), 0.0, 1.0)
+        # sampling density: a vertex's share of the surface's area over its
+        # share of the square's (on the vertices of the cut mesh)
+        a3 = _double_areas(_unit_scale(Vs, Fs)[Fs])[0]
+        T = UV[Fs]
+        a2 = np.abs(np.cross(T[:, 1] - T[:, 0], T[:, 2] - T[:, 0]))
+        s3 = np.bincount(Fs.ravel(), weights=np.repeat(a3 / a3.sum(), 3), minlength=len(Vs))[: len(Vc)]
+        s2 = np.bincount(Fs.ravel(), weights=np.repeat(a2 / a2.sum(), 3), minlength=len(Vs))[: len(Vc)]
+        ratio = s3 / np.maximum(s2, 1e-300)
+        cut_vertices = np.unique(J[B])
+        dist, pred, _ = dijkstra(graph, directed=False, indices=cut_vertices, min_only=True,
+                                 return_predecessors=True)
+        far = dist[J] > reach
+        worst = float(ratio[far].max()) if far.any() else 0.0
+        if best is not None and worst >= best[0]:
+            break
+        best = (worst, B, Z, seams, Vs, Fs, UV)
+        if step == augment or not far.any():
+            break
+        v = int(J[np.flatnonzero(far)[np.argmax(ratio[far])]])
+        path = [v]
+        while pred[path[-1]] >= 0:
+            path.append(int(pred[path[-1]]))
+        path = np.array(path)
+        C = np.unique(np.vstack([C, np.sort(np.column_stack([path[:-1], path[1:]]), axis=1)]), axis=0)
+        Vc, Fc, J = _cut_along(Vu, Fu, C)
+    _, B, Z, seams, Vs, Fs, UV = best
+    G = geometry_image(Vs, Fs, UV, size)
+    idx, X = _border_samples(Vs, B, Z, size)
+    G.reshape(-1, 3)[idx] = X
+    Vg, Fg = weld_geometry_image(G, seams)
+    if return_image:
+        return Vg, Fg, G, seams
+    return Vg, Fg
