@@ -936,7 +936,8 @@ def remesh_geometry_image(V, F, size, *, clamp=1e-2, augment=8, return_image=Fal
         # share of the square's (on the vertices of the cut mesh)
         a3 = _double_areas(_unit_scale(Vs, Fs)[Fs])[0]
         T = UV[Fs]
-        a2 = np.abs(np.cross(T[:, 1] - T[:, 0], T[:, 2] - T[:, 0]))
+        e1, e2 = T[:, 1] - T[:, 0], T[:, 2] - T[:, 0]
+        a2 = np.abs(e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0])
         s3 = np.bincount(Fs.ravel(), weights=np.repeat(a3 / a3.sum(), 3), minlength=len(Vs))[: len(Vc)]
         s2 = np.bincount(Fs.ravel(), weights=np.repeat(a2 / a2.sum(), 3), minlength=len(Vs))[: len(Vc)]
         ratio = s3 / np.maximum(s2, 1e-300)
