@@ -627,8 +627,8 @@ def map_cut_to_square(V, F, J, size):
     array([1, 2, 3, 2])
     >>> float(Z.min()), float(Z.max())
     (0.0, 1.0)
-    >>> len(seams)    # its two sides, 16 steps each, matched sample by sample
-    17
+    >>> len(seams)    # its two sides, 16 steps each: 15 pairs between the two ends
+    15
     """
     V = as_vertices(V)
     F = as_faces(F, len(V))

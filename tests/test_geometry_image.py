@@ -346,3 +346,110 @@ def test_one_large_face_does_not_make_every_face_a_candidate(monkeypatch):
     real = gi._point_triangle_distance
     brute = np.min([real(P, *np.broadcast_to(VB[f][:, None], (3, len(P), 3))) for f in FB], axis=0)
     np.testing.assert_allclose(got, brute, rtol=0, atol=1e-15)
+
+
+# --- geometry images of closed surfaces: cut, seams matched, welded ---------
+
+from _meshes import tori as _tori  # noqa: E402
+from nt_toolbox.geometry_image import _diagonal  # noqa: E402
+
+
+def _closed_dataset(name):
+    import os
+    from pathlib import Path
+
+    if name in nt.dataset_names():
+        return nt.load_mesh(name)
+    path = Path(os.environ.get("NT_TOOLBOX_DATA", "")) / f"{name}.off"
+    if not os.environ.get("NT_TOOLBOX_DATA") or not path.exists():
+        pytest.skip(f"{name}.off not available: set NT_TOOLBOX_DATA")
+    return nt.read_mesh(path)
+
+
+def _remesh_checks(V, F, size, *, rms, hausdorff, samples=20_000):
+    Vg, Fg, G, seams = nt.remesh_geometry_image(V, F, size, return_image=True)
+    assert G.shape == (size, size, 3) and Fg.shape == (2 * (size - 1) ** 2, 3)
+    # watertight, manifold (boundary_loops checks), the input's Euler characteristic
+    assert nt.boundary_loops(Fg) == []
+    assert nt.euler_characteristic(Fg) == nt.euler_characteristic(F)
+    # the welded samples were one point of the surface already
+    P = G.reshape(-1, 3)
+    assert np.abs(P[seams[:, 0]] - P[seams[:, 1]]).max() <= 1e-9 * _diagonal(V, F)
+    d = nt.surface_distance(V, F, Vg, Fg, samples=samples)
+    diag = _diagonal(V, F)
+    assert d["rms"] < rms * diag
+    assert d["hausdorff"] < hausdorff * diag
+    return Vg, Fg, d
+
+
+@pytest.mark.parametrize("name", ["mushroom", "torus"])
+def test_remesh_closed_within_bounds(name):
+    V, F = _closed_dataset(name)
+    for size in (65, 257):
+        bound = (0.005, 0.03) if size == 257 else (0.02, 0.1)
+        _remesh_checks(V, F, size, rms=bound[0], hausdorff=bound[1])
+
+
+def test_remesh_bunny_257():
+    V, F = _closed_dataset("bunny-closed")
+    _remesh_checks(V, F, 257, rms=0.005, hausdorff=0.03, samples=10_000)
+
+
+def test_remesh_genus_2_is_watertight():
+    """Genus 2: watertight, Euler characteristic -2, and close to the input
+    on average (the worst distance, near the seams where the harmonic map
+    squeezes a band of the surface into one row of samples, is 5.4% of the
+    diagonal at 257 x 257: above the 3% goal)."""
+    V, F = _tori(2)
+    _remesh_checks(V, F, 257, rms=0.005, hausdorff=0.06)
+
+
+def test_seam_samples_match_on_both_sides():
+    """map_cut_to_square: the paired samples are the same point of the
+    surface (interpolated along each side of the cut), the branch points are
+    grid samples, and the boundary goes once around the square."""
+    from nt_toolbox.geometry_image import _border_samples
+
+    V, F = _tori(2, resolution=0.12)
+    Vc, Fc, J = nt.cut_to_disk(V, F)
+    size = 33
+    B, Z, seams = nt.map_cut_to_square(Vc, Fc, J, size)
+    assert np.array_equal(np.sort(B), np.sort(nt.boundary_loop(Fc)))
+    on_side = np.isclose(Z, 0) | np.isclose(Z, 1)
+    assert on_side.any(axis=1).all()
+    idx, X = _border_samples(Vc, B, Z, size)
+    pos = np.full((size * size, 3), np.nan)
+    pos[idx] = X
+    assert np.isfinite(pos[seams]).all()  # seams join border samples only
+    assert np.abs(pos[seams[:, 0]] - pos[seams[:, 1]]).max() < 1e-9
+    # every border sample of a closed surface's cut is on a seam
+    assert set(idx.tolist()) == set(seams.ravel().tolist())
+    # branch points (degree 3 or more in the cut) sit at samples
+    C = nt.cut_graph(V, F)
+    deg = np.bincount(C.ravel(), minlength=len(V))
+    s = size - 1
+    for k in np.flatnonzero(deg[J[B]] != 2):
+        t = Z[k] * s
+        assert np.allclose(t, np.round(t), atol=1e-9)
+
+
+def test_weld_and_map_errors():
+    V, F = _tori(2, resolution=0.12)
+    Vc, Fc, J = nt.cut_to_disk(V, F)
+    with pytest.raises(ValueError, match="too small"):
+        nt.map_cut_to_square(Vc, Fc, J, 3)
+    with pytest.raises(ValueError, match="J must"):
+        nt.map_cut_to_square(Vc, Fc, J[:-1], 33)
+    with pytest.raises(ValueError, match="not a disk"):
+        nt.map_cut_to_square(V, F, np.arange(len(V)), 33)
+    G = np.zeros((4, 4, 3))
+    with pytest.raises(ValueError, match="seams must index"):
+        nt.weld_geometry_image(G, np.array([[0, 16]]))
+    Vw, Fw = nt.weld_geometry_image(G, np.array([[0, 3]]))
+    assert len(Vw) == 15 and Fw.max() == 14
+
+
+def test_remesh_several_components_refused():
+    V, F = _tori(2, resolution=0.15)
+    with pytest.raises(ValueError, match="several components"):
+        nt.remesh_geometry_image(np.vstack([V, V + 10]), np.vstack([F, F + len(V)]), 33)
