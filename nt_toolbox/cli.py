@@ -522,6 +522,8 @@ def _run(args, progress):
     with progress.step("read", f"reading {args.mesh}"):
         V, F = _load_mesh(args.mesh)
     progress.say(f"{len(V)} vertices, {len(F)} faces")
+    if args.geometry_image is not None and _is_closed(F):
+        return _run_closed_geometry_image(V, F, args, progress, out, name)
 
     what = args.method + (f", {args.weights} weights" if args.weights else "")
     what += f", {args.boundary}" if args.boundary else ", free boundary"
@@ -617,6 +619,58 @@ def _run(args, progress):
         f"wrote {len(written)} files to {out} "
         f"({info['flips']} flipped or collapsed of {summary['faces']} faces)"
     )
+    return report
+
+
+def _is_closed(F):
+    from .topology import boundary_loops
+
+    return not boundary_loops(F)
+
+
+def _run_closed_geometry_image(V, F, args, progress, out, name):
+    """``--geometry-image SIZE`` on a closed surface: no texture map (a
+    closed surface has no disk parameterization), the geometry image of
+    :func:`nt_toolbox.remesh_geometry_image`, its welded remesh as OFF and
+    the distance report."""
+    from .export import encode_png
+    from .geometry_image import _diagonal, remesh_geometry_image, surface_distance
+    from .mesh_io import atomic_write_files
+    from .topology import euler_characteristic
+
+    size = args.geometry_image
+    with progress.step("geometry_image", f"closed surface: cut to a disk, geometry image {size} x {size}"):
+        Vg, Fg, G, seams = remesh_geometry_image(V, F, size, return_image=True)
+    with progress.step("geometry_image_error", "geometry image reconstruction error"):
+        d = surface_distance(V, F, Vg, Fg)
+    buf = io.BytesIO()
+    np.save(buf, G)
+    lo, hi = G.reshape(-1, 3).min(0), G.reshape(-1, 3).max(0)
+    rgb = np.clip((G - lo) / np.where(hi > lo, hi - lo, 1.0), 0, 1)
+    off = io.StringIO()
+    off.write(f"OFF\n{len(Vg)} {len(Fg)} 0\n")
+    np.savetxt(off, Vg, fmt="%.17g")
+    np.savetxt(off, np.column_stack([np.full(len(Fg), 3), Fg]), fmt="%d")
+    files = {"geometry_image": out / f"{name}_geometry_image.npy",
+             "geometry_image_png": out / f"{name}_geometry_image.png",
+             "remesh": out / f"{name}_remesh.off",
+             "report": out / f"{name}_distortion.json"}
+    report = {"mesh": args.mesh, "vertices": len(V), "faces": len(F),
+              "euler_characteristic": euler_characteristic(F),
+              "geometry_image": {"size": size, "hausdorff": d["hausdorff"], "rms": d["rms"],
+                                 "bounding_box_diagonal": _diagonal(V, F),
+                                 "remesh_vertices": len(Vg), "remesh_faces": len(Fg),
+                                 "remesh_euler_characteristic": euler_characteristic(Fg),
+                                 "seam_pairs": len(seams)},
+              "files": {k: str(v) for k, v in files.items()}, "seconds": progress.timings}
+    text = json.dumps(_jsonable(report), indent=2, allow_nan=False) + "\n"
+    staged = [(files["geometry_image"], buf.getvalue()), (files["geometry_image_png"], encode_png(rgb)),
+              (files["remesh"], off.getvalue().encode("ascii")), (files["report"], text.encode("utf-8"))]
+    with progress.step("save", f"writing {len(staged)} files to {out}"):
+        out.mkdir(parents=True, exist_ok=True)
+        atomic_write_files(staged)
+    progress.say(f"closed surface: wrote its geometry image and watertight remesh to {out} "
+                 f"(no texture map; RMS distance {d['rms']:.3g})")
     return report
 
 

@@ -453,3 +453,23 @@ def test_remesh_several_components_refused():
     V, F = _tori(2, resolution=0.15)
     with pytest.raises(ValueError, match="several components"):
         nt.remesh_geometry_image(np.vstack([V, V + 10]), np.vstack([F, F + len(V)]), 33)
+
+
+def test_cli_geometry_image_of_a_closed_surface(tmp_path):
+    """nt-param --geometry-image on a closed mesh writes the image and a
+    watertight remesh with the input's Euler characteristic."""
+    import io
+    import json
+
+    from nt_toolbox.cli import main
+
+    V, F = _tori(2, resolution=0.15)
+    path = tmp_path / "g2.off"
+    nt.write_mesh(path, V, F)
+    err = io.StringIO()
+    assert main([str(path), "-o", str(tmp_path / "out"), "--geometry-image", "33", "--quiet"], stderr=err) == 0
+    report = json.loads((tmp_path / "out" / "g2_distortion.json").read_text())
+    assert report["geometry_image"]["remesh_euler_characteristic"] == -2
+    Vg, Fg = nt.read_mesh(tmp_path / "out" / "g2_remesh.off")
+    assert nt.boundary_loops(Fg) == [] and nt.euler_characteristic(Fg) == -2
+    assert np.load(tmp_path / "out" / "g2_geometry_image.npy").shape == (33, 33, 3)
