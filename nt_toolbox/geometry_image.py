@@ -834,7 +834,54 @@ def weld_geometry_image(G, seams):
     return V, F
 
 
-def remesh_geometry_image(V, F, size, *, clamp=1e-2, augment=8, return_image=False):
+def _stretch_reweighted(V, F, B, Z, UV, clamp, iterations):
+    """Yoshizawa, Belyaev and Seidel (2004): divide the weights of the
+    harmonic map by the L2 stretch at the vertices and solve again, keeping
+    the map of least L2 stretch (Sander et al. 2001). The harmonic map
+    squeezes whole bands of a cut surface of higher genus against the seams
+    (by 10^4 in area on a double torus); a few reweightings spread them.
+
+    The weight of edge ij becomes ``w_ij / ((s_i + s_j) / 2)``, symmetric,
+    with ``s_i = sqrt(sum_T A_T sigma_T^2 / sum_T A_T)`` over the faces T
+    at vertex i, ``sigma_T`` the face's L2 stretch and ``A_T`` its area.
+    """
+    import warnings
+
+    import scipy.sparse as sp
+
+    from .distortion import distortion
+    from .operators import DegenerateFaceWarning, cotangent_weights, laplacian
+    from .solve import harmonic_map
+
+    if iterations <= 0:
+        return UV
+    W = sp.coo_array(cotangent_weights(V, F, clamp=clamp))
+    area = _double_areas(_unit_scale(V, F)[F])[0]
+    best_uv, best = UV, np.inf
+    w = W.data
+    for step in range(iterations + 1):
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", DegenerateFaceWarning)  # zero-area faces: no stretch
+            D = distortion(V, F, UV)
+        total = D.stretch_l2_mesh
+        if total < best:
+            best_uv, best = UV, total
+        if step == iterations:
+            break
+        sigma = np.nan_to_num(D.stretch_l2, nan=1.0, posinf=1e6)
+        num = np.bincount(F.ravel(), weights=np.repeat(area * sigma**2, 3), minlength=len(V))
+        den = np.bincount(F.ravel(), weights=np.repeat(area, 3), minlength=len(V))
+        s = np.sqrt(num / np.where(den > 0, den, 1.0))
+        med = np.median(s[den > 0])
+        s = np.clip(np.where(den > 0, s, med), 1e-6 * med, 1e6 * med)
+        w = w / (0.5 * (s[W.row] + s[W.col]))
+        Wk = sp.csr_array((w, (W.row, W.col)), shape=W.shape)
+        UV = np.clip(harmonic_map(laplacian(Wk), B, Z), 0.0, 1.0)
+    return best_uv
+
+
+def remesh_geometry_image(V, F, size, *, clamp=1e-2, augment=8, stretch_iterations=4,
+                          return_image=False):
     """Remesh a surface of any genus through a geometry image.
 
     The surface is cut into a disk (:func:`nt_toolbox.cut_to_disk`), its
@@ -843,7 +890,8 @@ def remesh_geometry_image(V, F, size, *, clamp=1e-2, augment=8, return_image=Fal
     (clamped cotangent weights), the disk sampled on the ``size x size``
     grid (:func:`geometry_image`, with the border samples interpolated
     along the boundary loop) and the grid welded back along the seams
-    (:func:`weld_geometry_image`).
+    (:func:`weld_geometry_image`). The harmonic map is then reweighted by
+    its stretch a few times, which spreads the bands it squeezes.
 
     Parameters
     ----------
@@ -860,6 +908,10 @@ def remesh_geometry_image(V, F, size, *, clamp=1e-2, augment=8, return_image=Fal
         At most this many paths added to the cut, each to the vertex whose
         area is sampled least (Gu et al. 2002, section 3.2), as long as the
         worst sampling improves; 0 keeps the shortest cut.
+    stretch_iterations : int, optional
+        Reweightings of the harmonic map by the stretch at the vertices
+        (Yoshizawa et al. 2004), the map of least L2 stretch kept; 0 keeps
+        the harmonic map.
     return_image : bool, optional
         Also return the geometry image ``G`` and its ``seams``.
 
@@ -959,6 +1011,7 @@ def remesh_geometry_image(V, F, size, *, clamp=1e-2, augment=8, return_image=Fal
         C = np.unique(np.vstack([C, np.sort(np.column_stack([path[:-1], path[1:]]), axis=1)]), axis=0)
         Vc, Fc, J = _cut_along(Vu, Fu, C)
     _, B, Z, seams, Vs, Fs, UV = best
+    UV = _stretch_reweighted(Vs, Fs, B, Z, UV, clamp, stretch_iterations)
     G = geometry_image(Vs, Fs, UV, size)
     idx, X = _border_samples(Vs, B, Z, size)
     G.reshape(-1, 3)[idx] = X

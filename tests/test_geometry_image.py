@@ -395,13 +395,15 @@ def test_remesh_bunny_257():
     _remesh_checks(V, F, 257, rms=0.005, hausdorff=0.03, samples=10_000)
 
 
-def test_remesh_genus_2_is_watertight():
-    """Genus 2: watertight, Euler characteristic -2, and close to the input
-    on average (the worst distance, near the seams where the harmonic map
-    squeezes a band of the surface into one row of samples, is 5.4% of the
-    diagonal at 257 x 257: above the 3% goal)."""
+def test_remesh_genus_2_within_bounds():
+    """Genus 2: watertight, Euler characteristic -2, within the bounds at
+    257 (the stretch reweighting matters here: the plain harmonic map
+    squeezes bands of the surface against the seams, 5% of the diagonal
+    off)."""
     V, F = _tori(2)
-    _remesh_checks(V, F, 257, rms=0.005, hausdorff=0.06)
+    _remesh_checks(V, F, 257, rms=0.005, hausdorff=0.03)
+    Vg, Fg = nt.remesh_geometry_image(V, F, 257, stretch_iterations=0)
+    assert nt.surface_distance(V, F, Vg, Fg, samples=5000)["hausdorff"] > 0.03 * _diagonal(V, F)
 
 
 def test_seam_samples_match_on_both_sides():
