@@ -40,6 +40,9 @@ def main(argv=None):
     p.add_argument("--meshes", nargs="+",
                    default=["mushroom", "bunny-closed", "torus", "genus-2", "genus-3", "pig"])
     p.add_argument("--json", help="write the rows here")
+    p.add_argument("--remesh", type=int, default=0, metavar="SIZE",
+                   help="also remesh each mesh by remesh_geometry_image at SIZE x SIZE and report "
+                        "its distance to the input (RMS and max, in diagonals)")
     args = p.parse_args(argv)
     import igl
 
@@ -68,11 +71,22 @@ def main(argv=None):
                "nt_length": ours / diag, "nt_edges": len(C), "nt_seconds": t_nt, "nt_disk": is_disk(Fc),
                "igl_length": theirs / diag, "igl_edges": len(cut_edges), "igl_seconds": t_igl,
                "igl_disk": is_disk(Fi)}
-        rows.append(row)
         print(f"{name:13s} {len(V):6d} chi {row['euler']:3d} holes {row['holes']:2d} | nt {ours / diag:7.3f} "
               f"diag ({len(C)} edges, {t_nt:.2f} s, disk {row['nt_disk']}) | libigl {theirs / diag:7.3f} "
               f"({len(cut_edges)} edges, {t_igl:.2f} s, disk {row['igl_disk']}) | ratio "
               f"{ours / theirs if theirs else float('nan'):.2f}", flush=True)
+        if args.remesh:
+            t = time.perf_counter()
+            Vg, Fg = nt.remesh_geometry_image(V, F, args.remesh)
+            row["remesh_seconds"] = time.perf_counter() - t
+            d = nt.surface_distance(V, F, Vg, Fg)
+            row.update(remesh_rms=d["rms"] / diag, remesh_max=d["hausdorff"] / diag,
+                       remesh_closed=not nt.boundary_loops(Fg),
+                       remesh_euler=nt.euler_characteristic(Fg))
+            print(f"{'':13s} remesh {args.remesh}: RMS {row['remesh_rms']:.4%}, max {row['remesh_max']:.3%} "
+                  f"of the diagonal, Euler characteristic {row['remesh_euler']}, "
+                  f"{row['remesh_seconds']:.1f} s", flush=True)
+        rows.append(row)
     if args.json:
         Path(args.json).write_text(json.dumps(rows, indent=1))
 
