@@ -36,7 +36,6 @@ from .geometry_image import (
     remesh_geometry_image,
     surface_distance,
     vertex_normals,
-    weld_geometry_image,
 )
 from .mesh_io import read_mesh, write_mesh
 from .operators import DegenerateFaceWarning, cotangent_weights, laplacian
@@ -120,7 +119,6 @@ __all__ = [
     "grid_faces",
     "vertex_normals",
     "map_cut_to_square",
-    "weld_geometry_image",
     "remesh_geometry_image",
     *sorted(_PLOTTING),
     *sorted(_WIDGETS),

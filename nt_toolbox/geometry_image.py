@@ -43,7 +43,6 @@ __all__ = [
     "grid_faces",
     "vertex_normals",
     "map_cut_to_square",
-    "weld_geometry_image",
     "remesh_geometry_image",
 ]
 
@@ -247,7 +246,7 @@ def grid_faces(rows, cols):
     return np.concatenate([np.stack([a, cc, d], 1), np.stack([a, d, b], 1)]).astype(np.int64)
 
 
-def mesh_from_geometry_image(G):
+def mesh_from_geometry_image(G, *, seams=None):
     """The regular triangle mesh of a geometry image.
 
     Parameters
@@ -255,11 +254,18 @@ def mesh_from_geometry_image(G):
     G : (h, w, 3) float array
         Positions on a grid, e.g. from :func:`geometry_image` (``h = w =
         size``); at least 2 x 2 and finite.
+    seams : (k, 2) int array, optional
+        Pairs of samples (flat indices ``r * w + c``) that are one point of
+        the surface, as :func:`map_cut_to_square` gives them: samples joined
+        by a chain of pairs become one vertex, at their mean (the pairs, not
+        the distances, say which samples are welded). Without it, the grid
+        as it is.
 
     Returns
     -------
     V : (h * w, 3) float64 array
-        ``V[r * w + c] = G[r, c]``.
+        ``V[r * w + c] = G[r, c]``; with ``seams``, one row per welded
+        class of samples, in the order of their first sample.
     F : (2 (h - 1) (w - 1), 3) int64 array
         Two triangles per grid cell, all with the orientation of the
         positive ``(u, v)`` plane: when the input parameterization preserves
@@ -270,7 +276,10 @@ def mesh_from_geometry_image(G):
     ------
     ValueError
         ``G`` of the wrong shape, smaller than 2 x 2, or holding NaN (use
-        ``fill='nearest'`` in :func:`geometry_image`).
+        ``fill='nearest'`` in :func:`geometry_image`); ``seams`` not of
+        shape (k, 2) or indexing no sample.
+    TypeError
+        ``G`` not of real numbers, ``seams`` not of integers.
 
     Examples
     --------
@@ -293,6 +302,8 @@ def mesh_from_geometry_image(G):
         )
     h, w = A.shape[:2]
     V = np.array(A.reshape(-1, 3), dtype=np.float64)  # a copy, never a view of G
+    if seams is not None:
+        return _weld(V, grid_faces(h, w), seams)
     return V, grid_faces(h, w)
 
 
@@ -607,7 +618,7 @@ def map_cut_to_square(V, F, J, size):
     seams : (k, 2) int64 array
         Pairs of grid samples, flat indices ``r * size + c`` (the sample
         convention of :func:`geometry_image`), that are one point of the
-        surface: what :func:`mesh_from_geometry_image` welds.
+        surface: what ``mesh_from_geometry_image(G, seams=seams)`` welds.
 
     Raises
     ------
@@ -777,41 +788,16 @@ def _border_samples(V, B, Z, size):
     return _perimeter_sample(steps, s), X
 
 
-def weld_geometry_image(G, seams):
-    """The mesh of a geometry image with the samples of its seams welded.
-
-    Parameters
-    ----------
-    G : (size, size, 3) float array
-        A geometry image.
-    seams : (k, 2) int array
-        Pairs of samples (flat indices ``r * size + c``) that are one point
-        of the surface, from :func:`map_cut_to_square`. Samples joined by a
-        chain of pairs become one vertex, at their mean.
-
-    Returns
-    -------
-    V : (q, 3) float64 array
-        The samples, those of the seams once, in the order of their first
-        sample.
-    F : (2 (size - 1)^2, 3) int64 array
-        The grid's triangles (:func:`grid_faces`) on the welded vertices.
-        For a geometry image of a closed surface made by
-        :func:`remesh_geometry_image`, a closed mesh of the surface's Euler
-        characteristic.
-
-    Raises
-    ------
-    ValueError
-        ``G`` as in :func:`mesh_from_geometry_image`, or samples out of range
-        in ``seams``.
-    """
-    Vg, Fg = mesh_from_geometry_image(G)
+def _weld(Vg, Fg, seams):
+    """Weld the grid samples joined by chains of pairs in ``seams`` (see
+    :func:`mesh_from_geometry_image`)."""
     S = np.asarray(seams)
     if S.size == 0:
         return Vg, Fg
-    if S.ndim != 2 or S.shape[1] != 2 or not np.issubdtype(S.dtype, np.integer):
-        raise ValueError(f"seams must be a (k, 2) int array; got {S.dtype} of shape {S.shape}")
+    if not np.issubdtype(S.dtype, np.integer):
+        raise TypeError(f"seams must be an int array; got dtype {S.dtype}")
+    if S.ndim != 2 or S.shape[1] != 2:
+        raise ValueError(f"seams must have shape (k, 2); got {S.shape}")
     if S.min() < 0 or S.max() >= len(Vg):
         raise ValueError(f"seams must index the {len(Vg)} samples of G; got indices in "
                          f"[{int(S.min())}, {int(S.max())}]")
@@ -890,7 +876,7 @@ def remesh_geometry_image(V, F, size, *, clamp=1e-2, augment=8, stretch_iteratio
     (clamped cotangent weights), the disk sampled on the ``size x size``
     grid (:func:`geometry_image`, with the border samples interpolated
     along the boundary loop) and the grid welded back along the seams
-    (:func:`weld_geometry_image`). The harmonic map is then reweighted by
+    (:func:`mesh_from_geometry_image` with ``seams``). The harmonic map is then reweighted by
     its stretch a few times, which spreads the bands it squeezes.
 
     Parameters
@@ -1015,7 +1001,7 @@ def remesh_geometry_image(V, F, size, *, clamp=1e-2, augment=8, stretch_iteratio
     G = geometry_image(Vs, Fs, UV, size)
     idx, X = _border_samples(Vs, B, Z, size)
     G.reshape(-1, 3)[idx] = X
-    Vg, Fg = weld_geometry_image(G, seams)
+    Vg, Fg = mesh_from_geometry_image(G, seams=seams)
     if return_image:
         return Vg, Fg, G, seams
     return Vg, Fg

@@ -446,8 +446,8 @@ def test_weld_and_map_errors():
         nt.map_cut_to_square(V, F, np.arange(len(V)), 33)
     G = np.zeros((4, 4, 3))
     with pytest.raises(ValueError, match="seams must index"):
-        nt.weld_geometry_image(G, np.array([[0, 16]]))
-    Vw, Fw = nt.weld_geometry_image(G, np.array([[0, 3]]))
+        nt.mesh_from_geometry_image(G, seams=np.array([[0, 16]]))
+    Vw, Fw = nt.mesh_from_geometry_image(G, seams=np.array([[0, 3]]))
     assert len(Vw) == 15 and Fw.max() == 14
 
 

@@ -162,7 +162,7 @@ plt.show()
 # branch points and ends, gives each piece a whole number of grid steps — both sides of a
 # cut the same number — and spreads its vertices by arc length, one side mirroring the
 # other. The grid samples along the two sides are then the same surface points, and
-# `weld_geometry_image` makes each such pair one vertex: the remesh is watertight with
+# `mesh_from_geometry_image(G, seams=...)` makes each such pair one vertex: the remesh is watertight with
 # the input's Euler characteristic. `remesh_geometry_image` does it all, and grows the
 # cut towards the parts that the harmonic map shrinks most (Gu et al., section 3.2).
 
