@@ -185,11 +185,34 @@ plt.title("the remesh, welded along the seams")
 plt.show()
 
 # %% [markdown]
-# The same pieces, one at a time, give a map of the cut disk onto the square: a
+# The genus-2 surface, remeshed the same way: the harmonic map alone squeezes bands of
+# it against the seams, which the reweighting by stretch spreads out. At 257 x 257 it is
+# within 2% of the diagonal everywhere; the worst places are at the branch points of the
+# cut, where the four loops meet.
+
+# %%
+size = 257
+Vg2, Fg2, G2, _ = nt.remesh_geometry_image(V2, F2, size, return_image=True)
+d2 = nt.surface_distance(V2, F2, Vg2, Fg2)
+diag2 = np.linalg.norm(V2.max(0) - V2.min(0))
+print(f"genus 2 remeshed on {size} x {size}: {describe(Fg2)}")
+print(f"distance to the input: RMS {d2['rms'] / diag2:.3%}, max {d2['hausdorff'] / diag2:.3%} of the diagonal")
+fig = plt.figure(figsize=(10, 5))
+ax = fig.add_subplot(1, 2, 1)
+lo, hi = G2.reshape(-1, 3).min(0), G2.reshape(-1, 3).max(0)
+ax.imshow((G2 - lo) / (hi - lo))
+ax.set_title("geometry image of the genus-2 surface")
+ax.axis("off")
+nt.plot_mesh(Vg2, Fg2, ax=fig.add_subplot(1, 2, 2, projection="3d"), edgecolor="none", elev=55, azim=-70)
+plt.title("its remesh")
+plt.show()
+
+# %% [markdown]
+# The same pieces, one at a time, give a map of the cut torus onto the square: a
 # checkerboard through it shows the two sides of the seams matching square for square.
 
 # %%
-B, Zb, _ = nt.map_cut_to_square(Vc, Fc, J, size)
+B, Zb, _ = nt.map_cut_to_square(Vc, Fc, J, 129)
 UV = nt.harmonic_map(nt.laplacian(nt.cotangent_weights(Vc, Fc, clamp=1e-2)), B, Zb)
 fig, ax = plt.subplots(1, 2, figsize=(10, 5))
 nt.plot_checkerboard(Vc, Fc, UV, ax=ax[0], squares=16, size=400, elev=60, azim=-60)
