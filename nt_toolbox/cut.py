@@ -21,7 +21,10 @@ joined to the hole's vertices by edges of length zero):
    Theorem 3.1); the tree paths from every virtual vertex to the root join
    the holes to one another along shortest paths;
 4. the branches that end at a vertex of degree one, other than a hole, are
-   pruned (they would be cut for nothing).
+   pruned (they would be cut for nothing);
+5. the loops depend on the root: 8 roots are tried, spread over each
+   component by farthest-point sampling, and each component keeps its
+   shortest cut.
 
 Cutting the filled surface along such a graph leaves a disk, and removing the
 cones (which the graph reaches) keeps it one. A closed component of genus 0
@@ -90,6 +93,16 @@ def cut_graph(V, F):
         The mesh is not an oriented manifold (the message names the first
         non-manifold edge or vertex, as :func:`nt_toolbox.boundary_loops`
         does).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import nt_toolbox as nt
+    >>> V = np.array([[0., 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]])
+    >>> F = np.array([[0, 2, 1], [0, 1, 3], [1, 2, 3], [0, 3, 2]])  # a tetrahedron
+    >>> nt.cut_graph(V, F)       # a path of two edges: a sphere minus a path is a disk
+    array([[1, 2],
+           [2, 3]])
     """
     V = as_vertices(V)
     F = as_faces(F, len(V))
