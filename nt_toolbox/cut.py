@@ -197,14 +197,15 @@ def _cut_graph(V, F, loops, trials=8):
     length = np.maximum(length, tiny)
     holes = len(loops)
     N = n + holes  # the virtual vertex of hole h is n + h
-    hole_of = np.concatenate([np.full(len(L), h) for h, L in enumerate(loops)]).astype(np.int64) if holes else np.zeros(0, np.int64)
-    Bv = np.concatenate(loops) if holes else np.zeros(0, np.int64)
+    none = np.zeros(0, dtype=np.int64)
+    hole_of = np.concatenate([np.full(len(L), h, dtype=np.int64) for h, L in enumerate(loops)]) if holes else none
+    Bv = np.concatenate(loops) if holes else none
     Ev = np.column_stack([Bv, n + hole_of])  # the cones' edges
     Eall = np.vstack([E, Ev]).astype(np.int64)
     wall = np.concatenate([length, np.full(len(Ev), tiny)])
     # faces of the filled surface: the mesh's, then one per boundary edge
     # (b_k, b_k+1, apex) of each cone
-    Bnext = np.concatenate([np.roll(L, -1) for L in loops]) if holes else np.zeros(0, np.int64)
+    Bnext = np.concatenate([np.roll(L, -1) for L in loops]) if holes else none
     Fall = np.vstack([F, np.column_stack([Bnext, Bv, n + hole_of])]).astype(np.int64)
 
     key = np.minimum(Eall[:, 0], Eall[:, 1]) * N + np.maximum(Eall[:, 0], Eall[:, 1])

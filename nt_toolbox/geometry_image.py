@@ -581,6 +581,15 @@ def _allocate(length, twin, total, minimum):
     return out, left
 
 
+def _arc_length_steps(lengths, K):
+    """Positions 0 .. K of the vertices of a polyline of edge lengths
+    ``lengths``, proportional to arc length (evenly spread if its length is 0)."""
+    cum = np.concatenate([[0.0], np.cumsum(lengths)])
+    if cum[-1] > 0:
+        return K * cum / cum[-1]
+    return K * np.linspace(0.0, 1.0, len(cum))
+
+
 def map_cut_to_square(V, F, J, size):
     """Place the boundary of a cut surface on the square so that seams match at the samples.
 
@@ -703,12 +712,9 @@ def map_cut_to_square(V, F, J, size):
         lo, hi = start[i], stop[i]
         t = twin[i]
         if t < 0 or t > i:  # canonical side: arc length
-            cum = np.concatenate([[0.0], np.cumsum(edge_len[lo:hi])])
-            local = K[i] * cum / cum[-1] if cum[-1] > 0 else K[i] * np.linspace(0, 1, hi - lo + 1)
+            local = _arc_length_steps(edge_len[lo:hi], K[i])
         else:  # mirror of its twin, exactly
-            cum = np.concatenate([[0.0], np.cumsum(edge_len[start[t] : stop[t]])])
-            local_t = K[t] * cum / cum[-1] if cum[-1] > 0 else K[t] * np.linspace(0, 1, stop[t] - start[t] + 1)
-            local = K[i] - local_t[::-1]
+            local = K[i] - _arc_length_steps(edge_len[start[t] : stop[t]], K[t])[::-1]
         tau[lo:hi] = tau0[i] + local[:-1]
     Z = _perimeter_point(tau, s)
     pairs = []
