@@ -920,8 +920,10 @@ def remesh_geometry_image(V, F, size, *, clamp=1e-2, augment=8, stretch_iteratio
     ------
     ValueError
         A mesh in several components (remesh each), a non-manifold mesh
-        (from :func:`nt_toolbox.cut_to_disk`), or a size too small for the
-        cut.
+        (from :func:`nt_toolbox.cut_to_disk`), a size too small for the
+        cut, or a negative ``augment`` or ``stretch_iterations``.
+    TypeError
+        ``size``, ``augment`` or ``stretch_iterations`` not an integer.
 
     References
     ----------
@@ -946,6 +948,11 @@ def remesh_geometry_image(V, F, size, *, clamp=1e-2, augment=8, stretch_iteratio
     from .topology import edges
 
     return_image = check_bool(return_image, "return_image")
+    for name, value in (("augment", augment), ("stretch_iterations", stretch_iterations)):
+        if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+            raise TypeError(f"{name} must be a non-negative integer; got {type(value).__name__}")
+        if value < 0:
+            raise ValueError(f"{name} must be a non-negative integer; got {value}")
     V = as_vertices(V)
     F = as_faces(F, len(V))
     size = _check_size(size)

@@ -475,3 +475,27 @@ def test_cli_geometry_image_of_a_closed_surface(tmp_path):
     Vg, Fg = nt.read_mesh(tmp_path / "out" / "g2_remesh.off")
     assert nt.boundary_loops(Fg) == [] and nt.euler_characteristic(Fg) == -2
     assert np.load(tmp_path / "out" / "g2_geometry_image.npy").shape == (33, 33, 3)
+
+
+def test_remesh_keeps_the_holes_of_an_open_surface():
+    """pig (7 holes): the remesh keeps 7 boundary loops and its Euler
+    characteristic; only the cut is welded."""
+    V, F = _closed_dataset("pig")
+    Vg, Fg = nt.remesh_geometry_image(V, F, 129)
+    assert len(nt.boundary_loops(Fg)) == 7
+    assert nt.euler_characteristic(Fg) == nt.euler_characteristic(F) == -5
+    d = nt.surface_distance(V, F, Vg, Fg, samples=5000)
+    assert d["rms"] < 0.005 * _diagonal(V, F)
+
+
+def test_remesh_option_errors():
+    V, F = _tori(2, resolution=0.15)
+    with pytest.raises(ValueError, match="augment must be"):
+        nt.remesh_geometry_image(V, F, 33, augment=-1)
+    with pytest.raises(TypeError, match="stretch_iterations must be"):
+        nt.remesh_geometry_image(V, F, 33, stretch_iterations=1.5)
+    with pytest.raises(TypeError, match="return_image"):
+        nt.remesh_geometry_image(V, F, 33, return_image="yes")
+    with pytest.raises(ValueError, match="non-manifold vertex"):
+        Vb = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [-1, 0, 0], [0, -1, 0]])
+        nt.remesh_geometry_image(Vb, np.array([[0, 1, 2], [0, 3, 4]]), 33)
