@@ -253,7 +253,7 @@ def _cut_graph(V, F, loops, trials=8):
     # it: the roots of the trials are spread over each component (farthest
     # point sampling by edge length), and each component keeps its shortest
     # cut. A sphere or a disk has nothing to choose.
-    simple = (chi[labels] == 2 - n_holes[labels]) & (n_holes[labels] <= 1)
+    simple = (chi[labels] == 2) & (n_holes[labels] <= 1)  # chi of the filled surface: 2 - 2 g
     n_trials = 1 if simple.all() else trials
     best = np.full(N, np.inf)
     keep = np.zeros(len(Eall), dtype=bool)
