@@ -15,6 +15,7 @@ matplotlib nor ipywidgets.
 
 from .boundary import map_to_circle, map_to_polygon, map_to_square
 from .checks import MeshProblem, MeshReport, check_mesh, remove_unreferenced
+from .cut import cut_graph, cut_to_disk
 from .datasets import (
     dataset_names,
     load_mesh,
@@ -30,7 +31,9 @@ from .geometry_image import (
     geometry_image,
     geometry_image_error,
     grid_faces,
+    map_cut_to_square,
     mesh_from_geometry_image,
+    remesh_geometry_image,
     surface_distance,
     vertex_normals,
 )
@@ -71,6 +74,8 @@ __all__ = [
     "MeshReport",
     "MeshProblem",
     "remove_unreferenced",
+    "cut_to_disk",
+    "cut_graph",
     "cotangent_weights",
     "laplacian",
     "DegenerateFaceWarning",
@@ -113,6 +118,8 @@ __all__ = [
     "geometry_image_error",
     "grid_faces",
     "vertex_normals",
+    "map_cut_to_square",
+    "remesh_geometry_image",
     *sorted(_PLOTTING),
     *sorted(_WIDGETS),
 ]
