@@ -33,7 +33,6 @@ import json
 import os
 import sys
 import time
-import warnings
 from pathlib import Path
 
 import numpy as np
@@ -44,8 +43,13 @@ PROG = "nt-param"
 DEFAULT_MESH = "nefertiti"
 
 
-class CLIError(Exception):
-    """A failure to report in one line, without a traceback."""
+class CLIError(ValueError):
+    """A failure to report in one line, without a traceback (exit status 1)."""
+
+
+class OptionError(CLIError):
+    """Options that cannot run: found before anything is read or written
+    (exit status 2)."""
 
 
 # --------------------------------------------------------------------------
@@ -210,6 +214,16 @@ def _positive_int(text):
     return value
 
 
+def _jobs(text):
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a positive integer; got {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"expected an integer >= 1; got {value}")
+    return value
+
+
 def _float(text):
     try:
         value = float(text)
@@ -244,8 +258,8 @@ def build_parser():
     p = _Parser(
         prog=PROG,
         description=(
-            "Parameterize a disk-topology triangle mesh onto the plane and write the\n"
-            "textured mesh (OBJ + MTL + PNG), a picture of the parameter domain, the\n"
+            "Parameterize disk-topology triangle meshes onto the plane and write, for each,\n"
+            "the textured mesh (OBJ + MTL + PNG), a picture of the parameter domain, the\n"
             "distortion summary (JSON) and, optionally, a geometry image."
         ),
         epilog=(
@@ -254,23 +268,29 @@ def build_parser():
             "  NAME_uv.png                     the parameter domain over the texture\n"
             "  NAME_distortion.json            options, sizes, timings, distortion summary\n"
             "  NAME_geometry_image.npy, .png   with --geometry-image\n"
-            "  NAME_render.png                 with --render\n\n"
+            "  NAME_render.png                 with --render\n"
+            "  summary.csv                     one row per MESH: status, time, sizes, message\n"
+            "A folder's meshes keep their subfolders in OUTDIR. A second run skips the\n"
+            "meshes whose outputs are up to date (same input file, same options).\n\n"
             "examples:\n"
             f"  {PROG} -o out              # the tour's Nefertiti, square, astronaut texture\n"
             f"  {PROG} mannequin -o out --boundary circle --texture checkerboard\n"
-            f"  {PROG} my_mesh.off -o out --geometry-image 64 --render\n\n"
+            f"  {PROG} my_mesh.off -o out --geometry-image 64 --render\n"
+            f"  {PROG} scans/ more.obj -o out --jobs 2    # every mesh of a folder, 2 at a time\n\n"
             "Dataset meshes are found in $NT_TOOLBOX_DATA, then in the user cache, then\n"
             "downloaded from a pinned URL (SHA-256 checked). Exit status: 0 on success,\n"
-            "1 when the run fails, 2 for bad options."
+            "1 when a mesh fails (every other one is still done), 2 for bad options,\n"
+            "130 when interrupted (run the same command again to resume)."
         ),
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    p.add_argument("mesh", nargs="?", default=DEFAULT_MESH, metavar="MESH",
-                   help=f"an OFF or OBJ file, or a dataset name ({meshes}); default: {DEFAULT_MESH}")
+    p.add_argument("mesh", nargs="*", default=[DEFAULT_MESH], metavar="MESH",
+                   help=f"one or more OFF or OBJ files, folders (their .off and .obj files, "
+                   f"recursively) or dataset names ({meshes}); default: {DEFAULT_MESH}")
     p.add_argument("-o", "--output", required=True, metavar="OUTDIR",
                    help="folder for the results (created if missing)")
     p.add_argument("--name", default=None,
-                   help="stem of the files written (default: the mesh's name)")
+                   help="stem of the files written, for a single MESH (default: the mesh's name)")
     free = [k for k, v in METHODS.items() if not v[2]]
     free_note = (f" Not for {', '.join(free)} (free boundary)." if free else "")
     p.add_argument("--method", choices=list(METHODS), default="harmonic",
@@ -300,8 +320,18 @@ def build_parser():
                    "reconstruction error (needs --boundary square)")
     p.add_argument("--render", action="store_true",
                    help="also write a picture of the textured mesh (NAME_render.png)")
+    p.add_argument("-j", "--jobs", type=_jobs, default=None, metavar="N",
+                   help="meshes parameterized at once, each in its own process (default: 1 "
+                   "for one mesh, the number of cores for several)")
+    p.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                   help="run on the Dask cluster whose scheduler is at ADDRESS "
+                   "(tcp://host:8786; needs the [dask] extra); its workers must see the "
+                   "inputs and OUTDIR at the same paths")
+    p.add_argument("--force", action="store_true",
+                   help="redo the meshes whose outputs are up to date (same input file and "
+                   "options), which are skipped otherwise")
     p.add_argument("-q", "--quiet", action="store_true",
-                   help="no progress messages on stderr")
+                   help="no progress messages on stderr (warnings and errors still print)")
     p.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
     return p
 
@@ -359,26 +389,25 @@ def _output_name(args):
     return "".join("_" if ch.isspace() else ch for ch in stem)
 
 
-def _check_paths(args):
-    """Bad --name, OUTDIR, or outputs that would replace an input file.
-
-    With ``-o`` the mesh's own folder, ``NAME.obj`` is the mesh itself
-    (``NAME`` defaults to its stem): the run would overwrite its input.
-    """
-    name = args.name
+def _check_name(name):
+    """A --name that is a file stem: no folders, no whitespace."""
     if name is not None and (not name or name in (".", "..") or os.sep in name
                              or (os.altsep and os.altsep in name)):
         raise CLIError(f"--name must be a file stem without folders; got {name!r}")
     if name is not None and any(ch.isspace() for ch in name):
         raise CLIError(f"--name must have no whitespace (OBJ's mtllib line separates names "
                        f"by spaces); got {name!r}")
-    out = Path(args.output)
+
+
+def _check_outdir(out):
+    """An OUTDIR that is, or can be made, a writable folder: found now, not
+    after the whole run."""
+    out = Path(out)
     if out.exists() and not out.is_dir():
         raise CLIError(f"OUTDIR {out} exists and is not a folder")
     if out.is_symlink() and not out.exists():
         raise CLIError(f"OUTDIR {out} is a broken symbolic link")
-    # the first folder that exists on the way must take new files: found
-    # now, not after the whole run
+    # the first folder that exists on the way must take new files
     ancestor = out
     while not ancestor.exists() and ancestor != ancestor.parent:
         ancestor = ancestor.parent
@@ -386,19 +415,42 @@ def _check_paths(args):
         raise CLIError(f"OUTDIR {out} cannot be made: {ancestor} is a file, not a folder")
     if ancestor.is_dir() and not os.access(ancestor, os.W_OK | os.X_OK):
         raise CLIError(f"OUTDIR {out}: the folder {ancestor} is not writable")
-    inputs = [Path(p) for p in (args.mesh, args.texture) if Path(p).is_file()]
+
+
+def _output_files(args):
+    """The files that the run of one mesh writes, for the options given."""
     stem = _output_name(args)
-    written = [p for p in _OUTPUTS  # the outputs of this run only
-               if ("geometry_image" not in p or args.geometry_image is not None)
-               and ("render" not in p or args.render)]
-    for pattern in written:
-        target = out / pattern.format(stem)
-        for source in inputs:
-            if target.exists() and os.path.samefile(target, source):
-                raise CLIError(
-                    f"the output {target} would replace the input {source}: choose "
-                    "another OUTDIR (-o) or --name"
-                )
+    return [Path(args.output) / p.format(stem) for p in _OUTPUTS
+            if ("geometry_image" not in p or args.geometry_image is not None)
+            and ("render" not in p or args.render)]
+
+
+def _file_ids(paths):
+    """``{(device, inode): path}`` of the files among ``paths`` (links count
+    as their target)."""
+    ids = {}
+    for path in paths:
+        with contextlib.suppress(OSError):
+            st = os.stat(path)
+            ids.setdefault((st.st_dev, st.st_ino), Path(path))
+    return ids
+
+
+def _check_outputs(targets, inputs):
+    """Refuse an output that is an input file: with ``-o`` the mesh's own
+    folder, ``NAME.obj`` is the mesh itself (``NAME`` defaults to its stem).
+
+    ``inputs`` is :func:`_file_ids` of the files read.
+    """
+    for target in targets:
+        try:
+            st = os.stat(target)
+        except OSError:
+            continue
+        source = inputs.get((st.st_dev, st.st_ino))
+        if source is not None:
+            raise CLIError(f"the output {target} would replace the input {source}: choose "
+                           "another OUTDIR (-o) or --name")
 
 
 def _load_mesh(spec):
@@ -510,18 +562,43 @@ def _figure_png(draw, size_inches=(6, 6), dpi=100):
     return encode_png(rgb)
 
 
-def _run(args, progress):
-    """The run itself, for options already checked by :func:`_resolve`."""
-    from .export import _textured_obj_items, encode_png
-    from .mesh_io import atomic_write_files
-    from .topology import boundary_loop
+class _Files:
+    """The files of one mesh, staged in memory and written together at the end.
 
-    out = Path(args.output)
-    name = _output_name(args)
-    texture = _load_texture(args.texture)  # fail early, before the long steps
+    A run that fails, even while writing, leaves the files of a previous run
+    as they were (:func:`nt_toolbox.mesh_io.atomic_write_files`).
+    """
+
+    def __init__(self, folder, name):
+        self.folder, self.name = Path(folder), name
+        self.staged = []  # [(path, bytes)], in the order of writing
+        self.written = {}  # what the report lists: {key: path}
+
+    def path(self, suffix):
+        return self.folder / f"{self.name}{suffix}"
+
+    def add(self, key, suffix, data):
+        self.staged.append((self.path(suffix), data))
+        self.written[key] = str(self.path(suffix))
+
+    def write(self):
+        from .mesh_io import atomic_write_files
+
+        self.folder.mkdir(parents=True, exist_ok=True)
+        atomic_write_files(self.staged)
+
+
+def _read(args, progress):
     with progress.step("read", f"reading {args.mesh}"):
         V, F = _load_mesh(args.mesh)
     progress.say(f"{len(V)} vertices, {len(F)} faces")
+    return V, F
+
+
+def _map(V, F, args, progress):
+    """The boundary loop ``B``, the raw map ``UV`` of the method and the info
+    of :func:`nt_toolbox.parameterize`."""
+    from .topology import boundary_loop
 
     what = args.method + (f", {args.weights} weights" if args.weights else "")
     what += f", {args.boundary}" if args.boundary else ", free boundary"
@@ -530,32 +607,71 @@ def _run(args, progress):
         UV, info = _parameterize(V, F, B, args)
     if info.get("fallback"):
         progress.say(f"{info['flips_before_fallback']} flipped triangles: fell back to mean-value weights")
-    UVt = _texture_coordinates(UV, args.boundary)
+    return B, UV, info
 
+
+def _measure(V, F, UV, progress):
     with progress.step("distortion", "distortion"):
-        summary = _distortion_summary(V, F, UV)
+        return _distortion_summary(V, F, UV)
 
-    # Every file is staged here and written at the end, all together: a run
-    # that fails leaves the files of a previous run as they were.
-    staged = []
-    written = {}
-    with progress.step("write", f"encoding {name}.obj, .mtl, .png"):
-        items, files = _textured_obj_items(out / f"{name}.obj", V, F, UVt, texture)
-        staged += items
-        written.update({k: str(v) for k, v in files.items()})
 
-    with progress.step("plot", f"drawing {name}_uv.png"):
-        from .plotting import plot_parameterization
+def _stage_textured_obj(files, V, F, UVt, texture, progress):
+    from .export import _textured_obj_items
 
-        def draw(fig):
-            ax = fig.add_axes((0.02, 0.02, 0.96, 0.96))
-            plot_parameterization(UVt, F, ax=ax, texture=texture, boundary=B,
-                                  linewidth=0.4, color=(0.1, 0.3, 0.9, 0.8))
+    with progress.step("write", f"encoding {files.name}.obj, .mtl, .png"):
+        items, paths = _textured_obj_items(files.path(".obj"), V, F, UVt, texture)
+        files.staged += items
+        files.written.update({k: str(v) for k, v in paths.items()})
 
-        staged.append((out / f"{name}_uv.png", _figure_png(draw)))
-        written["domain"] = str(out / f"{name}_uv.png")
 
-    report = {
+def _stage_domain(files, F, UVt, B, texture, progress):
+    """NAME_uv.png: the parameter domain, the mesh drawn over the texture."""
+    from .plotting import plot_parameterization
+
+    def draw(fig):
+        ax = fig.add_axes((0.02, 0.02, 0.96, 0.96))
+        plot_parameterization(UVt, F, ax=ax, texture=texture, boundary=B,
+                              linewidth=0.4, color=(0.1, 0.3, 0.9, 0.8))
+
+    with progress.step("plot", f"drawing {files.name}_uv.png"):
+        files.add("domain", "_uv.png", _figure_png(draw))
+
+
+def _stage_geometry_image(files, V, F, UV, size, progress):
+    """NAME_geometry_image.npy and .png; returns the reconstruction error."""
+    from .export import encode_png
+    from .geometry_image import geometry_image, mesh_from_geometry_image, surface_distance
+
+    with progress.step("geometry_image", f"geometry image {size} x {size}"):
+        G = geometry_image(V, F, UV, size)
+        buf = io.BytesIO()
+        np.save(buf, G)
+        files.add("geometry_image", "_geometry_image.npy", buf.getvalue())
+        lo, hi = G.reshape(-1, 3).min(0), G.reshape(-1, 3).max(0)
+        rgb = (G - lo) / np.where(hi > lo, hi - lo, 1.0)
+        files.add("geometry_image_png", "_geometry_image.png", encode_png(np.clip(rgb, 0, 1)))
+    with progress.step("geometry_image_error", "geometry image reconstruction error"):
+        d = surface_distance(V, F, *mesh_from_geometry_image(G))
+    return {
+        "size": size,
+        "hausdorff": d["hausdorff"],
+        "rms": d["rms"],
+        "bounding_box_diagonal": float(np.linalg.norm(V.max(0) - V.min(0))),
+    }
+
+
+def _stage_render(files, V, F, UVt, texture, progress):
+    from .export import encode_png
+    from .plotting import render_textured_mesh
+
+    with progress.step("render", f"rendering {files.name}_render.png"):
+        img = render_textured_mesh(V, F, UVt, texture, size=600)
+        files.add("render", "_render.png", encode_png(img))
+
+
+def _report(args, V, F, B, info, summary):
+    """What NAME_distortion.json holds, but for the files and the timings."""
+    return {
         "mesh": args.mesh,
         "vertices": len(V),
         "faces": len(F),
@@ -574,50 +690,56 @@ def _run(args, progress):
         "distortion": summary,
     }
 
-    if args.geometry_image is not None:
-        from .geometry_image import geometry_image, mesh_from_geometry_image, surface_distance
 
-        size = args.geometry_image
-        with progress.step("geometry_image", f"geometry image {size} x {size}"):
-            G = geometry_image(V, F, UV, size)
-            buf = io.BytesIO()
-            np.save(buf, G)
-            staged.append((out / f"{name}_geometry_image.npy", buf.getvalue()))
-            lo, hi = G.reshape(-1, 3).min(0), G.reshape(-1, 3).max(0)
-            rgb = (G - lo) / np.where(hi > lo, hi - lo, 1.0)
-            staged.append((out / f"{name}_geometry_image.png", encode_png(np.clip(rgb, 0, 1))))
-            written["geometry_image"] = str(out / f"{name}_geometry_image.npy")
-            written["geometry_image_png"] = str(out / f"{name}_geometry_image.png")
-        with progress.step("geometry_image_error", "geometry image reconstruction error"):
-            d = surface_distance(V, F, *mesh_from_geometry_image(G))
-        report["geometry_image"] = {
-            "size": size,
-            "hausdorff": d["hausdorff"],
-            "rms": d["rms"],
-            "bounding_box_diagonal": float(np.linalg.norm(V.max(0) - V.min(0))),
-        }
-
-    if args.render:
-        with progress.step("render", f"rendering {name}_render.png"):
-            from .plotting import render_textured_mesh
-
-            img = render_textured_mesh(V, F, UVt, texture, size=600)
-            staged.append((out / f"{name}_render.png", encode_png(img)))
-            written["render"] = str(out / f"{name}_render.png")
-
-    written["report"] = str(out / f"{name}_distortion.json")
-    report["files"] = written
+def _stage_report(files, report, progress):
+    files.written["report"] = str(files.path("_distortion.json"))
+    report["files"] = files.written
     report["seconds"] = progress.timings
     text = json.dumps(_jsonable(report), indent=2, allow_nan=False)
-    staged.append((out / f"{name}_distortion.json", (text + "\n").encode("utf-8")))
-    with progress.step("save", f"writing {len(staged)} files to {out}"):
-        out.mkdir(parents=True, exist_ok=True)
-        atomic_write_files(staged)
+    files.staged.append((files.path("_distortion.json"), (text + "\n").encode("utf-8")))
+
+
+def _run(args, progress):
+    """One mesh, for options already checked by :func:`_resolve`: read,
+    parameterize, measure, stage every file, write them all together.
+
+    ``args.mesh`` is one file or dataset name. Returns the report (the
+    content of ``NAME_distortion.json``).
+    """
+    texture = _load_texture(args.texture)  # fail early, before the long steps
+    V, F = _read(args, progress)
+    B, UV, info = _map(V, F, args, progress)
+    UVt = _texture_coordinates(UV, args.boundary)
+    summary = _measure(V, F, UV, progress)
+
+    files = _Files(args.output, _output_name(args))
+    _stage_textured_obj(files, V, F, UVt, texture, progress)
+    _stage_domain(files, F, UVt, B, texture, progress)
+    report = _report(args, V, F, B, info, summary)
+    if args.geometry_image is not None:
+        report["geometry_image"] = _stage_geometry_image(files, V, F, UV, args.geometry_image,
+                                                         progress)
+    if args.render:
+        _stage_render(files, V, F, UVt, texture, progress)
+    _stage_report(files, report, progress)
+
+    with progress.step("save", f"writing {len(files.staged)} files to {files.folder}"):
+        files.write()
     progress.say(
-        f"wrote {len(written)} files to {out} "
+        f"wrote {len(files.written)} files to {files.folder} "
         f"({info['flips']} flipped or collapsed of {summary['faces']} faces)"
     )
     return report
+
+
+def _error_message(exc):
+    """The one line printed after ``nt-param: error:``: the first line of the
+    message, with the kind of error for the unexpected ones (MemoryError,
+    an image library's own)."""
+    text = str(exc).strip().splitlines()
+    if isinstance(exc, (ValueError, TypeError, OSError, RuntimeError)):
+        return text[0] if text else type(exc).__name__
+    return type(exc).__name__ + (f": {text[0]}" if text else "")
 
 
 @contextlib.contextmanager
@@ -640,6 +762,9 @@ def _downloads_unlogged():
 def main(argv=None, *, stderr=None):
     """Run ``nt-param`` with the arguments ``argv`` (default: ``sys.argv[1:]``).
 
+    The command line of :func:`nt_toolbox.parameterize_many`: the options
+    parsed here are its keywords.
+
     Parameters
     ----------
     argv : list of str, optional
@@ -649,47 +774,40 @@ def main(argv=None, *, stderr=None):
     Returns
     -------
     int
-        0 on success, 1 when the run fails, 2 for bad options (0 for
-        ``--help`` and ``--version``).
+        0 when every mesh is done or up to date, 1 when one fails (or none
+        can start: a missing file, a scheduler that does not answer), 2 for
+        bad options, 130 when interrupted (0 for ``--help`` and ``--version``).
     """
+    from .batch import parameterize_many
+
     stream = stderr if stderr is not None else sys.stderr
     parser = build_parser()
     try:
-        import contextlib
-
         with contextlib.redirect_stderr(stream):  # argparse's errors go where ours do
             args = parser.parse_args(argv)
     except SystemExit as exc:  # --help, --version, bad options
         return int(exc.code or 0)
+    options = {k: v for k, v in vars(args).items()
+               if k not in ("mesh", "output", "jobs", "scheduler", "force", "quiet")}
     try:
-        _resolve(args)  # options that do not go together are bad options too
-        _check_paths(args)
-    except CLIError as exc:
+        records = parameterize_many(args.mesh, args.output, jobs=args.jobs,
+                                    client=args.scheduler, force=args.force,
+                                    progress=False if args.quiet else stream, **options)
+    except OptionError as exc:  # options that do not go together, bad paths
         print(f"{PROG}: error: {exc} (see {PROG} --help)", file=stream, flush=True)
         return 2
-    progress = _Progress(args.quiet, stream)
-    try:
-        with warnings.catch_warnings(record=True) as caught:
-            warnings.simplefilter("always")
-            try:
-                with _downloads_unlogged():
-                    _run(args, progress)
-            finally:
-                # one line per warning (degenerate faces, ...), even with --quiet
-                for w in caught:
-                    text = str(w.message).strip().splitlines()
-                    print(f"{PROG}: warning: {text[0] if text else w.category.__name__}",
-                          file=stream, flush=True)
-    except (CLIError, ValueError, TypeError, OSError, RuntimeError) as exc:
-        text = str(exc).strip().splitlines()
-        print(f"{PROG}: error: {text[0] if text else type(exc).__name__}", file=stream, flush=True)
-        return 1
-    except Exception as exc:  # anything else (MemoryError, an image library's own errors)
-        text = str(exc).strip().splitlines()
-        print(f"{PROG}: error: {type(exc).__name__}" + (f": {text[0]}" if text else ""),
-              file=stream, flush=True)
-        return 1
     except KeyboardInterrupt:
-        print(f"{PROG}: interrupted", file=stream, flush=True)
+        print(f"{PROG}: interrupted; the same command resumes", file=stream, flush=True)
         return 130
-    return 0
+    except Exception as exc:  # nothing could start: said in one line
+        print(f"{PROG}: error: {_error_message(exc)}", file=stream, flush=True)
+        return 1
+    if args.quiet:  # the warnings and errors, which --quiet keeps
+        several = len(records) > 1
+        for r in records:
+            who = f"{r.input}: " if several else ""
+            for w in r.warnings:
+                print(f"{PROG}: warning: {who}{w}", file=stream, flush=True)
+            if r.status == "error":
+                print(f"{PROG}: error: {who}{r.message}", file=stream, flush=True)
+    return 1 if any(r.status == "error" for r in records) else 0

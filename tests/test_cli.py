@@ -1,6 +1,9 @@
-"""Tests of the command line (nt_toolbox.cli): every option in-process through
-main(argv), and one run as a subprocess. Files are written only under tmp_path."""
+"""Tests of the command line (nt_toolbox.cli) on one mesh: every option
+in-process through main(argv), and one run as a subprocess. Files are written
+only under tmp_path. Many meshes (folders, --jobs, --scheduler, resuming) are
+tested in test_batch.py."""
 
+import csv
 import io
 import json
 import os
@@ -10,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from _meshes import grid_disk
 
 import nt_toolbox as nt
 from nt_toolbox import cli
@@ -19,16 +23,18 @@ from nt_toolbox.cli import main
 @pytest.fixture(scope="module")
 def small_mesh(tmp_path_factory):
     """A small disk (a bumpy 6 x 6 grid) written as OFF: fast to parameterize."""
-    from nt_toolbox.geometry_image import grid_faces
-
-    k = 6
-    u = np.linspace(0, 1, k)
-    x, y = np.meshgrid(u, u)
-    z = 0.2 * np.sin(3 * x) * np.cos(2 * y)
-    V = np.column_stack([x.ravel(), y.ravel(), z.ravel()])
+    V, F = grid_disk(6, z=lambda x, y: 0.2 * np.sin(3 * x) * np.cos(2 * y))
     path = tmp_path_factory.mktemp("mesh") / "bump.off"
-    nt.write_mesh(path, V, grid_faces(k, k))
+    nt.write_mesh(path, V, F)
     return path
+
+
+def outputs(outdir):
+    """{relative path: bytes} of every file under outdir but summary.csv (the
+    table of the last run, rewritten by each run)."""
+    outdir = Path(outdir)
+    return {str(q.relative_to(outdir)): q.read_bytes() for q in sorted(outdir.rglob("*"))
+            if q.is_file() and q.name != "summary.csv"}
 
 
 def run(argv):
@@ -55,8 +61,9 @@ def test_default_run_on_nefertiti(tmp_path):
     code, err = run(["-o", tmp_path])
     assert code == 0, err
     names = sorted(p.name for p in tmp_path.iterdir())
-    assert names == ["nefertiti.mtl", "nefertiti.obj", "nefertiti.png",
-                     "nefertiti_distortion.json", "nefertiti_uv.png"]
+    assert names == [".nt-param", "nefertiti.mtl", "nefertiti.obj", "nefertiti.png",
+                     "nefertiti_distortion.json", "nefertiti_uv.png", "summary.csv"]
+    assert [p.name for p in (tmp_path / ".nt-param").iterdir()] == ["nefertiti.json"]
     V, F, UV = nt.read_mesh(tmp_path / "nefertiti.obj", return_uv=True)
     V0, F0 = nt.load_mesh("nefertiti")
     np.testing.assert_array_equal(V, V0)
@@ -266,18 +273,21 @@ def test_bad_options_exit_2(tmp_path, capsys, argv, match):
 
 
 @pytest.mark.parametrize(
-    "argv, match",
+    "argv, match, started",
     [
-        (["pig", "-o", "{tmp}"], "the mesh is not a disk: it has 7 boundary loops"),
-        (["mushroom", "-o", "{tmp}"], "the mesh is not a disk"),
-        (["nosuchmesh", "-o", "{tmp}"], "MESH 'nosuchmesh' is neither a file nor a dataset name"),
-        (["missing.off", "-o", "{tmp}"], "no mesh file at missing.off"),
-        (["{mesh}", "-o", "{tmp}", "--texture", "nosuch"], "--texture 'nosuch' is neither an image file"),
-        (["{mesh}", "-o", "{tmp}", "--texture", "{bad_image}"], "cannot read the texture image"),
-        (["{bad_mesh}", "-o", "{tmp}"], "line 2"),
+        (["pig", "-o", "{tmp}"], "the mesh is not a disk: it has 7 boundary loops", True),
+        (["mushroom", "-o", "{tmp}"], "the mesh is not a disk", True),
+        (["nosuchmesh", "-o", "{tmp}"], "MESH 'nosuchmesh' is neither a file", False),
+        (["missing.off", "-o", "{tmp}"], "no mesh file at missing.off", False),
+        (["{mesh}", "-o", "{tmp}", "--texture", "nosuch"], "--texture 'nosuch' is neither an image file",
+         False),
+        (["{mesh}", "-o", "{tmp}", "--texture", "{bad_image}"], "cannot read the texture image", False),
+        (["{bad_mesh}", "-o", "{tmp}"], "line 2", True),
     ],
 )
-def test_errors_exit_1_with_one_line(tmp_path, small_mesh, argv, match):
+def test_errors_exit_1_with_one_line(tmp_path, small_mesh, argv, match, started):
+    """A missing input or an unreadable texture stops the command before it
+    starts; a mesh that fails leaves only its error row in summary.csv."""
     (tmp_path / "afile").write_text("x")
     (tmp_path / "bad.png").write_text("not a png")
     (tmp_path / "bad.off").write_text("OFF\n3 1\n0 0 0\n")
@@ -287,7 +297,13 @@ def test_errors_exit_1_with_one_line(tmp_path, small_mesh, argv, match):
     assert code == 1
     lines = err.splitlines()
     assert lines[-1].startswith("nt-param: error: ") and match in lines[-1]
-    assert not (tmp_path / "out").exists()  # nothing written on failure
+    if not started:
+        assert not (tmp_path / "out").exists()
+        return
+    assert outputs(tmp_path / "out") == {}  # no mesh file, no manifest
+    with open(tmp_path / "out" / "summary.csv", newline="") as fh:
+        (row,) = csv.DictReader(fh)
+    assert row["status"] == "error" and lines[-1] == f"nt-param: error: {row['message']}"
 
 
 @pytest.mark.parametrize(
@@ -326,7 +342,7 @@ def test_a_failed_run_leaves_the_previous_files(tmp_path, small_mesh, monkeypatc
 
     out = tmp_path / "out"
     assert run([small_mesh, "-o", out, "-q"])[0] == 0
-    before = {q.name: q.read_bytes() for q in out.iterdir()}
+    before = outputs(out)
     calls = []
     real = os.fsync
 
@@ -339,7 +355,9 @@ def test_a_failed_run_leaves_the_previous_files(tmp_path, small_mesh, monkeypatc
     monkeypatch.setattr(mesh_io.os, "fsync", full_disk)
     code, err = run([small_mesh, "-o", out, "-q", "--method", "tutte"])
     assert code == 1 and "No space left on device" in err
-    assert {q.name: q.read_bytes() for q in out.iterdir()} == before  # no temporaries either
+    assert outputs(out) == before  # no temporaries either, and the manifest still holds
+    assert run([small_mesh, "-o", out])[1] == (
+        f"nt-param: {small_mesh}: up to date (same input file and options); --force redoes it\n")
 
 
 def test_any_failure_is_one_line(tmp_path, small_mesh, monkeypatch):
@@ -493,3 +511,70 @@ def test_only_the_outputs_of_this_run_are_checked_against_the_inputs(tmp_path):
     assert code == 0, err
     code, err = run(["nefertiti", "-o", out, "-q", "--texture", render, "--render"])
     assert code == 2 and "would replace the input" in err
+
+
+@pytest.mark.parametrize("cli_name, weights", [("uniform", nt.uniform_weights),
+                                               ("mean-value", nt.mean_value_weights),
+                                               ("intrinsic-delaunay", nt.intrinsic_delaunay_cotangent_weights)])
+def test_every_weight_is_the_one_used(tmp_path, small_mesh, cli_name, weights):
+    """The map solved is the harmonic map of the weights asked for, not only
+    the weights named in the report."""
+    assert run([small_mesh, "-o", tmp_path, "--weights", cli_name, "-q"])[0] == 0
+    V, F, UV = nt.read_mesh(tmp_path / "bump.obj", return_uv=True)
+    B = nt.boundary_loop(F)
+    W = weights(F, n=len(V)) if weights is nt.uniform_weights else weights(V, F)
+    expected = nt.harmonic_map(nt.laplacian(W), B, nt.map_to_square(V, B))
+    np.testing.assert_allclose(UV, expected, atol=1e-12)
+
+
+def _grid_file(tmp_path, name="grid.off"):
+    """A 4 x 4 grid whose corner vertices 3 and 12 are in one triangle each:
+    --shift 1 puts such a triangle's three vertices on one side of the square."""
+    V, F = grid_disk(4, z=lambda x, y: 0.9 * x * y)
+    path = tmp_path / name
+    nt.write_mesh(path, V, F)
+    return path
+
+
+@pytest.mark.parametrize("weights", ["uniform", "mean-value", "cotan-clamped"])
+def test_advice_for_positive_weights_on_the_square(tmp_path, weights):
+    """Positive weights cannot help a triangle whose vertices are on one side
+    of the square: the advice is the circle, not the fallback."""
+    code, err = run([_grid_file(tmp_path), "-o", tmp_path / "out", "-q", "--shift", "1",
+                     "--on-flip", "raise", "--weights", weights])
+    assert code == 1
+    assert "use --boundary circle" in err
+    assert "--on-flip fallback" not in err
+
+
+def test_argparse_errors_go_to_the_given_stream(capsys):
+    code, err = run(["nefertiti", "--method", "foo", "-o", "x"])
+    assert code == 2 and "invalid choice: 'foo'" in err
+    assert capsys.readouterr().err == ""
+
+
+def test_a_palette_texture_keeps_its_transparency(tmp_path):
+    from PIL import Image
+
+    rgb = np.zeros((8, 8, 3), np.uint8)
+    rgb[:, 4:] = 255
+    im = Image.fromarray(rgb, "RGB").convert("P")
+    im.save(tmp_path / "tex.png", transparency=im.getpixel((0, 0)))  # black is transparent
+    assert run(["nefertiti", "-o", tmp_path / "out", "-q", "--texture", tmp_path / "tex.png"])[0] == 0
+    with Image.open(tmp_path / "out" / "nefertiti.png") as out:
+        assert out.mode == "RGBA" and out.getpixel((0, 0)) == (0, 0, 0, 0)
+        assert out.getpixel((7, 0)) == (255, 255, 255, 255)
+
+
+def test_whitespace_in_names(tmp_path):
+    """OBJ's mtllib line takes several names separated by spaces: the stem of
+    'grid 4.off' becomes grid_4, and a --name with a space is refused."""
+    path = _grid_file(tmp_path, "grid 4.off")
+    assert run([path, "-o", tmp_path / "out", "-q"])[0] == 0
+    assert (tmp_path / "out" / "grid_4.obj").is_file()
+    assert "mtllib grid_4.mtl" in (tmp_path / "out" / "grid_4.obj").read_text()
+    code, err = run([path, "-o", tmp_path / "out", "-q", "--name", "a b"])
+    assert code == 2 and "--name must have no whitespace" in err
+    V, F = nt.read_mesh(path)
+    with pytest.raises(ValueError, match="without whitespace"):
+        nt.write_textured_obj(tmp_path / "a b.obj", V, F, V[:, :2], np.ones((2, 2)))

@@ -1,0 +1,851 @@
+"""Many meshes: the work of ``nt-param`` over files, folders and datasets.
+
+:func:`parameterize_many` gives every mesh the files that ``nt-param`` writes
+for one (:mod:`nt_toolbox.cli` does the work of one mesh), on this machine
+in a pool of processes or on a Dask cluster, and keeps a table of what was
+done in ``OUTDIR/summary.csv``. It finishes every input whatever fails, and
+a second run skips the meshes whose outputs are up to date.
+
+How a run resumes
+-----------------
+After a mesh's files are written (all together, each through a temporary
+file and a rename), a small manifest is written beside them, last and
+atomically: ``OUTDIR/.nt-param/NAME.json``, with the SHA-256 of the input
+file, of the options (the texture file's bytes and the package version
+included) and of every output. A later run skips the mesh only when all
+three still match, so a changed input, other options, an output deleted or
+cut short, or a run stopped while it replaced the files, are done again
+(the manifest of a previous run then no longer matches its outputs).
+
+Processes
+---------
+Each mesh runs in its own process (``jobs`` at a time), started from a
+forkserver that has imported the package once: the process ends with its
+mesh, so the memory of a large mesh goes back to the system before the
+next one starts, and a process that dies (killed, out of memory) makes one
+error row rather than stopping the batch. ``jobs=1`` runs the meshes one
+after the other in the calling process.
+"""
+
+import argparse
+import contextlib
+import csv
+import dataclasses
+import hashlib
+import io
+import json
+import os
+import pickle
+import signal
+import sys
+import time
+import warnings
+from pathlib import Path
+
+from . import cli
+
+__all__ = ["parameterize_many", "BatchRecord", "SUMMARY_COLUMNS"]
+
+#: The columns of ``OUTDIR/summary.csv``, one row per input.
+SUMMARY_COLUMNS = ("input", "status", "seconds", "vertices", "faces", "method", "flipped",
+                   "conformal_mean", "message", "output")
+
+MESH_SUFFIXES = {".off", ".obj"}
+MANIFESTS = ".nt-param"  # the folder of the manifests, in OUTDIR
+SUMMARY = "summary.csv"
+SCHEDULER_TIMEOUT = 5.0  # seconds to reach a Dask scheduler before failing
+STOP_GRACE = 10.0  # seconds a process gets to clean up after an interrupt
+
+# argparse destinations that are not options of one mesh
+_NOT_OPTIONS = {"mesh", "output", "jobs", "scheduler", "force", "quiet"}
+_UP_TO_DATE = "up to date (same input file and options); --force redoes it"
+_INTERRUPTED = "interrupted before it finished; run again to resume"
+
+
+@dataclasses.dataclass(frozen=True)
+class BatchRecord:
+    """What became of one input of :func:`parameterize_many` (a row of
+    ``summary.csv``).
+
+    Attributes
+    ----------
+    input : str
+        The mesh as given: a file (under its folder for a folder's meshes) or a
+        dataset name.
+    output : str
+        Where its files are, relative to OUTDIR, without the suffixes:
+        ``"sub/scan"`` for ``OUTDIR/sub/scan.obj``, ``scan_uv.png``, ...
+    status : {'ok', 'error', 'skipped'}
+        Done now, failed, or skipped as up to date.
+    seconds : float or None
+        Time of the mesh's run (for a skipped mesh, of the run that made its
+        files).
+    vertices, faces : int or None
+        Sizes of the mesh (None when it could not be read).
+    method : str
+        The ``--method``.
+    flipped : int or None
+        Triangles flipped by the map (``nt.distortion(...).summary()["flipped"]``).
+    conformal_mean : float or None
+        Area-weighted mean of the conformal distortion s1/s2 (1 is conformal).
+    message : str
+        For an error, the message that ``nt-param`` prints for that mesh
+        alone; else the warnings, or why the mesh was skipped.
+    warnings : tuple of str
+        The warnings of the run, one line each.
+    files : dict
+        ``{key: path}`` of the files written (the report's ``"files"``).
+    """
+
+    input: str
+    output: str
+    status: str
+    seconds: float | None = None
+    vertices: int | None = None
+    faces: int | None = None
+    method: str = ""
+    flipped: int | None = None
+    conformal_mean: float | None = None
+    message: str = ""
+    warnings: tuple = ()
+    files: dict = dataclasses.field(default_factory=dict)
+
+    def row(self):
+        """The values of :data:`SUMMARY_COLUMNS`, empty strings for None."""
+        values = dataclasses.asdict(self)
+        values["seconds"] = None if self.seconds is None else round(self.seconds, 4)
+        return ["" if values[c] is None else values[c] for c in SUMMARY_COLUMNS]
+
+
+@dataclasses.dataclass(frozen=True)
+class _Task:
+    """One mesh to do: where it comes from and where its files go."""
+
+    index: int  # its place among the inputs
+    input: str  # as given (BatchRecord.input)
+    spec: str  # what cli._load_mesh reads: a path or a dataset name
+    folder: str  # the folder of its files: OUTDIR or a subfolder
+    stem: str  # NAME of its files
+    output: str  # folder / stem relative to OUTDIR (BatchRecord.output)
+    manifest: str
+    is_file: bool
+    input_sha256: str | None = None
+
+    def absolute(self):
+        """The same task with absolute paths, for a process that may run in
+        another working directory (a forkserver's child, a Dask worker)."""
+        spec = os.path.abspath(self.spec) if self.is_file else self.spec
+        return dataclasses.replace(self, spec=spec, folder=os.path.abspath(self.folder),
+                                   manifest=os.path.abspath(self.manifest))
+
+
+# --------------------------------------------------------------------------
+# The options of one mesh: those of nt-param, parsed by its own parser.
+
+
+def _namespace(options):
+    """``nt-param``'s options as an argparse Namespace, checked as the
+    command checks them (choices, types, options that do not go together).
+
+    The keywords are the command's options with dashes as underscores
+    (``on_flip="fallback"``, ``geometry_image=64``, ``render=True``).
+    """
+    parser = cli.build_parser()
+
+    def refuse(message):
+        raise cli.OptionError(message)
+
+    parser.error = refuse  # the API raises where the command prints and exits
+    defaults = vars(parser.parse_args(["-o", "_"]))
+    known = sorted(set(defaults) - _NOT_OPTIONS)
+    argv = ["-o", "_"]
+    for key, value in options.items():
+        if key not in known:
+            raise TypeError(f"parameterize_many() got an unexpected option {key!r}; "
+                            f"the options are {', '.join(known)}")
+        if value is None:
+            continue
+        flag = "--" + key.replace("_", "-")
+        if defaults[key] is False:  # an on/off option
+            if not isinstance(value, bool):
+                raise TypeError(f"{key} must be True or False; got {value!r}")
+            argv += [flag] if value else []
+        else:
+            argv.append(f"{flag}={os.fspath(value) if isinstance(value, os.PathLike) else value}")
+    args = parser.parse_args(argv)
+    try:
+        cli._resolve(args)
+    except cli.OptionError:
+        raise
+    except cli.CLIError as exc:
+        raise cli.OptionError(str(exc)) from None
+    return args
+
+
+def _options_digest(base):
+    """SHA-256 of what the outputs depend on besides the mesh: the options,
+    the texture file's bytes, the package version."""
+    from . import __version__
+
+    described = {"options": {k: v for k, v in base.items() if k != "name"},
+                 "nt_toolbox": __version__}
+    texture = base.get("texture")
+    if texture is not None and Path(texture).is_file():
+        described["texture_sha256"] = _sha256(texture)
+    text = json.dumps(described, sort_keys=True, default=str)
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()
+
+
+def _sha256(path):
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for chunk in iter(lambda: fh.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()
+
+
+# --------------------------------------------------------------------------
+# Inputs: files, folders, dataset names -> tasks with distinct output names.
+
+
+def _as_inputs(inputs):
+    if isinstance(inputs, (str, bytes, os.PathLike)):
+        inputs = [inputs]
+    try:
+        inputs = [os.fsdecode(i) if isinstance(i, (bytes, os.PathLike)) else i for i in inputs]
+    except TypeError:
+        raise TypeError(f"inputs must be a path, a dataset name or a list of them; got "
+                        f"{type(inputs).__name__}") from None
+    for item in inputs:
+        if not isinstance(item, str):
+            raise TypeError(f"inputs must hold paths or dataset names; got {type(item).__name__}")
+    if not inputs:
+        raise ValueError("inputs is empty: expected mesh files, folders or dataset names")
+    return inputs
+
+
+def _folder_meshes(folder, outdir):
+    """The .off and .obj files under ``folder``, in sorted order of their
+    relative paths; hidden entries and OUTDIR itself are left out (a run
+    with OUTDIR inside the folder must not take its own OBJ outputs)."""
+    skip = os.path.realpath(outdir)
+    found = []
+    for root, dirs, files in os.walk(folder):
+        dirs[:] = sorted(d for d in dirs if not d.startswith(".")
+                         and os.path.realpath(os.path.join(root, d)) != skip)
+        for name in files:
+            if not name.startswith(".") and Path(name).suffix.lower() in MESH_SUFFIXES:
+                found.append(Path(root, name).relative_to(folder))
+    return sorted(found, key=lambda p: p.as_posix())
+
+
+def _stem(name):
+    """OBJ's mtllib line separates names by spaces: whitespace becomes '_'."""
+    return "".join("_" if ch.isspace() else ch for ch in name)
+
+
+def _sources(inputs, outdir):
+    """``[(input, spec, subfolder, stem, is_file)]``: every mesh of the
+    inputs, a file given twice (or also through its folder) once."""
+    from .datasets import dataset_names
+
+    datasets = dataset_names()["meshes"]
+    sources, seen = [], set()
+    for spec in inputs:
+        path = Path(spec)
+        if path.is_dir():
+            found = _folder_meshes(path, outdir)
+            if not found:
+                raise ValueError(f"the folder {spec} holds no .off or .obj file")
+            items = [(str(path / rel), rel.parent.as_posix(), rel.stem) for rel in found]
+        elif path.is_file():
+            items = [(spec, ".", path.stem)]
+        elif spec in datasets:
+            sources.append((spec, spec, ".", _stem(spec), False))
+            continue
+        elif path.suffix.lower() in MESH_SUFFIXES or os.sep in spec or (
+                os.altsep and os.altsep in spec):
+            raise FileNotFoundError(f"no mesh file at {spec}")
+        else:
+            raise ValueError(f"MESH {spec!r} is neither a file, a folder nor a dataset name; "
+                             f"datasets: {', '.join(datasets)}")
+        for name, sub, stem in items:
+            key = os.path.realpath(name)
+            if key not in seen:
+                seen.add(key)
+                sources.append((name, name, sub, _stem(stem), True))
+    return sources
+
+
+def _tasks(sources, outdir, name):
+    """Tasks with distinct outputs: a name taken already, even by another
+    folder's mesh or in another case, gets ``-2``, ``-3``, ... in input order."""
+    outdir = Path(outdir)
+    taken, tasks = set(), []
+    for index, (given, spec, sub, stem, is_file) in enumerate(sources):
+        stem = name or stem
+        candidate, k = stem, 1
+        while (sub, candidate.casefold()) in taken:
+            k += 1
+            candidate = f"{stem}-{k}"
+        taken.add((sub, candidate.casefold()))
+        output = candidate if sub == "." else f"{sub}/{candidate}"
+        tasks.append(_Task(index=index, input=given, spec=spec, folder=str(outdir / sub),
+                           stem=candidate, output=output, is_file=is_file,
+                           manifest=str(outdir / MANIFESTS / f"{output}.json")))
+    return tasks
+
+
+def _check_tasks(tasks, base):
+    """No output is an input (a mesh, the texture): found before any work."""
+    inputs = [t.spec for t in tasks if t.is_file]
+    if Path(base["texture"]).is_file():
+        inputs.append(base["texture"])
+    ids = cli._file_ids(inputs)
+    for task in tasks:
+        args = argparse.Namespace(**base, mesh=task.spec, output=task.folder, name=task.stem)
+        cli._check_outputs(cli._output_files(args), ids)
+
+
+def _input_digest(task):
+    """SHA-256 of the mesh file, or None when it cannot be read now (the run
+    then fails with the reader's own message)."""
+    try:
+        if task.is_file:
+            return _sha256(task.spec)
+        from .datasets import mesh_path
+
+        return _sha256(mesh_path(task.spec))
+    except (OSError, ValueError, RuntimeError):
+        return None
+
+
+# --------------------------------------------------------------------------
+# Manifests: written last, after every output of a mesh.
+
+
+def _up_to_date(task, digest):
+    """The record of the run that made the task's outputs, when the input
+    file, the options and every output are still the same; else None."""
+    if task.input_sha256 is None:
+        return None
+    try:
+        manifest = json.loads(Path(task.manifest).read_text(encoding="utf-8"))
+        if (manifest["input_sha256"], manifest["options_sha256"]) != (task.input_sha256, digest):
+            return None
+        folder = Path(task.folder)
+        for rel, sha in manifest["outputs"].items():
+            if _sha256(folder / rel) != sha:
+                return None
+        record = dict(manifest["record"])
+        record["files"] = {k: str(folder / rel) for k, rel in record["files"].items()}
+    except (OSError, ValueError, KeyError, TypeError, AttributeError):
+        return None
+    return BatchRecord(input=task.input, output=task.output, status="skipped",
+                       message=_UP_TO_DATE, **record)
+
+
+def _write_manifest(task, digest, record):
+    from .mesh_io import atomic_write_files
+
+    folder = Path(task.folder)
+    outputs = {os.path.relpath(p, folder): _sha256(p) for p in record.files.values()}
+    kept = {k: getattr(record, k) for k in ("seconds", "vertices", "faces", "method", "flipped",
+                                            "conformal_mean")}
+    kept["files"] = {k: os.path.relpath(p, folder) for k, p in record.files.items()}
+    manifest = {"input": task.input, "input_sha256": task.input_sha256,
+                "options_sha256": digest, "outputs": outputs, "record": kept}
+    path = Path(task.manifest)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    atomic_write_files([(path, (json.dumps(manifest, indent=1) + "\n").encode("utf-8"))])
+
+
+def _process(task, base, digest, progress=None):
+    """Do one mesh: its files, then its manifest. Returns its BatchRecord;
+    a failure is an error record (an interrupt is not caught)."""
+    start = time.perf_counter()
+    args = argparse.Namespace(**base, mesh=task.spec, output=task.folder, name=task.stem)
+    progress = progress or cli._Progress(True, None)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        try:
+            with cli._downloads_unlogged():
+                report = cli._run(args, progress)
+                lines = _warning_lines(caught)
+                record = BatchRecord(
+                    input=task.input, output=task.output, status="ok",
+                    seconds=time.perf_counter() - start, vertices=report["vertices"],
+                    faces=report["faces"], method=base["method"],
+                    flipped=report["distortion"]["flipped"],
+                    conformal_mean=report["distortion"]["conformal"]["mean"],
+                    message="; ".join(lines), warnings=tuple(lines),
+                    files=dict(report["files"]))
+                _write_manifest(task, digest, record)
+                return record
+        except Exception as exc:
+            lines = _warning_lines(caught)
+            return BatchRecord(input=task.input, output=task.output, status="error",
+                               seconds=time.perf_counter() - start, method=base["method"],
+                               message=cli._error_message(exc), warnings=tuple(lines))
+
+
+def _warning_lines(caught):
+    lines = []
+    for w in caught:
+        text = str(w.message).strip().splitlines()
+        lines.append(text[0] if text else w.category.__name__)
+    return lines
+
+
+# --------------------------------------------------------------------------
+# Runners: here, a pool of processes, a Dask cluster. Each calls
+# done(task, record) as the meshes finish.
+
+
+def _run_here(tasks, base, digest, done, progress):
+    for task in tasks:
+        done(task, _process(task, base, digest, progress))
+
+
+def _context():
+    import multiprocessing
+
+    if "forkserver" not in multiprocessing.get_all_start_methods():
+        return multiprocessing.get_context("spawn")
+    ctx = multiprocessing.get_context("forkserver")
+    # imported once by the server, so that each mesh's process starts in
+    # milliseconds; a fork of a process without threads, unlike a fork of
+    # the caller (whose BLAS or Dask threads may hold locks)
+    ctx.set_forkserver_preload(["nt_toolbox.batch", "nt_toolbox.plotting",
+                                "matplotlib.figure", "matplotlib.backends.backend_agg"])
+    return ctx
+
+
+def _child(conn, cwd, task, base, digest):
+    """A pool process: one mesh, its record sent back. It works in the
+    caller's folder (the forkserver's may differ), so that the paths, and the
+    messages that name them, are those given. Ctrl-C on a terminal
+    reaches every process of the group; only the parent acts on it, and
+    stops the children with SIGTERM, which unwinds the run here (temporary
+    files removed, renames undone) as an interrupt would."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, _terminated)
+    try:
+        os.chdir(cwd)
+        conn.send(_process(task, base, digest))
+    except KeyboardInterrupt:
+        sys.exit(130)
+    finally:
+        conn.close()
+
+
+def _terminated(signum, frame):
+    signal.signal(signal.SIGTERM, signal.SIG_IGN)  # the clean-up must not be cut short
+    raise KeyboardInterrupt
+
+
+class _Job:
+    def __init__(self, ctx, task, base, digest):
+        self.task = task
+        self.reader, writer = ctx.Pipe(duplex=False)
+        self.process = ctx.Process(target=_child, args=(writer, os.getcwd(), task, base, digest),
+                                   name=f"nt-param {task.output}", daemon=True)
+        self.process.start()
+        writer.close()
+        self.record, self.eof = None, False
+
+    def receive(self):
+        """Read the record if it is there; False at the end of the pipe."""
+        if self.eof or self.record is not None:
+            return
+        try:
+            if self.reader.poll():
+                self.record = self.reader.recv()
+        except (EOFError, OSError, pickle.UnpicklingError):
+            self.eof = True
+
+    def result(self):
+        self.process.join()
+        self.reader.close()
+        if self.record is not None:
+            return self.record
+        code = self.process.exitcode
+        how = (f"killed by signal {signal.Signals(-code).name}" if code < 0
+               else f"exit status {code}")
+        hint = " (out of memory?)" if code == -signal.SIGKILL else ""
+        return BatchRecord(input=self.task.input, output=self.task.output, status="error",
+                           message=f"its process died: {how}{hint}")
+
+
+def _run_pool(tasks, base, digest, done, jobs):
+    from multiprocessing.connection import wait
+
+    ctx = _context()
+    pending, running = list(reversed(tasks)), []
+    try:
+        while pending or running:
+            while pending and len(running) < jobs:
+                running.append(_Job(ctx, pending.pop(), base, digest))
+            handles = {job.process.sentinel: job for job in running}
+            handles.update({job.reader: job for job in running if not job.eof})
+            for handle in wait(list(handles)):
+                handles[handle].receive()
+            for job in [j for j in running if not j.process.is_alive() or j.record is not None]:
+                job.receive()
+                if job.record is None and job.process.is_alive():
+                    continue
+                running.remove(job)
+                done(job.task, job.result())
+    except BaseException:
+        for job in _stop(running):
+            done(job.task, job.record)
+        raise
+
+
+def _stop(jobs):
+    """Stop the pool's processes (each cleans up), the stragglers killed
+    after STOP_GRACE seconds; returns the jobs that had finished."""
+    with _sigint_ignored():
+        for job in jobs:
+            if job.process.is_alive():
+                job.process.terminate()
+        deadline = time.monotonic() + STOP_GRACE
+        for job in jobs:
+            job.process.join(max(0.0, deadline - time.monotonic()))
+            if job.process.is_alive():
+                job.process.kill()
+                job.process.join()
+            job.receive()
+        return [job for job in jobs if job.record is not None]
+
+
+@contextlib.contextmanager
+def _sigint_ignored():
+    try:
+        previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    except ValueError:  # not the main thread
+        previous = None
+    try:
+        yield
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGINT, previous)
+
+
+def _absolute_texture(texture):
+    return os.path.abspath(texture) if Path(texture).is_file() else texture
+
+
+def _connect(client):
+    """A dask.distributed Client from a Client or a scheduler address."""
+    if not isinstance(client, str):
+        if not all(hasattr(client, a) for a in ("submit", "scheduler_info")):
+            raise TypeError(f"client must be a dask.distributed.Client or a scheduler address; "
+                            f"got {type(client).__name__}")
+        return client, False
+    try:
+        from dask.distributed import Client
+    except ImportError:
+        raise ImportError("--scheduler needs dask.distributed: pip install "
+                          "'nt_toolbox[dask]'") from None
+    try:
+        return Client(client, timeout=SCHEDULER_TIMEOUT, set_as_default=False), True
+    except Exception as exc:
+        text = str(exc).strip().splitlines()
+        raise ConnectionError(f"no Dask scheduler answered at {client} within "
+                              f"{SCHEDULER_TIMEOUT:g} s" + (f" ({text[0]})" if text else "")) from None
+
+
+def _run_dask(tasks, base, digest, done, client):
+    """At most one mesh per worker at a time (dask would queue more on a
+    worker of several threads, whose memory they would share)."""
+    from dask.distributed import as_completed
+
+    tasks = [t.absolute() for t in tasks]
+    base = dict(base, texture=_absolute_texture(base["texture"]))
+    pending = list(reversed(tasks))
+    futures, finished = {}, as_completed()
+
+    def submit():
+        task = pending.pop()
+        future = client.submit(_process, task, base, digest, pure=False,
+                               key=f"nt-param-{task.index}-{os.urandom(4).hex()}")
+        futures[future] = task
+        finished.add(future)
+
+    for _ in range(min(len(pending), max(1, len(client.scheduler_info()["workers"])))):
+        submit()
+    try:
+        for future in finished:
+            task = futures.pop(future)
+            try:
+                record = future.result()
+            except Exception as exc:  # the worker died (KilledWorker), ...
+                record = BatchRecord(input=task.input, output=task.output, status="error",
+                                     method=base["method"],
+                                     message=f"on the Dask cluster: {cli._error_message(exc)}")
+            done(task, record)
+            busy = len(futures)
+            if pending and busy < max(1, len(client.scheduler_info()["workers"])):
+                submit()
+    except BaseException:
+        # what runs goes on to its end on the workers, and writes complete files
+        client.cancel(list(futures))
+        raise
+
+
+# --------------------------------------------------------------------------
+# Progress on a stream: one mesh's steps, or a bar / a line per mesh.
+
+
+class _Reporter:
+    def __init__(self, stream, total, single):
+        self.stream, self.total, self.single = stream, total, single
+        self.count, self.bar = 0, None
+        if stream is not None and not single and _isatty(stream):
+            try:
+                from tqdm import tqdm
+            except ImportError:  # plain lines, then
+                tqdm = None
+            if tqdm is not None:
+                self.bar = tqdm(total=total, file=stream, unit="mesh", desc=cli.PROG,
+                                dynamic_ncols=True)
+
+    def steps(self):
+        """The step lines of one mesh run here (silent but for a single mesh)."""
+        quiet = self.stream is None or not self.single
+        return cli._Progress(quiet, self.stream)
+
+    def record(self, record):
+        self.count += 1
+        if self.stream is None:
+            return
+        p = cli.PROG
+        if self.single:
+            lines = [f"{p}: warning: {w}" for w in record.warnings]
+            if record.status == "error":
+                lines.append(f"{p}: error: {record.message}")
+            elif record.status == "skipped":
+                lines.append(f"{p}: {record.input}: {record.message}")
+        else:
+            lines = [f"{p}: warning: {record.input}: {w}" for w in record.warnings]
+            if record.status == "error":
+                lines.append(f"{p}: error: {record.input}: {record.message}")
+            elif self.bar is None:
+                what = ("up to date" if record.status == "skipped" else
+                        f"{record.seconds:.2f} s, {record.faces} faces, {record.flipped} flipped")
+                lines.append(f"{p}: [{self.count}/{self.total}] {record.input}: {what}")
+        if self.bar is not None:
+            for line in lines:
+                self.bar.write(line, file=self.stream)
+            self.bar.update(1)
+        else:
+            for line in lines:
+                print(line, file=self.stream, flush=True)
+
+    def close(self, records, seconds, summary, interrupted=False):
+        if self.bar is not None:
+            self.bar.close()
+        if self.stream is None or self.single:
+            return
+        counts = {s: sum(r.status == s for r in records) for s in ("ok", "skipped", "error")}
+        what = (f"{counts['ok']} done, {counts['skipped']} up to date, {counts['error']} failed "
+                f"of {len(records)} meshes in {seconds:.1f} s")
+        if interrupted:
+            what = f"interrupted: {what}"
+        print(f"{cli.PROG}: {what}; summary in {summary}", file=self.stream, flush=True)
+
+
+def _isatty(stream):
+    try:
+        return stream.isatty()
+    except (AttributeError, ValueError):
+        return False
+
+
+def _write_summary(path, records):
+    from .mesh_io import atomic_write_files
+
+    buf = io.StringIO()
+    writer = csv.writer(buf, lineterminator="\n")
+    writer.writerow(SUMMARY_COLUMNS)
+    writer.writerows(r.row() for r in records)
+    atomic_write_files([(path, buf.getvalue().encode("utf-8"))])
+
+
+# --------------------------------------------------------------------------
+
+
+def parameterize_many(inputs, outdir, *, jobs=None, client=None, force=False, progress=False,
+                      **options):
+    """Parameterize many meshes as ``nt-param`` does one, and tabulate them.
+
+    Every mesh gets the files that ``nt-param MESH -o OUTDIR`` writes
+    (``NAME.obj``, ``.mtl``, ``.png``, ``NAME_uv.png``,
+    ``NAME_distortion.json``, ...; docs/cli.md lists them) and a row in
+    ``OUTDIR/summary.csv``. Every input is done whatever fails; a second
+    run skips the meshes whose input file, options and outputs are the
+    same (module docstring).
+
+    Parameters
+    ----------
+    inputs : str, path or list of them
+        Mesh files (OFF, OBJ), folders (their ``.off`` and ``.obj`` files,
+        recursively, in sorted order, hidden ones left out) and dataset
+        names (``nt.dataset_names()["meshes"]``).
+    outdir : str or path
+        Folder of the results, created if missing. A file gets ``NAME`` =
+        its stem; a folder's mesh ``sub/scan.off`` goes to
+        ``OUTDIR/sub/scan.*``; a name already taken (by another folder's
+        mesh, or ``scan.off`` beside ``scan.obj``) gets ``-2``, ``-3``, ...
+        in input order.
+    jobs : int, optional
+        Meshes done at once, each in its own process (default: 1 for one
+        mesh, else the number of cores). 1 runs them here, one after the
+        other.
+    client : dask.distributed.Client or str, optional
+        Run on this Dask cluster (or on the one whose scheduler is at this
+        address, reached within 5 s) instead of here. Its workers must
+        import nt_toolbox and see the input files, the texture and
+        ``outdir`` at the same absolute paths; they write the files.
+    force : bool, default False
+        Redo the meshes that are up to date.
+    progress : bool or text stream, default False
+        Report on ``sys.stderr`` (True) or on the stream given: for a single
+        mesh run here, its steps and timings as ``nt-param`` prints them;
+        for several, a bar on a terminal, else a line per mesh; and the
+        warnings and errors.
+    **options
+        The options of ``nt-param`` with underscores for dashes, values as
+        on the command line: ``method="lscm"``, ``weights="cotan-clamped"``,
+        ``clamp=0.05``, ``boundary="circle"``, ``spacing``, ``shift``,
+        ``on_flip``, ``texture``, ``geometry_image=64``, ``render=True``,
+        ``name`` (one mesh only).
+
+    Returns
+    -------
+    list of BatchRecord
+        One per mesh, in input order (the rows of ``summary.csv``).
+
+    Raises
+    ------
+    TypeError
+        An unknown option, or one of the wrong type.
+    ValueError
+        Options that ``nt-param`` refuses (``nt_toolbox.cli.OptionError``);
+        an input that is neither a file, a folder nor a dataset name, or a
+        folder without meshes; ``outdir`` a file; an output that would
+        replace an input. Nothing is written then.
+    FileNotFoundError
+        A mesh file that does not exist (nothing is written).
+    ConnectionError
+        No Dask scheduler answered at the address ``client``.
+    KeyboardInterrupt
+        After ``summary.csv`` is written (the meshes not finished are error
+        rows): the files of every mesh are either complete, with their
+        manifest, or as they were, and the next run resumes.
+
+    See Also
+    --------
+    nt_toolbox.parameterize : the map of one mesh, in memory.
+
+    Examples
+    --------
+    >>> import csv, tempfile
+    >>> from pathlib import Path
+    >>> import nt_toolbox as nt
+    >>> with tempfile.TemporaryDirectory() as out:
+    ...     records = nt.parameterize_many(["nefertiti", "pig"], out, jobs=1, method="tutte")
+    ...     again = nt.parameterize_many(["nefertiti", "pig"], out, jobs=1, method="tutte")
+    ...     rows = list(csv.DictReader((Path(out) / "summary.csv").read_text().splitlines()))
+    >>> [(r.input, r.status, r.faces, r.flipped) for r in records]
+    [('nefertiti', 'ok', 562, 0), ('pig', 'error', None, None)]
+    >>> records[1].message
+    'the mesh is not a disk: it has 7 boundary loops and Euler characteristic -5 (a disk has 1 loop and characteristic 1)'
+    >>> [r.status for r in again], [row["status"] for row in rows]
+    (['skipped', 'error'], ['skipped', 'error'])
+    """
+    started = time.perf_counter()
+    inputs = _as_inputs(inputs)
+    if not isinstance(force, bool):
+        raise TypeError(f"force must be True or False; got {force!r}")
+    if jobs is not None:
+        if isinstance(jobs, bool) or not isinstance(jobs, int):
+            raise TypeError(f"jobs must be a positive integer; got {jobs!r}")
+        if jobs < 1:
+            raise ValueError(f"jobs must be >= 1; got {jobs}")
+        if client is not None:
+            raise cli.OptionError("--jobs applies to this machine; a Dask cluster runs one "
+                                  "mesh per worker (drop --jobs or --scheduler)")
+    stream = sys.stderr if progress is True else (progress or None)
+    if stream is not None and not hasattr(stream, "write"):
+        raise TypeError(f"progress must be True, False or a text stream; got {progress!r}")
+
+    args = _namespace(options)
+    base = {k: v for k, v in vars(args).items() if k not in _NOT_OPTIONS}
+    outdir = Path(outdir)
+    try:
+        cli._check_name(base["name"])
+        cli._check_outdir(outdir)
+    except cli.CLIError as exc:
+        raise cli.OptionError(str(exc)) from None
+    sources = _sources(inputs, outdir)
+    if base["name"] is not None and len(sources) > 1:
+        raise cli.OptionError(f"--name applies to a single MESH; got {len(sources)} meshes")
+    tasks = _tasks(sources, outdir, base.pop("name"))
+    try:
+        _check_tasks(tasks, base)
+    except cli.CLIError as exc:
+        raise cli.OptionError(str(exc)) from None
+    cli._load_texture(base["texture"])  # a bad texture fails every mesh: say it once, now
+    connection = None
+    if client is not None:
+        client, connection = _connect(client)
+
+    try:
+        digest = _options_digest(base)
+        tasks = [dataclasses.replace(t, input_sha256=_input_digest(t)) for t in tasks]
+        outdir.mkdir(parents=True, exist_ok=True)
+        records = {}
+        skipped = {} if force else {t.index: _up_to_date(t, digest) for t in tasks}
+        todo = [t for t in tasks if skipped.get(t.index) is None]
+        if jobs is None:
+            jobs = 1 if len(tasks) == 1 else len(os.sched_getaffinity(0)) if hasattr(
+                os, "sched_getaffinity") else (os.cpu_count() or 1)
+        jobs = min(jobs, max(1, len(todo)))
+        single = len(tasks) == 1 and client is None and jobs == 1
+        reporter = _Reporter(stream, len(tasks), single)
+
+        def done(task, record):
+            records[task.index] = record
+            reporter.record(record)
+
+        for task in tasks:
+            if skipped.get(task.index) is not None:
+                done(task, skipped[task.index])
+        interrupted = False
+        try:
+            if client is not None:
+                _run_dask(todo, base, digest, done, client)
+            elif jobs == 1:
+                _run_here(todo, base, digest, done, reporter.steps())
+            else:
+                _run_pool(todo, base, digest, done, jobs)
+        except KeyboardInterrupt:
+            interrupted = True
+        finally:
+            for task in tasks:
+                records.setdefault(task.index, BatchRecord(
+                    input=task.input, output=task.output, status="error",
+                    method=base["method"], message=_INTERRUPTED))
+            result = [records[t.index] for t in tasks]
+            with _sigint_ignored():
+                _write_summary(outdir / SUMMARY, result)
+                reporter.close(result, time.perf_counter() - started, outdir / SUMMARY,
+                               interrupted)
+        if interrupted:
+            raise KeyboardInterrupt
+        return result
+    finally:
+        if connection:
+            client.close()
