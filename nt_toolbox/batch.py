@@ -416,8 +416,9 @@ def _context():
     # imported once by the server, so that each mesh's process starts in
     # milliseconds; a fork of a process without threads, unlike a fork of
     # the caller (whose BLAS or Dask threads may hold locks)
-    ctx.set_forkserver_preload(["nt_toolbox.batch", "nt_toolbox.plotting",
-                                "matplotlib.figure", "matplotlib.backends.backend_agg"])
+    ctx.set_forkserver_preload(["nt_toolbox.batch", "nt_toolbox.plotting", "matplotlib.figure",
+                                "matplotlib.backends.backend_agg", "PIL.Image", "pooch",
+                                "skimage.data"])
     return ctx
 
 
@@ -563,18 +564,20 @@ def _run_dask(tasks, base, digest, done, client):
 
     tasks = [t.absolute() for t in tasks]
     base = dict(base, texture=_absolute_texture(base["texture"]))
-    pending = list(reversed(tasks))
-    futures, finished = {}, as_completed()
+    pending, futures = list(reversed(tasks)), {}
+    if not pending:
+        return
 
     def submit():
         task = pending.pop()
         future = client.submit(_process, task, base, digest, pure=False,
                                key=f"nt-param-{task.index}-{os.urandom(4).hex()}")
         futures[future] = task
-        finished.add(future)
+        return future
 
-    for _ in range(min(len(pending), max(1, len(client.scheduler_info()["workers"])))):
-        submit()
+    workers = max(1, len(client.scheduler_info()["workers"]))
+    finished = as_completed([submit() for _ in range(min(len(pending), workers))],
+                            loop=client.loop)
     try:
         for future in finished:
             task = futures.pop(future)
@@ -585,9 +588,9 @@ def _run_dask(tasks, base, digest, done, client):
                                      method=base["method"],
                                      message=f"on the Dask cluster: {cli._error_message(exc)}")
             done(task, record)
-            busy = len(futures)
-            if pending and busy < max(1, len(client.scheduler_info()["workers"])):
-                submit()
+            workers = max(1, len(client.scheduler_info()["workers"]))
+            while pending and len(futures) < workers:
+                finished.add(submit())
     except BaseException:
         # what runs goes on to its end on the workers, and writes complete files
         client.cancel(list(futures))
@@ -823,7 +826,7 @@ def parameterize_many(inputs, outdir, *, jobs=None, client=None, force=False, pr
         for task in tasks:
             if skipped.get(task.index) is not None:
                 done(task, skipped[task.index])
-        interrupted = False
+        interrupted, unfinished = False, _INTERRUPTED
         try:
             if client is not None:
                 _run_dask(todo, base, digest, done, client)
@@ -833,11 +836,14 @@ def parameterize_many(inputs, outdir, *, jobs=None, client=None, force=False, pr
                 _run_pool(todo, base, digest, done, jobs)
         except KeyboardInterrupt:
             interrupted = True
+        except Exception as exc:  # the pool or the cluster itself failed
+            unfinished = f"not done: the batch stopped on {cli._error_message(exc)}"
+            raise
         finally:
             for task in tasks:
                 records.setdefault(task.index, BatchRecord(
                     input=task.input, output=task.output, status="error",
-                    method=base["method"], message=_INTERRUPTED))
+                    method=base["method"], message=unfinished))
             result = [records[t.index] for t in tasks]
             with _sigint_ignored():
                 _write_summary(outdir / SUMMARY, result)

@@ -1,0 +1,422 @@
+"""Tests of many meshes at once (nt_toolbox.batch, ``nt-param IN... -o OUTDIR``):
+folders, the local pool of processes, a Dask LocalCluster, summary.csv,
+resuming, --force, Ctrl-C, and the errors found before anything starts.
+
+Each batch is checked against the single-mesh command run on the same file:
+the same OBJ bytes, and for a failure the same message."""
+
+import csv
+import io
+import os
+import re
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+from _meshes import grid_disk
+
+import nt_toolbox as nt
+from nt_toolbox import batch
+from nt_toolbox.cli import OptionError, main
+
+DATA = os.environ.get("NT_TOOLBOX_DATA")
+pytestmark = pytest.mark.skipif(not DATA, reason="needs the shared meshes (NT_TOOLBOX_DATA)")
+
+
+def run(argv):
+    err = io.StringIO()
+    code = main([str(a) for a in argv], stderr=err)
+    return code, err.getvalue()
+
+
+def summary(outdir):
+    with open(Path(outdir) / "summary.csv", newline="") as fh:
+        reader = csv.DictReader(fh)
+        assert tuple(reader.fieldnames) == batch.SUMMARY_COLUMNS
+        return list(reader)
+
+
+def outputs(outdir):
+    """{relative path: bytes} of the files under outdir, summary.csv aside."""
+    outdir = Path(outdir)
+    return {q.relative_to(outdir).as_posix(): q.read_bytes() for q in sorted(outdir.rglob("*"))
+            if q.is_file() and q.name != "summary.csv"}
+
+
+def mtimes(outdir):
+    return {k: (Path(outdir) / k).stat().st_mtime_ns for k in outputs(outdir)}
+
+
+def write_grid(path, k=5, bump=0.3):
+    V, F = grid_disk(k, z=lambda x, y: bump * x * (1 - y))
+    nt.write_mesh(path, V, F)
+    return path
+
+
+@pytest.fixture(scope="module")
+def collection(tmp_path_factory):
+    """Two folders of meshes: nefertiti, mannequin, a truncated OFF and a
+    closed mesh in the first (one in a subfolder), and a grid also called
+    nefertiti.off in the second (its outputs must not replace the first's)."""
+    root = tmp_path_factory.mktemp("collection")
+    a, b = root / "a", root / "b"
+    (a / "closed").mkdir(parents=True)
+    b.mkdir()
+    shared = Path(DATA)
+    shutil.copy(shared / "nefertiti.off", a / "nefertiti.off")
+    shutil.copy(shared / "mannequin.off", a / "mannequin.off")
+    shutil.copy(shared / "mushroom.off", a / "closed" / "mushroom.off")
+    text = (shared / "mannequin.off").read_text()
+    (a / "truncated.off").write_text(text[: len(text) // 3])
+    write_grid(b / "nefertiti.off")
+    (b / "notes.txt").write_text("not a mesh")
+    return root
+
+
+# (input, status, output) of the collection, in input order
+EXPECTED = [
+    ("a/closed/mushroom.off", "error", "closed/mushroom"),
+    ("a/mannequin.off", "ok", "mannequin"),
+    ("a/nefertiti.off", "ok", "nefertiti"),
+    ("a/truncated.off", "error", "truncated"),
+    ("b/nefertiti.off", "ok", "nefertiti-2"),
+]
+
+
+def single_run(tmp_path, mesh, name):
+    """What nt-param prints and writes for one mesh: (status, last line, OBJ bytes)."""
+    out = tmp_path / "single"
+    code, err = run([mesh, "-o", out, "-q", "--name", name])
+    obj = out / f"{name}.obj"
+    return code, err.splitlines()[-1] if err else "", obj.read_bytes() if obj.exists() else None
+
+
+def check_batch(tmp_path, collection, out, rows):
+    """The rows and files of a batch over the collection agree with the
+    single-mesh command on each file, and with an independent measure."""
+    assert [(r["input"], r["status"], r["output"]) for r in rows] == [
+        (str(collection / i), s, o) for i, s, o in EXPECTED]
+    for row in rows:
+        code, line, obj = single_run(tmp_path, Path(row["input"]), Path(row["output"]).name)
+        if row["status"] == "error":
+            assert code == 1 and line == f"nt-param: error: {row['message']}"
+            assert not (out / f"{row['output']}.obj").exists()
+            assert not (out / ".nt-param" / f"{row['output']}.json").exists()
+            continue
+        assert code == 0 and (out / f"{row['output']}.obj").read_bytes() == obj
+        V0, F0 = nt.read_mesh(row["input"])
+        V, F, UV = nt.read_mesh(out / f"{row['output']}.obj", return_uv=True)
+        np.testing.assert_array_equal(V, V0)
+        s = nt.distortion(V, F, UV).summary()  # the square's UV are the map itself
+        assert (int(row["vertices"]), int(row["faces"])) == (len(V0), len(F0))
+        assert int(row["flipped"]) == s["flipped"] and row["method"] == "harmonic"
+        assert float(row["conformal_mean"]) == pytest.approx(s["conformal"]["mean"], rel=1e-6)
+        assert float(row["seconds"]) > 0
+    messages = {r["output"]: r["message"] for r in rows}
+    assert messages["closed/mushroom"].startswith("the mesh is not a disk: it has 0 boundary loops")
+    assert "truncated.off, line 2: header announces" in messages["truncated"]
+
+
+def test_a_batch_on_the_local_pool(tmp_path, collection):
+    out = tmp_path / "out"
+    code, err = run([collection / "a", collection / "b", "-o", out, "--jobs", "2"])
+    assert code == 1  # every input done, two failed
+    check_batch(tmp_path, collection, out, summary(out))
+    lines = err.splitlines()
+    assert sum(line.startswith("nt-param: error: ") for line in lines) == 2
+    assert sum(bool(re.match(r"nt-param: \[\d/5\] .*: [\d.]+ s, \d+ faces, \d+ flipped$", line))
+               for line in lines) == 3  # not a TTY: a line per mesh
+    assert re.fullmatch(r"nt-param: 3 done, 0 up to date, 2 failed of 5 meshes in [\d.]+ s; "
+                        r"summary in .*summary.csv", lines[-1])
+    assert not list(out.rglob("*.tmp"))
+
+
+@pytest.fixture(scope="module")
+def cluster():
+    distributed = pytest.importorskip("dask.distributed")
+    with distributed.LocalCluster(n_workers=2, processes=True, threads_per_worker=1,
+                                  dashboard_address=":0") as cluster:
+        yield cluster
+
+
+def test_the_same_batch_on_a_local_dask_cluster(tmp_path, collection, cluster):
+    out = tmp_path / "out"
+    code, err = run([collection / "a", collection / "b", "-o", out, "-q",
+                     "--scheduler", cluster.scheduler_address])
+    assert code == 1
+    assert [line for line in err.splitlines() if "error" in line] == [
+        f"nt-param: error: {collection / i}: {r['message']}"
+        for (i, s, _), r in zip(EXPECTED, summary(out)) if s == "error"]
+    check_batch(tmp_path, collection, out, summary(out))
+    # a Client object is used as it is, and left open
+    from dask.distributed import Client
+
+    with Client(cluster) as client:
+        records = nt.parameterize_many([collection / "b"], tmp_path / "api", client=client)
+        assert client.status == "running"
+    assert [(r.status, r.vertices, r.output) for r in records] == [("ok", 25, "nefertiti")]
+
+
+def test_resuming_and_force(tmp_path):
+    src = tmp_path / "in"
+    src.mkdir()
+    for k in (4, 5, 6):
+        write_grid(src / f"grid{k}.off", k)
+    out = tmp_path / "out"
+    assert run([src, "-o", out, "-q", "--jobs", "1"]) == (0, "")
+    first = outputs(out)
+    assert len(first) == 3 * 6  # 5 files and a manifest each
+    times = mtimes(out)
+
+    def statuses():
+        return [r["status"] for r in summary(out)]
+
+    # same inputs, same options: nothing is rewritten
+    code, err = run([src, "-o", out, "--jobs", "1"])
+    assert code == 0 and statuses() == ["skipped"] * 3 and mtimes(out) == times
+    assert "0 done, 3 up to date, 0 failed of 3 meshes" in err
+    # the decision is by content: a touched input is still up to date ...
+    os.utime(src / "grid4.off", ns=(1, 1))
+    assert run([src, "-o", out, "-q", "--jobs", "1"])[0] == 0 and statuses() == ["skipped"] * 3
+    # ... a changed input, or an output cut short or deleted, is redone
+    write_grid(src / "grid4.off", 4, bump=0.5)
+    (out / "grid5_uv.png").write_bytes(first["grid5_uv.png"][:100])
+    (out / "grid6.mtl").unlink()
+    assert run([src, "-o", out, "-q", "--jobs", "1"])[0] == 0
+    assert statuses() == ["ok", "ok", "ok"]
+    assert outputs(out)["grid5_uv.png"] == first["grid5_uv.png"]
+    assert outputs(out)["grid4.obj"] != first["grid4.obj"]
+    times = mtimes(out)
+    # other options redo every mesh; the same ones again skip them
+    assert run([src, "-o", out, "-q", "--texture", "checkerboard"])[0] == 0
+    assert statuses() == ["ok"] * 3
+    assert run([src, "-o", out, "-q", "--texture", "checkerboard"])[0] == 0
+    assert statuses() == ["skipped"] * 3
+    # --force redoes them all
+    times = mtimes(out)
+    assert run([src, "-o", out, "-q", "--texture", "checkerboard", "--force"])[0] == 0
+    assert statuses() == ["ok"] * 3
+    assert all(t > times[k] for k, t in mtimes(out).items())
+
+
+def test_a_texture_file_is_part_of_the_options(tmp_path):
+    from PIL import Image
+
+    mesh = write_grid(tmp_path / "g.off")
+    tex = tmp_path / "tex.png"
+    Image.fromarray(np.zeros((4, 4, 3), np.uint8)).save(tex)
+    out = tmp_path / "out"
+    argv = [mesh, "-o", out, "-q", "--texture", tex]
+    assert run(argv)[0] == 0
+    assert run(argv)[0] == 0 and summary(out)[0]["status"] == "skipped"
+    Image.fromarray(np.full((4, 4, 3), 255, np.uint8)).save(tex)
+    assert run(argv)[0] == 0 and summary(out)[0]["status"] == "ok"
+
+
+def _env():
+    root = Path(nt.__file__).resolve().parent.parent
+    paths = [str(root), str(Path(__file__).parent)]
+    if os.environ.get("PYTHONPATH"):
+        paths.append(os.environ["PYTHONPATH"])
+    return dict(os.environ, PYTHONPATH=os.pathsep.join(paths), MPLBACKEND="Agg")
+
+
+def _many(tmp_path, count):
+    src = tmp_path / "in"
+    src.mkdir()
+    for i in range(count):
+        shutil.copy(Path(DATA) / ("nefertiti.off" if i % 2 else "mannequin.off"),
+                    src / f"m{i:02d}.off")
+    return src
+
+
+def _wait_for(predicate, proc, timeout=120):
+    deadline = time.monotonic() + timeout
+    while not predicate():
+        assert proc.poll() is None, proc.communicate()
+        assert time.monotonic() < deadline, "timed out"
+        time.sleep(0.02)
+
+
+def test_ctrl_c_leaves_complete_outputs_and_the_next_run_resumes(tmp_path):
+    src, out = _many(tmp_path, 10), tmp_path / "out"
+    proc = subprocess.Popen([sys.executable, "-m", "nt_toolbox", str(src), "-o", str(out),
+                             "--jobs", "2"], env=_env(), stderr=subprocess.PIPE, text=True)
+    _wait_for(lambda: len(list((out / ".nt-param").glob("*.json"))) >= 2, proc)
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130, err
+    assert err.splitlines()[-1] == "nt-param: interrupted; the same command resumes"
+    rows = summary(out)
+    # every mesh has all its files, checked by its manifest, or none (a mesh
+    # stopped after its manifest is complete, though its row says interrupted)
+    done = []
+    for r in rows:
+        mine = {k for k in outputs(out) if k.startswith(r["output"] + ".")
+                or k.startswith(r["output"] + "_") or k == f".nt-param/{r['output']}.json"}
+        assert len(mine) in (0, 6), (r, mine)
+        if mine:
+            done.append(r["output"])  # (the next run checks them against their manifest)
+        else:
+            assert r["status"] == "error" and r["message"] == batch._INTERRUPTED
+    assert 2 <= len(done) < 10 and {r["output"] for r in rows if r["status"] == "ok"} <= set(done)
+    assert not list(out.rglob("*.tmp"))
+    code, err = run([src, "-o", out, "-q"])
+    assert code == 0, err
+    rows = summary(out)
+    assert [r["output"] for r in rows if r["status"] == "skipped"] == done
+    assert len(rows) == 10 and {r["status"] for r in rows} <= {"ok", "skipped"}
+
+
+def test_a_killed_worker_is_an_error_row(tmp_path):
+    """A process that dies (the kernel's OOM killer) fails its mesh only."""
+    psutil = pytest.importorskip("psutil")
+    src, out = _many(tmp_path, 3), tmp_path / "out"
+    proc = subprocess.Popen([sys.executable, "-m", "nt_toolbox", str(src), "-o", str(out),
+                             "--jobs", "2", "-q"], env=_env(), stderr=subprocess.PIPE, text=True)
+    parent = psutil.Process(proc.pid)
+
+    def workers():  # the forkserver's children
+        return [c for s in parent.children() for c in s.children()]
+
+    _wait_for(workers, proc)
+    victim = workers()[0]
+    victim.kill()
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 1, err
+    rows = summary(out)
+    failed = [r for r in rows if r["status"] == "error"]
+    assert len(failed) == 1 and failed[0]["message"] == (
+        "its process died: killed by signal SIGKILL (out of memory?)")
+    assert [r["status"] for r in rows].count("ok") == 2
+
+
+def test_progress_bar_on_a_terminal(tmp_path):
+    pytest.importorskip("tqdm")
+
+    class Terminal(io.StringIO):
+        def isatty(self):
+            return True
+
+    src = tmp_path / "in"
+    src.mkdir()
+    write_grid(src / "g1.off")
+    write_grid(src / "g2.off", 4)
+    (src / "bad.off").write_text("OFF\n3 1\n")
+    stream = Terminal()
+    records = nt.parameterize_many(src, tmp_path / "out", jobs=1, progress=stream)
+    text = stream.getvalue()
+    assert "3/3" in text and "mesh" in text and "\r" in text  # tqdm's bar, redrawn
+    assert f"nt-param: error: {src / 'bad.off'}: {records[0].message}" in text
+    assert "] " not in text  # no per-mesh lines under the bar
+
+
+def test_python_api(tmp_path):
+    mesh = write_grid(tmp_path / "grid.off")
+    records = nt.parameterize_many(mesh, tmp_path / "out", jobs=1, method="lscm", render=True,
+                                   name="flat")
+    (r,) = records
+    assert isinstance(r, nt.BatchRecord) and r.status == "ok" and r.output == "flat"
+    assert r.files["render"] == str(tmp_path / "out" / "flat_render.png")
+    assert Path(r.files["render"]).is_file() and r.method == "lscm" and r.message == ""
+    assert summary(tmp_path / "out")[0] == dict(zip(batch.SUMMARY_COLUMNS, map(str, r.row())))
+    # the options are the command's: its names, its choices, its checks
+    again = nt.parameterize_many([str(mesh)], tmp_path / "out", method="lscm", render=True,
+                                 name="flat")
+    assert again[0].status == "skipped" and again[0].files == r.files
+    geo = nt.parameterize_many(mesh, tmp_path / "geo", geometry_image=8, on_flip="fallback",
+                               weights="cotan-clamped", clamp=0.1)
+    assert geo[0].status == "ok" and np.load(geo[0].files["geometry_image"]).shape == (8, 8, 3)
+
+
+def test_a_folder_inside_outdir_or_outdir_inside_a_folder(tmp_path):
+    """OUTDIR inside the input folder: its OBJ outputs are not inputs next time."""
+    src = tmp_path / "in"
+    src.mkdir()
+    write_grid(src / "g.off")
+    assert run([src, "-o", src / "out", "-q"])[0] == 0
+    assert run([src, "-o", src / "out", "-q"])[0] == 0
+    assert [(r["input"], r["status"]) for r in summary(src / "out")] == [(str(src / "g.off"), "skipped")]
+
+
+def test_same_file_twice_and_names_that_clash(tmp_path):
+    src = tmp_path / "in"
+    src.mkdir()
+    write_grid(src / "scan.off")
+    write_grid(src / "scan.obj", 4)
+    write_grid(src / "Scan 1.off", 6)
+    records = nt.parameterize_many([src, src / "scan.off", str(src)], tmp_path / "out", jobs=1)
+    assert [(Path(r.input).name, r.output) for r in records] == [
+        ("Scan 1.off", "Scan_1"), ("scan.obj", "scan"), ("scan.off", "scan-2")]
+
+
+def _free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.mark.parametrize("case", ["missing", "outdir-file", "scheduler", "jobs", "empty-folder",
+                                  "name", "replace", "jobs-and-scheduler"])
+def test_clear_errors_before_anything_starts(tmp_path, case):
+    """Found before any mesh is read: one line, nothing written, in seconds."""
+    mesh = write_grid(tmp_path / "g.off")
+    write_grid(tmp_path / "h.off")
+    nt.write_mesh(tmp_path / "g.obj", *nt.read_mesh(mesh))
+    (tmp_path / "afile").write_text("x")
+    (tmp_path / "empty").mkdir()
+    out = tmp_path / "out"
+    address = f"tcp://127.0.0.1:{_free_port()}"  # nothing listens there
+    argv, code, match = {
+        "missing": ([mesh, tmp_path / "nope.off", "-o", out], 1, "no mesh file at "),
+        "outdir-file": ([mesh, "-o", tmp_path / "afile"], 2, "exists and is not a folder"),
+        "scheduler": ([mesh, "-o", out, "--scheduler", address], 1,
+                      f"no Dask scheduler answered at {address} within 5 s"),
+        "jobs": ([mesh, "-o", out, "--jobs", "0"], 2, "expected an integer >= 1"),
+        "empty-folder": ([mesh, tmp_path / "empty", "-o", out], 1, "holds no .off or .obj file"),
+        "name": ([mesh, tmp_path / "h.off", "-o", out, "--name", "x"], 2,
+                 "--name applies to a single MESH; got 2 meshes"),
+        # OUTDIR/g.obj, the output of g.off, would be the input g.obj
+        "replace": ([tmp_path / "g.obj", mesh, "-o", tmp_path], 2, "would replace the input"),
+        "jobs-and-scheduler": ([mesh, "-o", out, "--jobs", "2", "--scheduler", address], 2,
+                               "--jobs applies to this machine"),
+    }[case]
+    before = outputs(tmp_path)
+    start = time.monotonic()
+    got, err = run(argv)
+    assert time.monotonic() - start < 15
+    assert got == code and err.count("\n") == 1 and match in err, err
+    assert err.startswith("nt-param: error: ")
+    assert outputs(tmp_path) == before and not out.exists()  # nothing written
+
+
+def test_api_errors(tmp_path):
+    mesh = write_grid(tmp_path / "g.off")
+    out = tmp_path / "out"
+    with pytest.raises(TypeError, match="unexpected option 'colour'"):
+        nt.parameterize_many(mesh, out, colour="red")
+    with pytest.raises(TypeError, match="render must be True or False"):
+        nt.parameterize_many(mesh, out, render="yes")
+    with pytest.raises(OptionError, match="invalid choice: 'nope'"):
+        nt.parameterize_many(mesh, out, method="nope")
+    with pytest.raises(ValueError, match="--shift does not apply to --method lscm"):
+        nt.parameterize_many(mesh, out, method="lscm", shift=2)
+    with pytest.raises(ValueError, match="jobs must be >= 1"):
+        nt.parameterize_many(mesh, out, jobs=0)
+    with pytest.raises(TypeError, match="jobs must be a positive integer"):
+        nt.parameterize_many(mesh, out, jobs=2.0)
+    with pytest.raises(ValueError, match="inputs is empty"):
+        nt.parameterize_many([], out)
+    with pytest.raises(TypeError, match="inputs must hold paths"):
+        nt.parameterize_many([mesh, 3], out)
+    with pytest.raises(TypeError, match="client must be a dask.distributed.Client"):
+        nt.parameterize_many(mesh, out, client=42)
+    with pytest.raises(TypeError, match="progress must be True, False or a text stream"):
+        nt.parameterize_many(mesh, out, progress=3)
+    assert not out.exists()
