@@ -19,12 +19,13 @@ cut short, or a run stopped while it replaced the files, are done again
 
 Processes
 ---------
-Each mesh runs in its own process (``jobs`` at a time), started from a
-forkserver that has imported the package once: the process ends with its
-mesh, so the memory of a large mesh goes back to the system before the
-next one starts, and a process that dies (killed, out of memory) makes one
-error row rather than stopping the batch. ``jobs=1`` runs the meshes one
-after the other in the calling process.
+``jobs`` worker processes, started from a forkserver that has imported the
+package once, each do one mesh at a time. A worker whose peak resident
+memory has passed :data:`RECYCLE_MB` ends after its mesh, and a new one
+takes its place, so the memory of a large mesh goes back to the system
+before the next one starts; a worker that dies (killed, out of memory)
+makes one error row rather than stopping the batch. ``jobs=1`` runs the
+meshes one after the other in the calling process.
 """
 
 import argparse
@@ -55,6 +56,7 @@ MANIFESTS = ".nt-param"  # the folder of the manifests, in OUTDIR
 SUMMARY = "summary.csv"
 SCHEDULER_TIMEOUT = 5.0  # seconds to reach a Dask scheduler before failing
 STOP_GRACE = 10.0  # seconds a process gets to clean up after an interrupt
+RECYCLE_MB = 1024  # a pool process whose peak memory passed this ends after its mesh
 
 # argparse destinations that are not options of one mesh
 _NOT_OPTIONS = {"mesh", "output", "jobs", "scheduler", "force", "quiet"}
@@ -413,28 +415,48 @@ def _context():
     if "forkserver" not in multiprocessing.get_all_start_methods():
         return multiprocessing.get_context("spawn")
     ctx = multiprocessing.get_context("forkserver")
-    # imported once by the server, so that each mesh's process starts in
-    # milliseconds; a fork of a process without threads, unlike a fork of
-    # the caller (whose BLAS or Dask threads may hold locks)
+    # imported once by the server, so that a worker starts in milliseconds;
+    # a fork of a process without threads, unlike a fork of the caller
+    # (whose BLAS or Dask threads may hold locks)
     ctx.set_forkserver_preload(["nt_toolbox.batch", "nt_toolbox.plotting", "matplotlib.figure",
                                 "matplotlib.backends.backend_agg", "PIL.Image", "pooch",
-                                "skimage.data"])
+                                "skimage.io", "skimage.data._fetchers"])
     return ctx
 
 
-def _child(conn, cwd, task, base, digest):
-    """A pool process: one mesh, its record sent back. It works in the
-    caller's folder (the forkserver's may differ), so that the paths, and the
-    messages that name them, are those given. Ctrl-C on a terminal
-    reaches every process of the group; only the parent acts on it, and
-    stops the children with SIGTERM, which unwinds the run here (temporary
-    files removed, renames undone) as an interrupt would."""
+def _peak_mb():
+    """The peak resident memory of this process, in MB (None if unknown)."""
+    try:
+        import resource
+    except ImportError:  # (Windows)
+        return None
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss  # KB; bytes on macOS
+    return peak / (2**20 if sys.platform == "darwin" else 2**10)
+
+
+def _child(conn, cwd, base, digest, recycle_mb):
+    """A pool process: meshes one at a time, each record sent back, until
+    told to stop or until its peak memory passes ``recycle_mb`` (then it
+    ends after its mesh, and gives the memory back to the system).
+
+    It works in the caller's folder (the forkserver's may differ), so that
+    the paths, and the messages that name them, are those given. Ctrl-C on
+    a terminal reaches every process of the group; only the parent acts on
+    it, and stops the workers with SIGTERM, which unwinds the mesh being
+    done (temporary files removed, renames undone) as an interrupt would.
+    """
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, _terminated)
     try:
         os.chdir(cwd)
-        conn.send(_process(task, base, digest))
-    except KeyboardInterrupt:
+        while (task := conn.recv()) is not None:
+            record = _process(task, base, digest)
+            peak = _peak_mb()
+            retire = peak is None or peak > recycle_mb
+            conn.send((record, retire))
+            if retire:
+                break
+    except (KeyboardInterrupt, EOFError):  # stopped, or the parent is gone
         sys.exit(130)
     finally:
         conn.close()
@@ -445,79 +467,107 @@ def _terminated(signum, frame):
     raise KeyboardInterrupt
 
 
-class _Job:
-    def __init__(self, ctx, task, base, digest):
-        self.task = task
-        self.reader, writer = ctx.Pipe(duplex=False)
-        self.process = ctx.Process(target=_child, args=(writer, os.getcwd(), task, base, digest),
-                                   name=f"nt-param {task.output}", daemon=True)
+class _Worker:
+    """A pool process and the mesh it is doing (``task``, None when idle)."""
+
+    def __init__(self, ctx, base, digest):
+        self.conn, theirs = ctx.Pipe()
+        self.process = ctx.Process(target=_child, daemon=True,
+                                   args=(theirs, os.getcwd(), base, digest, RECYCLE_MB))
         self.process.start()
-        writer.close()
-        self.record, self.eof = None, False
+        theirs.close()
+        self.task, self.closed = None, False
 
-    def receive(self):
-        """Read the record if it is there; False at the end of the pipe."""
-        if self.eof or self.record is not None:
-            return
+    def give(self, task):
+        self.task = task
+        self.conn.send(task)
+
+    def poll(self):
+        """``(task, record)`` once the mesh is done, or its process died
+        (then closed, as after its last mesh); None while it works."""
         try:
-            if self.reader.poll():
-                self.record = self.reader.recv()
+            if self.conn.poll():
+                record, retire = self.conn.recv()
+                task, self.task = self.task, None
+                if retire:
+                    self.close()
+                return task, record
         except (EOFError, OSError, pickle.UnpicklingError):
-            self.eof = True
-
-    def result(self):
-        self.process.join()
-        self.reader.close()
-        if self.record is not None:
-            return self.record
+            pass
+        else:
+            if self.process.is_alive():
+                return None
+        self.close()
+        task, self.task = self.task, None
         code = self.process.exitcode
-        how = (f"killed by signal {signal.Signals(-code).name}" if code < 0
-               else f"exit status {code}")
+        how = f"killed by signal {signal.Signals(-code).name}" if code < 0 else f"exit status {code}"
         hint = " (out of memory?)" if code == -signal.SIGKILL else ""
-        return BatchRecord(input=self.task.input, output=self.task.output, status="error",
-                           message=f"its process died: {how}{hint}")
+        return task, BatchRecord(input=task.input, output=task.output, status="error",
+                                 message=f"its process died: {how}{hint}")
+
+    def stop(self):
+        with contextlib.suppress(OSError):
+            self.conn.send(None)
+        self.close()
+
+    def close(self):
+        self.process.join()
+        self.conn.close()
+        self.closed = True
 
 
 def _run_pool(tasks, base, digest, done, jobs):
+    """``jobs`` worker processes, fed one mesh at a time."""
     from multiprocessing.connection import wait
 
     ctx = _context()
-    pending, running = list(reversed(tasks)), []
+    pending, workers = list(reversed(tasks)), []
     try:
-        while pending or running:
-            while pending and len(running) < jobs:
-                running.append(_Job(ctx, pending.pop(), base, digest))
-            handles = {job.process.sentinel: job for job in running}
-            handles.update({job.reader: job for job in running if not job.eof})
-            for handle in wait(list(handles)):
-                handles[handle].receive()
-            for job in [j for j in running if not j.process.is_alive() or j.record is not None]:
-                job.receive()
-                if job.record is None and job.process.is_alive():
-                    continue
-                running.remove(job)
-                done(job.task, job.result())
+        while pending or workers:
+            for w in [w for w in workers if w.task is None]:
+                if pending:
+                    w.give(pending.pop())
+                else:
+                    w.stop()
+                    workers.remove(w)
+            while pending and len(workers) < jobs:
+                workers.append(_Worker(ctx, base, digest))
+                workers[-1].give(pending.pop())
+            if not workers:
+                break
+            wait([h for w in workers for h in (w.conn, w.process.sentinel)])
+            for w in list(workers):
+                finished = w.poll()
+                if finished is not None:
+                    done(*finished)
+                if w.closed:
+                    workers.remove(w)
     except BaseException:
-        for job in _stop(running):
-            done(job.task, job.record)
+        for task, record in _stop(workers):
+            done(task, record)
         raise
 
 
-def _stop(jobs):
+def _stop(workers):
     """Stop the pool's processes (each cleans up), the stragglers killed
-    after STOP_GRACE seconds; returns the jobs that had finished."""
+    after STOP_GRACE seconds; returns the ``(task, record)`` of the meshes
+    that had finished."""
+    finished = []
     with _sigint_ignored():
-        for job in jobs:
-            if job.process.is_alive():
-                job.process.terminate()
+        for w in workers:
+            if w.process.is_alive():
+                w.process.terminate()
         deadline = time.monotonic() + STOP_GRACE
-        for job in jobs:
-            job.process.join(max(0.0, deadline - time.monotonic()))
-            if job.process.is_alive():
-                job.process.kill()
-                job.process.join()
-            job.receive()
-        return [job for job in jobs if job.record is not None]
+        for w in workers:
+            w.process.join(max(0.0, deadline - time.monotonic()))
+            if w.process.is_alive():
+                w.process.kill()
+                w.process.join()
+            with contextlib.suppress(EOFError, OSError, pickle.UnpicklingError):
+                if w.task is not None and w.conn.poll():
+                    finished.append((w.task, w.conn.recv()[0]))
+            w.conn.close()
+    return finished
 
 
 @contextlib.contextmanager

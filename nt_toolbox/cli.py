@@ -1,6 +1,6 @@
-"""Command line: parameterize a mesh and write what people use.
+"""Command line: parameterize meshes and write what people use.
 
-``python -m nt_toolbox MESH -o OUTDIR [options]``, or the console script
+``python -m nt_toolbox MESH... -o OUTDIR [options]``, or the console script
 ``nt-param``. Run ``nt-param --help`` for the options. The map is computed by
 :func:`nt_toolbox.parameterize` (every method and weight it offers is an
 option), measured by :func:`nt_toolbox.distortion` and exported by
@@ -22,8 +22,16 @@ the files written in OUTDIR are:
 
 The files are written at the end, all together: a run that fails leaves
 a previous run's files as they were. The command returns 0 on success, 1
-when the run fails (one line on stderr, ``nt-param: error: ...``) and 2
-for bad options, which include outputs that would replace an input file.
+when the run fails (one line on stderr, ``nt-param: error: ...``), 2
+for bad options, which include outputs that would replace an input file,
+and 130 when interrupted.
+
+The work of one mesh is :func:`_run`, one named step after another (read,
+map, measure, then each file staged in memory, then all written).
+Several meshes, folders, ``--jobs``, ``--scheduler``, ``OUTDIR/summary.csv``
+and the skipping of meshes that are up to date are
+:func:`nt_toolbox.parameterize_many`'s (:mod:`nt_toolbox.batch`), of which
+:func:`main` is the command line.
 """
 
 import argparse

@@ -297,6 +297,30 @@ def test_a_killed_worker_is_an_error_row(tmp_path):
     assert [r["status"] for r in rows].count("ok") == 2
 
 
+@pytest.mark.parametrize("recycle_mb, workers", [(batch.RECYCLE_MB, 2), (0, 4)])
+def test_workers_do_one_mesh_at_a_time_and_are_replaced_past_the_memory_limit(
+        tmp_path, monkeypatch, recycle_mb, workers):
+    """Two workers share four meshes; a worker past RECYCLE_MB ends after its
+    mesh (each mesh then has a fresh process), and the results are the same."""
+    src = tmp_path / "in"
+    src.mkdir()
+    for k in range(4):
+        write_grid(src / f"g{k}.off", 4 + k)
+    started = []
+    real = batch._Worker.__init__
+
+    def counted(self, *args):
+        real(self, *args)
+        started.append(self.process.pid)
+
+    monkeypatch.setattr(batch._Worker, "__init__", counted)
+    monkeypatch.setattr(batch, "RECYCLE_MB", recycle_mb)
+    records = nt.parameterize_many(src, tmp_path / "out", jobs=2)
+    assert [r.status for r in records] == ["ok"] * 4
+    assert [r.vertices for r in records] == [16, 25, 36, 49]
+    assert len(set(started)) == workers
+
+
 def test_progress_bar_on_a_terminal(tmp_path):
     pytest.importorskip("tqdm")
 

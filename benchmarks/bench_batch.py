@@ -1,0 +1,131 @@
+"""Throughput of nt-param over many meshes: one process, a pool, a Dask cluster.
+
+The collection: the shared meshes (nefertiti, nefertiti-dense, mannequin, and
+the closed or non-disk mushroom, pig, and bunny-closed and torus when
+$NT_TOOLBOX_DATA has them, which fail after reading, as they would in a real
+collection) and 1-to-4 midpoint subdivisions
+of the three disks, cycled with a random rotation each until there are
+``--count`` files (40 by default), written as OFF to a temporary folder.
+
+Each configuration runs ``nt.parameterize_many`` over the whole folder into
+a fresh OUTDIR, with the command's default options:
+
+``jobs=1``      the meshes one after the other in this process (the baseline)
+``jobs=N``      a pool of N processes, one per mesh at a time (``--jobs``)
+``dask:N``      a ``LocalCluster(n_workers=N, threads_per_worker=1)``, started
+                before the clock (its start-up time is printed apart)
+
+Printed: the wall time, meshes per second, and the speed-up over ``jobs=1``
+measured in the same run, plus the load average before and after (a loaded
+machine makes the speed-ups meaningless).
+
+Usage::
+
+    NT_TOOLBOX_DATA=/path/to/meshes python benchmarks/bench_batch.py
+    python benchmarks/bench_batch.py --count 12 --workers 2 --no-dask   # quick
+"""
+
+import argparse
+import os
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.dirname(HERE))
+sys.path.insert(0, HERE)
+
+import nt_toolbox as nt  # noqa: E402
+from bench_harmonic import subdivide  # noqa: E402
+
+DISKS = ("nefertiti", "mannequin", "nefertiti-dense")
+OTHERS = ("mushroom", "pig")
+FILES = ("bunny-closed.off", "torus.off")  # in $NT_TOOLBOX_DATA when there
+
+
+def rotation(rng):
+    """A random rotation (QR of a Gaussian matrix, determinant +1)."""
+    Q, R = np.linalg.qr(rng.standard_normal((3, 3)))
+    Q *= np.sign(np.diag(R))
+    return Q if np.linalg.det(Q) > 0 else -Q
+
+
+def collection(folder, count, max_faces, seed=0):
+    """Write ``count`` OFF files to ``folder``; returns their face counts."""
+    base = []
+    for name in DISKS:
+        V, F = nt.load_mesh(name)
+        while len(F) <= max_faces:
+            base.append((name, V, F))
+            V, F = subdivide(V, F)
+    base += [(name, *nt.load_mesh(name)) for name in OTHERS]
+    data = Path(os.environ.get("NT_TOOLBOX_DATA", "."))
+    base += [(Path(f).stem, *nt.read_mesh(data / f)) for f in FILES if (data / f).is_file()]
+    rng = np.random.default_rng(seed)
+    faces = []
+    for i in range(count):
+        name, V, F = base[i % len(base)]
+        nt.write_mesh(Path(folder) / f"{i:02d}-{name}-{len(F)}.off", V @ rotation(rng).T, F)
+        faces.append(len(F))
+    return faces
+
+
+def timed(label, inputs, outdir, **kwargs):
+    start = time.perf_counter()
+    records = nt.parameterize_many(inputs, outdir, **kwargs)
+    seconds = time.perf_counter() - start
+    statuses = {s: sum(r.status == s for r in records) for s in ("ok", "error", "skipped")}
+    busy = sum(r.seconds or 0 for r in records)
+    print(f"  {label:>8}: {seconds:7.2f} s wall, {len(records) / seconds:5.2f} meshes/s, "
+          f"sum of per-mesh times {busy:7.2f} s  ({statuses['ok']} ok, {statuses['error']} "
+          f"error, {statuses['skipped']} skipped)", flush=True)
+    return seconds, records
+
+
+def loadavg():
+    return "load average %.2f, %.2f, %.2f" % os.getloadavg()
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--count", type=int, default=40, help="meshes in the collection (default 40)")
+    p.add_argument("--workers", type=int, default=2, help="processes / Dask workers (default 2)")
+    p.add_argument("--max-faces", type=int, default=40_000,
+                   help="largest subdivision kept, in faces (default 40,000)")
+    p.add_argument("--no-dask", action="store_true", help="skip the LocalCluster")
+    args = p.parse_args(argv)
+
+    print(f"{os.cpu_count()} cores; {loadavg()}")
+    with tempfile.TemporaryDirectory(prefix="bench-batch-") as tmp:
+        src = Path(tmp) / "meshes"
+        src.mkdir()
+        faces = collection(src, args.count, args.max_faces)
+        print(f"{len(faces)} meshes, {min(faces)} to {max(faces)} faces, {sum(faces)} in all")
+        results = {}
+        results["jobs=1"], base = timed("jobs=1", [src], Path(tmp) / "one", jobs=1)
+        n = args.workers
+        results[f"jobs={n}"], pool = timed(f"jobs={n}", [src], Path(tmp) / "pool", jobs=n)
+        assert [r.status for r in pool] == [r.status for r in base]
+        if not args.no_dask:
+            from dask.distributed import LocalCluster
+
+            start = time.perf_counter()
+            with LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
+                              dashboard_address=":0") as cluster:
+                print(f"  (LocalCluster of {n} workers started in "
+                      f"{time.perf_counter() - start:.1f} s)")
+                results[f"dask:{n}"], remote = timed(f"dask:{n}", [src], Path(tmp) / "dask",
+                                                     client=cluster.scheduler_address)
+            assert [r.status for r in remote] == [r.status for r in base]
+        print("speed-up over jobs=1 (same run):")
+        for label, seconds in results.items():
+            print(f"  {label:>8}: {results['jobs=1'] / seconds:.2f}x")
+    print(loadavg())
+
+
+if __name__ == "__main__":
+    main()
