@@ -46,7 +46,8 @@ def test_examples_run_in_an_empty_namespace(name):
     assert ran > 0, f"nt_toolbox.{name}: every example is skipped"
 
 
-@pytest.mark.parametrize("name", ["export", "mesh_io", "parameterize", "solve", "geometry_image"])
+@pytest.mark.parametrize("name", ["export", "mesh_io", "parameterize", "solve", "geometry_image",
+                                  "batch"])
 def test_skipped_examples_run_with_the_datasets(name, tmp_path, monkeypatch, nefertiti):
     """The +SKIP examples (they load nefertiti or write files) run too when the
     data is there, in a temporary folder (examples no other test runs)."""
