@@ -240,7 +240,11 @@ def _folder_meshes(folder, outdir):
     with OUTDIR inside the folder must not take its own OBJ outputs)."""
     skip = os.path.realpath(outdir)
     found = []
-    for root, dirs, files in os.walk(folder):
+
+    def unreadable(exc):
+        raise OSError(exc.errno, f"cannot read the folder {exc.filename}: {exc.strerror}")
+
+    for root, dirs, files in os.walk(folder, onerror=unreadable):
         dirs[:] = sorted(d for d in dirs if not d.startswith(".")
                          and os.path.realpath(os.path.join(root, d)) != skip)
         for name in files:
@@ -484,7 +488,7 @@ class _Worker:
                                    args=(theirs, os.getcwd(), base, digest, RECYCLE_MB))
         self.process.start()
         theirs.close()
-        self.task, self.closed = None, False
+        self.task, self.closed, self.method = None, False, base["method"]
 
     def give(self, task):
         self.task = task
@@ -511,7 +515,7 @@ class _Worker:
         how = f"killed by signal {signal.Signals(-code).name}" if code < 0 else f"exit status {code}"
         hint = " (out of memory?)" if code == -signal.SIGKILL else ""
         return task, BatchRecord(input=task.input, output=task.output, status="error",
-                                 message=f"its process died: {how}{hint}")
+                                 method=self.method, message=f"its process died: {how}{hint}")
 
     def stop(self):
         with contextlib.suppress(OSError):
@@ -598,7 +602,7 @@ def _absolute_texture(texture):
 def _connect(client):
     """A dask.distributed Client from a Client or a scheduler address."""
     if not isinstance(client, str):
-        if not all(hasattr(client, a) for a in ("submit", "scheduler_info")):
+        if not all(hasattr(client, a) for a in ("submit", "nthreads", "cancel")):
             raise TypeError(f"client must be a dask.distributed.Client or a scheduler address; "
                             f"got {type(client).__name__}")
         return client, False
@@ -633,7 +637,7 @@ def _run_dask(tasks, base, digest, done, client):
         futures[future] = task
         return future
 
-    workers = max(1, len(client.scheduler_info()["workers"]))
+    workers = max(1, len(client.nthreads()))
     finished = as_completed([submit() for _ in range(min(len(pending), workers))],
                             loop=client.loop)
     try:
@@ -646,7 +650,7 @@ def _run_dask(tasks, base, digest, done, client):
                                      method=base["method"],
                                      message=f"on the Dask cluster: {cli._error_message(exc)}")
             done(task, record)
-            workers = max(1, len(client.scheduler_info()["workers"]))
+            workers = max(1, len(client.nthreads()))  # (workers may come and go)
             while pending and len(futures) < workers:
                 finished.add(submit())
     except BaseException:
