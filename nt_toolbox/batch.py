@@ -44,6 +44,7 @@ import warnings
 from pathlib import Path
 
 from . import cli
+from ._validate import check_bool
 
 __all__ = ["parameterize_many", "BatchRecord", "SUMMARY_COLUMNS"]
 
@@ -177,9 +178,7 @@ def _namespace(options):
             continue
         flag = "--" + key.replace("_", "-")
         if defaults[key] is False:  # an on/off option
-            if not isinstance(value, bool):
-                raise TypeError(f"{key} must be True or False; got {value!r}")
-            argv += [flag] if value else []
+            argv += [flag] if check_bool(value, key) else []
         else:
             argv.append(f"{flag}={os.fspath(value) if isinstance(value, os.PathLike) else value}")
     args = parser.parse_args(argv)
@@ -416,9 +415,11 @@ def _warning_lines(caught):
 # done(task, record) as the meshes finish.
 
 
-def _run_here(tasks, base, digest, done, progress):
+def _run_here(tasks, base, digest, done, steps):
+    """One after the other in this process; ``steps()`` is a fresh
+    cli._Progress for each mesh (its timings go to that mesh's report)."""
     for task in tasks:
-        done(task, _process(task, base, digest, progress))
+        done(task, _process(task, base, digest, steps()))
 
 
 def _context():
@@ -741,6 +742,34 @@ def _write_summary(path, records):
 # --------------------------------------------------------------------------
 
 
+def _plan(inputs, outdir, options):
+    """The options of every mesh (a dict of the Namespace's values) and the
+    tasks, checked before anything is read or written."""
+    args = _namespace(options)
+    base = {k: v for k, v in vars(args).items() if k not in _NOT_OPTIONS}
+    try:
+        cli._check_name(base["name"])
+        cli._check_outdir(outdir)
+    except cli.CLIError as exc:
+        raise cli.OptionError(str(exc)) from None
+    sources = _sources(inputs, outdir)
+    if base["name"] is not None and len(sources) > 1:
+        raise cli.OptionError(f"--name applies to a single MESH; got {len(sources)} meshes")
+    tasks = _tasks(sources, outdir, base.pop("name"))
+    try:
+        _check_tasks(tasks, base)
+    except cli.CLIError as exc:
+        raise cli.OptionError(str(exc)) from None
+    cli._load_texture(base["texture"])  # a bad texture fails every mesh: say it once, now
+    return base, tasks
+
+
+def _cores():
+    if hasattr(os, "sched_getaffinity"):  # the cores this process may use
+        return len(os.sched_getaffinity(0))
+    return os.cpu_count() or 1
+
+
 def parameterize_many(inputs, outdir, *, jobs=None, client=None, force=False, progress=False,
                       **options):
     """Parameterize many meshes as ``nt-param`` does one, and tabulate them.
@@ -832,8 +861,7 @@ def parameterize_many(inputs, outdir, *, jobs=None, client=None, force=False, pr
     """
     started = time.perf_counter()
     inputs = _as_inputs(inputs)
-    if not isinstance(force, bool):
-        raise TypeError(f"force must be True or False; got {force!r}")
+    force = check_bool(force, "force")
     if jobs is not None:
         if isinstance(jobs, bool) or not isinstance(jobs, int):
             raise TypeError(f"jobs must be a positive integer; got {jobs!r}")
@@ -846,23 +874,8 @@ def parameterize_many(inputs, outdir, *, jobs=None, client=None, force=False, pr
     if stream is not None and not hasattr(stream, "write"):
         raise TypeError(f"progress must be True, False or a text stream; got {progress!r}")
 
-    args = _namespace(options)
-    base = {k: v for k, v in vars(args).items() if k not in _NOT_OPTIONS}
     outdir = Path(outdir)
-    try:
-        cli._check_name(base["name"])
-        cli._check_outdir(outdir)
-    except cli.CLIError as exc:
-        raise cli.OptionError(str(exc)) from None
-    sources = _sources(inputs, outdir)
-    if base["name"] is not None and len(sources) > 1:
-        raise cli.OptionError(f"--name applies to a single MESH; got {len(sources)} meshes")
-    tasks = _tasks(sources, outdir, base.pop("name"))
-    try:
-        _check_tasks(tasks, base)
-    except cli.CLIError as exc:
-        raise cli.OptionError(str(exc)) from None
-    cli._load_texture(base["texture"])  # a bad texture fails every mesh: say it once, now
+    base, tasks = _plan(inputs, outdir, options)
     connection = None
     if client is not None:
         client, connection = _connect(client)
@@ -875,8 +888,7 @@ def parameterize_many(inputs, outdir, *, jobs=None, client=None, force=False, pr
         skipped = {} if force else {t.index: _up_to_date(t, digest) for t in tasks}
         todo = [t for t in tasks if skipped.get(t.index) is None]
         if jobs is None:
-            jobs = 1 if len(tasks) == 1 else len(os.sched_getaffinity(0)) if hasattr(
-                os, "sched_getaffinity") else (os.cpu_count() or 1)
+            jobs = 1 if len(tasks) == 1 else _cores()
         jobs = min(jobs, max(1, len(todo)))
         single = len(tasks) == 1 and client is None and jobs == 1
         reporter = _Reporter(stream, len(tasks), single)
@@ -893,7 +905,7 @@ def parameterize_many(inputs, outdir, *, jobs=None, client=None, force=False, pr
             if client is not None:
                 _run_dask(todo, base, digest, done, client)
             elif jobs == 1:
-                _run_here(todo, base, digest, done, reporter.steps())
+                _run_here(todo, base, digest, done, reporter.steps)
             else:
                 _run_pool(todo, base, digest, done, jobs)
         except KeyboardInterrupt:

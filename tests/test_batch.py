@@ -7,6 +7,7 @@ the same OBJ bytes, and for a failure the same message."""
 
 import csv
 import io
+import json
 import os
 import re
 import shutil
@@ -172,6 +173,9 @@ def test_resuming_and_force(tmp_path):
     assert run([src, "-o", out, "-q", "--jobs", "1"]) == (0, "")
     first = outputs(out)
     assert len(first) == 3 * 6  # 5 files and a manifest each
+    for k in (4, 5, 6):  # each report has the timings of its own mesh
+        report = json.loads(first[f"grid{k}_distortion.json"])
+        assert report["vertices"] == k * k and "save" not in report["seconds"]
     times = mtimes(out)
 
     def statuses():
