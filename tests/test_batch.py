@@ -248,26 +248,28 @@ def _wait_for(predicate, proc, timeout=120):
         time.sleep(0.02)
 
 
-def test_ctrl_c_leaves_complete_outputs_and_the_next_run_resumes(tmp_path):
+@pytest.mark.parametrize("jobs", ["1", "2"])  # this process, the pool
+def test_ctrl_c_leaves_complete_outputs_and_the_next_run_resumes(tmp_path, jobs):
     src, out = _many(tmp_path, 10), tmp_path / "out"
     proc = subprocess.Popen([sys.executable, "-m", "nt_toolbox", str(src), "-o", str(out),
-                             "--jobs", "2"], env=_env(), stderr=subprocess.PIPE, text=True)
+                             "--jobs", jobs], env=_env(), stderr=subprocess.PIPE, text=True)
     _wait_for(lambda: len(list((out / ".nt-param").glob("*.json"))) >= 2, proc)
     proc.send_signal(signal.SIGINT)
     _, err = proc.communicate(timeout=60)
     assert proc.returncode == 130, err
     assert err.splitlines()[-1] == "nt-param: interrupted; the same command resumes"
     rows = summary(out)
-    # every mesh has all its files, checked by its manifest, or none (a mesh
-    # stopped after its manifest is complete, though its row says interrupted)
+    # every mesh has its 5 files and their manifest, or its 5 files (stopped
+    # before the manifest: done again next time), or nothing; never a part
     done = []
     for r in rows:
         mine = {k for k in outputs(out) if k.startswith(r["output"] + ".")
-                or k.startswith(r["output"] + "_") or k == f".nt-param/{r['output']}.json"}
-        assert len(mine) in (0, 6), (r, mine)
-        if mine:
+                or k.startswith(r["output"] + "_")}
+        manifest = (out / ".nt-param" / f"{r['output']}.json").exists()
+        assert len(mine) in ((5,) if manifest else (0, 5)), (r, mine)
+        if manifest:
             done.append(r["output"])  # (the next run checks them against their manifest)
-        else:
+        if r["status"] != "ok":  # (a mesh stopped after its manifest is complete)
             assert r["status"] == "error" and r["message"] == batch._INTERRUPTED
     assert 2 <= len(done) < 10 and {r["output"] for r in rows if r["status"] == "ok"} <= set(done)
     assert not list(out.rglob("*.tmp"))

@@ -230,7 +230,8 @@ def test_help_and_version(capsys):
     text = capsys.readouterr().out
     for option in ["MESH", "--output", "--name", "--method", "--weights", "--clamp", "--boundary",
                    "--spacing", "--shift", "--on-flip", "--texture", "--geometry-image", "--render",
-                   "--quiet", "--version", "nefertiti", "cotan-clamped", "checkerboard"]:
+                   "--quiet", "--version", "nefertiti", "cotan-clamped", "checkerboard",
+                   "--jobs", "--scheduler", "--force", "summary.csv"]:
         assert option in text
     assert main(["--version"]) == 0
     assert capsys.readouterr().out.strip() == f"nt-param {nt.__version__}"
