@@ -876,56 +876,60 @@ def parameterize_many(inputs, outdir, *, jobs=None, client=None, force=False, pr
 
     outdir = Path(outdir)
     base, tasks = _plan(inputs, outdir, options)
-    connection = None
-    if client is not None:
-        client, connection = _connect(client)
-
+    client, own_client = _connect(client) if client is not None else (None, False)
     try:
-        digest = _options_digest(base)
-        tasks = [dataclasses.replace(t, input_sha256=_input_digest(t)) for t in tasks]
-        outdir.mkdir(parents=True, exist_ok=True)
-        records = {}
-        skipped = {} if force else {t.index: _up_to_date(t, digest) for t in tasks}
-        todo = [t for t in tasks if skipped.get(t.index) is None]
-        if jobs is None:
-            jobs = 1 if len(tasks) == 1 else _cores()
-        jobs = min(jobs, max(1, len(todo)))
-        single = len(tasks) == 1 and client is None and jobs == 1
-        reporter = _Reporter(stream, len(tasks), single)
-
-        def done(task, record):
-            records[task.index] = record
-            reporter.record(record)
-
-        for task in tasks:
-            if skipped.get(task.index) is not None:
-                done(task, skipped[task.index])
-        interrupted, unfinished = False, _INTERRUPTED
-        try:
-            if client is not None:
-                _run_dask(todo, base, digest, done, client)
-            elif jobs == 1:
-                _run_here(todo, base, digest, done, reporter.steps)
-            else:
-                _run_pool(todo, base, digest, done, jobs)
-        except KeyboardInterrupt:
-            interrupted = True
-        except Exception as exc:  # the pool or the cluster itself failed
-            unfinished = f"not done: the batch stopped on {cli._error_message(exc)}"
-            raise
-        finally:
-            for task in tasks:
-                records.setdefault(task.index, BatchRecord(
-                    input=task.input, output=task.output, status="error",
-                    method=base["method"], message=unfinished))
-            result = [records[t.index] for t in tasks]
-            with _sigint_ignored():
-                _write_summary(outdir / SUMMARY, result)
-                reporter.close(result, time.perf_counter() - started, outdir / SUMMARY,
-                               interrupted)
-        if interrupted:
-            raise KeyboardInterrupt
-        return result
+        return _execute(tasks, base, outdir, jobs=jobs, client=client, force=force,
+                        stream=stream, started=started)
     finally:
-        if connection:
+        if own_client:
             client.close()
+
+
+def _execute(tasks, base, outdir, *, jobs, client, force, stream, started):
+    """Skip the tasks up to date, run the others, write summary.csv (also
+    when interrupted: the interrupt is raised again after it)."""
+    digest = _options_digest(base)
+    tasks = [dataclasses.replace(t, input_sha256=_input_digest(t)) for t in tasks]
+    outdir.mkdir(parents=True, exist_ok=True)
+    skipped = {} if force else {t.index: _up_to_date(t, digest) for t in tasks}
+    todo = [t for t in tasks if skipped.get(t.index) is None]
+    if jobs is None:
+        jobs = 1 if len(tasks) == 1 else _cores()
+    jobs = min(jobs, max(1, len(todo)))
+    reporter = _Reporter(stream, len(tasks), single=len(tasks) == 1 and client is None
+                         and jobs == 1)
+    records = {}
+
+    def done(task, record):
+        records[task.index] = record
+        reporter.record(record)
+
+    for task in tasks:
+        if skipped.get(task.index) is not None:
+            done(task, skipped[task.index])
+    interrupted, unfinished = False, _INTERRUPTED
+    try:
+        if client is not None:
+            _run_dask(todo, base, digest, done, client)
+        elif jobs == 1:
+            _run_here(todo, base, digest, done, reporter.steps)
+        else:
+            _run_pool(todo, base, digest, done, jobs)
+    except KeyboardInterrupt:
+        interrupted = True
+    except Exception as exc:  # the pool or the cluster itself failed
+        unfinished = f"not done: the batch stopped on {cli._error_message(exc)}"
+        raise
+    finally:
+        for task in tasks:
+            records.setdefault(task.index, BatchRecord(
+                input=task.input, output=task.output, status="error",
+                method=base["method"], message=unfinished))
+        result = [records[t.index] for t in tasks]
+        with _sigint_ignored():
+            _write_summary(outdir / SUMMARY, result)
+            reporter.close(result, time.perf_counter() - started, outdir / SUMMARY,
+                           interrupted)
+    if interrupted:
+        raise KeyboardInterrupt
+    return result
