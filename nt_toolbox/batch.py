@@ -794,9 +794,9 @@ def parameterize_many(inputs, outdir, *, jobs=None, client=None, force=False, pr
         mesh, or ``scan.off`` beside ``scan.obj``) gets ``-2``, ``-3``, ...
         in input order.
     jobs : int, optional
-        Meshes done at once, each in its own process (default: 1 for one
-        mesh, else the number of cores). 1 runs them here, one after the
-        other.
+        Meshes done at once, by as many worker processes, one mesh at a
+        time each (default: 1 for one mesh, else the number of cores). 1
+        runs them here, one after the other.
     client : dask.distributed.Client or str, optional
         Run on this Dask cluster (or on the one whose scheduler is at this
         address, reached within 5 s) instead of here. Its workers must

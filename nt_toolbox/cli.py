@@ -329,7 +329,7 @@ def build_parser():
     p.add_argument("--render", action="store_true",
                    help="also write a picture of the textured mesh (NAME_render.png)")
     p.add_argument("-j", "--jobs", type=_jobs, default=None, metavar="N",
-                   help="meshes parameterized at once, each in its own process (default: 1 "
+                   help="meshes parameterized at once, by N worker processes (default: 1 "
                    "for one mesh, the number of cores for several)")
     p.add_argument("--scheduler", default=None, metavar="ADDRESS",
                    help="run on the Dask cluster whose scheduler is at ADDRESS "
