@@ -9,15 +9,14 @@ bijection: triangles may flip, and the boundary may even overlap itself
 """
 
 import numbers
-import warnings
 
 import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from ._validate import _user_stacklevel, as_faces, as_index_array, as_vertices, check_bool
+from ._conditioning import check_probe, probe_error
+from ._validate import as_faces, as_index_array, as_vertices, check_bool
 from .operators import _exponent, _to_unit, _used_rows, cotangent_weights, laplacian
-from .solve import _ILL_TOL, _PROBE_TOL, IllConditionedWarning
 from .topology import _pieces, boundary_loop, boundary_loops
 
 __all__ = ["lscm", "arap", "arap_energy"]
@@ -178,15 +177,12 @@ def _require_connected(F):
 
 
 def _factor_spd(A):
-    """Factor a sparse symmetric positive definite matrix: its solver and a
-    probe error.
+    """Factor a sparse symmetric positive definite matrix: its solver and its
+    probe error (:func:`nt_toolbox._conditioning.probe_error`).
 
     The mesh has been checked (connected, no zero-area face, distinct pins),
-    so the system is regular in exact arithmetic; the probe, the relative
-    error of ``x`` solved from ``A x`` for a random ``x``, tells how many
-    digits the factorization keeps. (A ratio of pivots is no test of
-    singularity: one valid sliver face, cotangent 1e12, made it look
-    singular.) See :func:`_check_probe`.
+    so the system is regular in exact arithmetic; the probe tells how many
+    digits the factorization keeps.
     """
     try:
         lu = spla.splu(
@@ -199,28 +195,11 @@ def _factor_spd(A):
         raise ValueError(
             f"the system is singular ({exc}); are the pinned vertices distinct?"
         ) from None
-    x = np.random.default_rng(0).standard_normal(A.shape[0])
-    err = float(np.abs(lu.solve(A @ x) - x).max() / np.abs(x).max()) if len(x) else 0.0
-    return lu.solve, err
+    return lu.solve, probe_error(A, lu.solve)
 
 
-def _check_probe(err, what):
-    """Up to 1e-6, nothing; to 1e-2 an :class:`IllConditionedWarning`; past
-    it (or NaN), a ValueError: the system is numerically singular."""
-    if not err <= _ILL_TOL:
-        raise ValueError(
-            f"the {what} is numerically singular (a probe solve is off by {err:.1e}): "
-            "faces of nearly zero area, pins nearly at one position, or a very long "
-            "and thin mesh?"
-        )
-    if err > _PROBE_TOL:
-        warnings.warn(
-            f"the {what} is ill-conditioned (a probe solve is off by {err:.1e}): faces "
-            "of nearly zero area, or a long and thin mesh? The map may keep fewer digits "
-            "than usual",
-            IllConditionedWarning,
-            stacklevel=_user_stacklevel(),
-        )
+# What makes the free-boundary systems ill-conditioned, for the messages.
+_CAUSES = "faces of nearly zero area, pins nearly at one position, or a very long and thin mesh"
 
 
 def _check_referenced(n, F):
@@ -386,7 +365,7 @@ def lscm(V, F, *, pins=None, pin_uv=None):
     b = -(Ap @ x[fixed])
     x[free], estimate = _refined_least_squares(Af, b, solve)
     if not estimate <= 1e-8:  # the refinement did not reach 8 digits: the probe says why
-        _check_probe(max(probe, estimate), "least-squares system")
+        check_probe(max(probe, estimate), "least-squares system", _CAUSES)
     UV = np.column_stack([x[:n] + c[0], x[n:] + c[1]])
     UV[pins] = pin_uv  # exactly, not (p - c) + c
     return np.ldexp(UV, out)
@@ -627,7 +606,7 @@ def arap(V, F, *, init="lscm", iterations=100, tol=1e-6, return_energies=False):
     L = laplacian(cotangent_weights(V, F)).tocsr()
     free = np.arange(1, n)
     solve, probe = _factor_spd(L[free][:, free])
-    _check_probe(probe, "Laplacian of the global step")
+    check_probe(probe, "Laplacian of the global step", _CAUSES)
     # The energy does not change under translations: the map is moved to put
     # vertex 0 at the origin and moved back (an initial map at 1e6 from the
     # origin lost a thousand ulps of the offset in the right-hand side).

@@ -16,6 +16,7 @@ import scipy.sparse.linalg as spla
 from scipy.sparse import csgraph
 
 import nt_toolbox as nt
+from nt_toolbox import _backends
 from nt_toolbox import solve as nt_solve
 from nt_toolbox._ordering import _high_bit, _morton_codes, _top_cut, geometric_ordering
 
@@ -278,13 +279,13 @@ def mixed(monkeypatch):
     the _MixedPrecision objects made are collected."""
     made = []
 
-    class Recorded(nt_solve._MixedPrecision):
+    class Recorded(_backends._MixedPrecision):
         def __init__(self, C):
             super().__init__(C)
             made.append(self)
 
-    monkeypatch.setattr(nt_solve, "_SINGLE_MIN", 0)
-    monkeypatch.setattr(nt_solve, "_MixedPrecision", Recorded)
+    monkeypatch.setattr(_backends, "SINGLE_MIN", 0)
+    monkeypatch.setattr(_backends, "_MixedPrecision", Recorded)
     return made
 
 
@@ -302,7 +303,7 @@ def test_mixed_precision_backward_error(mixed):
     A, X = grid_graph(30)
     order = geometric_ordering(A.indptr, A.indices, X)
     C = sp.csc_matrix(A[order][:, order])
-    solve = nt_solve._MixedPrecision(C)
+    solve = _backends._MixedPrecision(C)
     b = np.random.default_rng(2).standard_normal((A.shape[0], 2))
     x = solve(b)
     err = np.abs(b - C @ x).max() / (abs(C).sum(axis=0).max() * np.abs(x).max() + np.abs(b).max())
@@ -322,7 +323,7 @@ def test_mixed_precision_falls_back_to_float64(mixed):
     A = sp.csr_array(sp.diags_array(np.asarray(W.sum(axis=1)).ravel() * (1 + 1e-9)) - W)
     order = geometric_ordering(A.indptr, A.indices, X)
     C = sp.csc_matrix(A[order][:, order])
-    solve = nt_solve._MixedPrecision(C)
+    solve = _backends._MixedPrecision(C)
     b = rng.standard_normal((A.shape[0], 1))
     x = solve(b)
     assert solve.lu64 is not None and solve.lu32 is None
@@ -350,7 +351,7 @@ def test_mixed_precision_scales_float32_out_of_range(mixed):
     no solve."""
     C, b, ref = _ordered_grid_block(4)
     for sC, sb in [(1.0, 1e39), (1.0, 1e-45), (1e60, 1.0), (1e-60, 1e-200), (1e200, 1e300)]:
-        solve = nt_solve._MixedPrecision(C * sC)
+        solve = _backends._MixedPrecision(C * sC)
         x = solve(b * sb)
         assert solve.lu64 is None  # the float32 factors served
         np.testing.assert_allclose(x, ref * (sb / sC), rtol=1e-12, atol=0)
@@ -374,6 +375,6 @@ def test_extreme_coordinates_give_the_same_order(scale):
 
 def test_mixed_precision_refines_each_column_to_its_own_scale(mixed):
     C, b, ref = _ordered_grid_block(5)
-    x = nt_solve._MixedPrecision(C)(b * [1e30, 1e-30])
+    x = _backends._MixedPrecision(C)(b * [1e30, 1e-30])
     np.testing.assert_allclose(x[:, 0] / 1e30, ref[:, 0], rtol=1e-12, atol=0)
     np.testing.assert_allclose(x[:, 1] / 1e-30, ref[:, 1], rtol=1e-12, atol=0)

@@ -3,7 +3,6 @@ import numpy as np
 import pytest
 
 import nt_toolbox as nt
-from nt_toolbox import solve as nt_solve
 
 
 def test_image_similitude_modes_sample_outside_as_documented():
@@ -15,25 +14,6 @@ def test_image_similitude_modes_sample_outside_as_documented():
     np.testing.assert_allclose(out["edge"], [1, 1, 1, 2, 3], atol=1e-12)  # the nearest edge pixel
     np.testing.assert_allclose(out["constant"], [0, 0, 1, 2, 3], atol=1e-12)  # 0 outside
     np.testing.assert_allclose(out["reflect"], [3, 2, 1, 2, 3], atol=1e-12)  # a mirror image
-
-
-def test_auto_order_with_the_geometric_ordering():
-    # guards against a change the suite missed: the documented thresholds with V
-    # (50,000 and 1,200,000 free vertices) are never checked
-    assert nt_solve._auto_order(60_000, True, geometric=True)[0] == "pardiso"
-    assert nt_solve._auto_order(60_000, True, geometric=False)[0] == "cholmod"
-    assert "amg" not in nt_solve._auto_order(1_000_000, True, geometric=True)
-    assert "amg" in nt_solve._auto_order(1_000_000, True, geometric=False)
-    assert nt_solve._auto_order(1_200_000, True, geometric=True) == ("pardiso", "cholmod", "amg", "superlu")
-
-
-def test_auto_order_of_a_general_block_is_superlu_then_pardiso_below_100k():
-    # guards against a change the suite missed: the docstring "SuperLU's, or PARDISO's above 100,000";
-    # the current test only compares sets
-    assert nt_solve._auto_order(99_999, False) == ("superlu", "pardiso")
-    assert nt_solve._auto_order(100_000, False) == ("pardiso", "superlu")
-    assert nt_solve._auto_order(99_999, True)[0] == "cholmod"
-    assert nt_solve._auto_order(100_000, True)[0] == "pardiso"
 
 
 def test_write_textured_obj_uses_the_material_name(tmp_path):

@@ -13,6 +13,7 @@ import pytest
 import scipy.sparse as sp
 
 import nt_toolbox as nt
+from nt_toolbox import _backends
 from nt_toolbox import solve as nt_solve
 from conftest import grid_mesh, have_solver, require_solver
 
@@ -128,52 +129,90 @@ def test_every_backend_solves_0_to_4_columns(nefertiti, solver):
         np.testing.assert_allclose(Yd, Y[:, :d], rtol=0, atol=atol)
 
 
+@pytest.mark.parametrize("solver", ALL)
+@pytest.mark.parametrize("weights", ["cotangent", "mean_value"])
+def test_every_backend_matches_the_spsolve_reference(solver, weights):
+    """The fast path (split, order, factor, shift and scale Z) against the
+    four-line reference with scipy.sparse.linalg.spsolve."""
+    require(solver)
+    V, F = grid_mesh(15, jitter=0.3)
+    W = nt.cotangent_weights(V, F) if weights == "cotangent" else nt.mean_value_weights(V, F)
+    if solver in ("cholmod", "amg") and weights == "mean_value":
+        pytest.skip("symmetric blocks only")
+    L = nt.laplacian(W)
+    B = nt.boundary_loop(F)
+    Z = 1e3 + nt.map_to_circle(V, B)  # off the origin: the shift is exercised
+    ref = nt_solve._reference_harmonic_map(L, B, Z)
+    for ordering, X in (("solver", None), ("geometric", V)):
+        UV = nt.harmonic_map(L, B, Z, solver=solver, V=X, ordering=ordering)
+        np.testing.assert_allclose(UV, ref, rtol=0, atol=ATOL[solver] * 1e3)
+    assert np.abs(nt_solve._reference_harmonic_map(L, B, Z)[B] - Z).max() == 0
+
+
 def test_auto_takes_the_first_installed_of_its_order():
     V, F = grid()
     L = nt.laplacian(nt.cotangent_weights(V, F))
     S = nt.HarmonicSolver(L, nt.boundary_loop(F))
     assert S.symmetric
-    order = nt_solve._auto_order(len(S.interior), True)
+    order = _backends.auto_candidates(len(S.interior), True)
     assert S.solver == next(s for s in order if s in nt.available_solvers())
 
 
 def test_auto_order():
     small, large, huge = 10_000, 200_000, 2_000_000
-    assert nt_solve._auto_order(small, True)[0] == "cholmod"
-    assert nt_solve._auto_order(large, True)[:2] == ("pardiso", "cholmod")
-    assert "amg" not in nt_solve._auto_order(large, True)
-    assert nt_solve._auto_order(huge, True) == ("pardiso", "cholmod", "amg", "superlu")
+    assert _backends.auto_candidates(small, True)[0] == "cholmod"
+    assert _backends.auto_candidates(large, True)[:2] == ("pardiso", "cholmod")
+    assert "amg" not in _backends.auto_candidates(large, True)
+    assert _backends.auto_candidates(huge, True) == ("pardiso", "cholmod", "amg", "superlu")
     for n in (small, large, huge):
         # LU-type only for general blocks, and SuperLU always reachable
-        assert set(nt_solve._auto_order(n, False)) == {"pardiso", "superlu"}
-        assert "superlu" in nt_solve._auto_order(n, True)
+        assert set(_backends.auto_candidates(n, False)) == {"pardiso", "superlu"}
+        assert "superlu" in _backends.auto_candidates(n, True)
 
 
 def test_auto_order_with_geometric_ordering():
     # SuperLU with the geometric order (float32 + refinement) stays ahead of AMG up to 1.2M
     mid, huge = 400_000, 2_000_000
-    assert "amg" in nt_solve._auto_order(mid, True, False)
-    assert "amg" not in nt_solve._auto_order(mid, True, True)
-    assert nt_solve._auto_order(huge, True, True) == ("pardiso", "cholmod", "amg", "superlu")
+    assert "amg" in _backends.auto_candidates(mid, True, False)
+    assert "amg" not in _backends.auto_candidates(mid, True, True)
+    assert _backends.auto_candidates(huge, True, True) == ("pardiso", "cholmod", "amg", "superlu")
     # PARDISO first from the geometric order's threshold on, CHOLMOD below it
     at = nt_solve._GEOMETRIC_MIN
-    assert nt_solve._auto_order(at, True, True)[0] == "pardiso"
-    assert nt_solve._auto_order(at - 1, True, True)[0] == "cholmod"
-    assert nt_solve._auto_order(at, True, False)[0] == "cholmod"
+    assert _backends.auto_candidates(at, True, True)[0] == "pardiso"
+    assert _backends.auto_candidates(at - 1, True, True)[0] == "cholmod"
+    assert _backends.auto_candidates(at, True, False)[0] == "cholmod"
+
+
+def test_auto_order_with_the_geometric_ordering():
+    # the documented thresholds with an order (50,000 and 1,200,000 free vertices)
+    assert _backends.auto_candidates(60_000, True, ordered=True)[0] == "pardiso"
+    assert _backends.auto_candidates(60_000, True, ordered=False)[0] == "cholmod"
+    assert "amg" not in _backends.auto_candidates(1_000_000, True, ordered=True)
+    assert "amg" in _backends.auto_candidates(1_000_000, True, ordered=False)
+    assert _backends.auto_candidates(1_200_000, True, ordered=True) == ("pardiso", "cholmod", "amg", "superlu")
+
+
+def test_auto_order_of_a_general_block_is_superlu_then_pardiso_below_100k():
+    # the docstring: "SuperLU's, or PARDISO's above 100,000"
+    assert _backends.auto_candidates(99_999, False) == ("superlu", "pardiso")
+    assert _backends.auto_candidates(100_000, False) == ("pardiso", "superlu")
+    assert _backends.auto_candidates(99_999, True)[0] == "cholmod"
+    assert _backends.auto_candidates(100_000, True)[0] == "pardiso"
 
 
 def test_auto_runs_amg_when_it_picks_it(nefertiti, monkeypatch):
     """With only SciPy and pyamg, "auto" on a huge block runs conjugate gradients."""
     require("amg")
     V, F, B, L = nefertiti
-    monkeypatch.setattr(nt_solve, "_HUGE", 10)
-    monkeypatch.setattr(nt_solve, "_LARGE", 10)
-    real = nt_solve._module
-    monkeypatch.setattr(nt_solve, "_module",
+    monkeypatch.setattr(_backends, "AUTO", tuple(
+        (spd, ordered, 10 if below < float("inf") else below, candidates)
+        for spd, ordered, below, candidates in _backends.AUTO))
+    real = _backends.module
+    monkeypatch.setattr(_backends, "module",
                         lambda name: real(name) if name in ("amg", "superlu") else None)
     calls = []
-    factor_amg = nt_solve._factor_amg
-    monkeypatch.setattr(nt_solve, "_factor_amg", lambda *a, **k: calls.append(1) or factor_amg(*a, **k))
+    factor_amg = _backends._factor_amg
+    monkeypatch.setattr(_backends, "_factor_amg", lambda *a, **k: calls.append(1) or factor_amg(*a, **k))
     S = nt.HarmonicSolver(L, B, V=V)
     assert (S.solver, S.ordering, len(calls)) == ("amg", "solver", 1)
     Z = nt.map_to_circle(V, B)
@@ -266,8 +305,8 @@ def test_bad_tol(nefertiti):
 
 def test_solver_not_installed(nefertiti, monkeypatch):
     V, F, B, L = nefertiti
-    real = nt_solve._module
-    monkeypatch.setattr(nt_solve, "_module", lambda s: None if s == "cholmod" else real(s))
+    real = _backends.module
+    monkeypatch.setattr(_backends, "module", lambda s: None if s == "cholmod" else real(s))
     with pytest.raises(ValueError, match="needs the package 'scikit-sparse', which is not installed"):
         nt.HarmonicSolver(L, B, solver="cholmod")
     assert "cholmod" not in nt.available_solvers()
@@ -334,7 +373,7 @@ def test_pardiso_factorization_solves_and_frees_its_memory(nefertiti):
     rhs = np.random.default_rng(3).standard_normal((A.shape[0], 3))
     ref = sp.linalg.spsolve(A.tocsc(), rhs)
     for spd in (True, False):
-        P = nt_solve._factor_pardiso(A, spd, order=np.arange(A.shape[0])[::-1].copy())
+        P = _backends._factor_pardiso(A, spd, order=np.arange(A.shape[0])[::-1].copy())
         for k in (1, 2, 3):
             x = P.solve(rhs[:, :k])
             assert x.shape == (A.shape[0], k)
@@ -344,9 +383,9 @@ def test_pardiso_factorization_solves_and_frees_its_memory(nefertiti):
         del P
         gc.collect()
         assert not release.alive
-    with pytest.raises(nt_solve._NotPositiveDefinite):
-        nt_solve._factor_pardiso(-A, True)
-    P = nt_solve._factor_pardiso(A, True)
+    with pytest.raises(_backends.NotPositiveDefinite):
+        _backends._factor_pardiso(-A, True)
+    P = _backends._factor_pardiso(A, True)
     for bad in (rhs[:10], rhs[:, 0]):  # MKL would read and write past the ends
         with pytest.raises(ValueError, match=r"rhs must have shape \(\d+, k\)"):
             P.solve(bad)
@@ -392,7 +431,7 @@ def test_upper_triangle_equals_triu():
     A = sp.csr_array(D)
     assert A.has_canonical_format and A.indptr[6] == A.indptr[5]
     for M in (A, sp.csr_matrix(A), sp.csr_array((4, 4))):
-        U = nt_solve._upper(M)
+        U = _backends._upper(M)
         T = sp.triu(M, format="csr")
         T.sort_indices()
         assert U.has_sorted_indices
@@ -401,7 +440,7 @@ def test_upper_triangle_equals_triu():
     B = sp.csr_array(A.toarray())  # unsorted copy: the fallback
     B.indices[:2], B.data[:2] = B.indices[1::-1].copy(), B.data[1::-1].copy()
     B.has_sorted_indices = False
-    np.testing.assert_array_equal(nt_solve._upper(B).toarray(), np.triu(A.toarray()))
+    np.testing.assert_array_equal(_backends._upper(B).toarray(), np.triu(A.toarray()))
 
 
 def test_is_symmetric():
@@ -409,27 +448,27 @@ def test_is_symmetric():
     A = sp.csr_array(rng.random((40, 40)) * (rng.random((40, 40)) < 0.2))
     S = sp.csr_array(A + A.T)
     S.sort_indices()
-    assert nt_solve._is_symmetric(S)
+    assert _backends.is_symmetric(S)
     P = S.copy()
     P.data[0] *= 1 + 1e-9  # one entry off by 1e-9: not symmetric
-    assert not nt_solve._is_symmetric(P)
+    assert not _backends.is_symmetric(P)
     # An explicit zero on one side only: a different pattern, the same matrix.
     Z = sp.csr_array((np.r_[1.0, 1.0, 0.0], (np.r_[0, 1, 0], np.r_[1, 0, 2])), shape=(3, 3))
     Z.sort_indices()
-    assert nt_solve._is_symmetric(Z)
+    assert _backends.is_symmetric(Z)
     N = sp.csr_array((np.r_[1.0, 2.0], (np.r_[0, 1], np.r_[1, 0])), shape=(2, 2))
-    assert not nt_solve._is_symmetric(N)
+    assert not _backends.is_symmetric(N)
     N.data[:] = [1.0, np.nan]
-    assert not nt_solve._is_symmetric(N)
-    assert nt_solve._is_symmetric(sp.csr_array((3, 3)))
+    assert not _backends.is_symmetric(N)
+    assert _backends.is_symmetric(sp.csr_array((3, 3)))
     U = sp.csr_array((np.r_[2.0, 1.0], (np.r_[0, 0], np.r_[1, 0])), shape=(2, 2))  # unsorted
     U.has_sorted_indices = False
-    assert not U.has_canonical_format and not nt_solve._is_symmetric(U)
+    assert not U.has_canonical_format and not _backends.is_symmetric(U)
     C = sp.csc_array([[1.0, 2.0], [5.0, 1.0]])  # other formats: not symmetric, left as they were
-    assert not nt_solve._is_symmetric(C) and C.data.tolist() == [1.0, 5.0, 2.0, 1.0]
-    assert nt_solve._is_symmetric(sp.csc_array(S)) and not nt_solve._is_symmetric(sp.coo_array(P))
+    assert not _backends.is_symmetric(C) and C.data.tolist() == [1.0, 5.0, 2.0, 1.0]
+    assert _backends.is_symmetric(sp.csc_array(S)) and not _backends.is_symmetric(sp.coo_array(P))
     big = S * 1e300  # the scale of the matrix does not matter
-    assert nt_solve._is_symmetric(big) and not nt_solve._is_symmetric(P * 1e-300)
+    assert _backends.is_symmetric(big) and not _backends.is_symmetric(P * 1e-300)
 
 
 def test_auto_takes_an_lu_for_an_indefinite_symmetric_block():
@@ -552,7 +591,7 @@ def test_asymmetry_of_small_entries_beside_large_ones_is_seen():
     W = sp.coo_array((np.r_[w, back], (np.r_[E[:, 0], E[:, 1]], np.r_[E[:, 1], E[:, 0]])),
                      shape=(len(V), len(V))).tocsr()
     L = nt.laplacian(W)
-    assert not nt_solve._is_symmetric(sp.csr_array(L))
+    assert not _backends.is_symmetric(sp.csr_array(L))
     Z = nt.map_to_circle(V, B)
     free = np.setdiff1d(np.arange(len(V)), B)
     ref = sp.linalg.spsolve(sp.csc_array(L[free][:, free]), -(L[free][:, B] @ Z))
@@ -685,8 +724,7 @@ def test_attached_but_numerically_singular_and_ill_conditioned_blocks(solver):
     with pytest.warns(nt.IllConditionedWarning, match="ill-conditioned: a probe solve is"):
         S = nt.HarmonicSolver(path(1e-11), [0], solver=solver)
     np.testing.assert_allclose(S.solve(np.array([[2.0]])), 2.0, rtol=1e-4)  # constants
-    with pytest.raises(ValueError, match="numerically singular .* although every free vertex "
-                       "is connected to a fixed one"):
+    with pytest.raises(ValueError, match="numerically singular .*negative weights that cancel"):
         nt.HarmonicSolver(path(1e-14), [0], solver=solver)
 
 

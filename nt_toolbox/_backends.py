@@ -1,0 +1,544 @@
+"""Sparse backends behind one interface: ``factor(A, solver, ...) -> solve``.
+
+``solve(rhs)`` takes an (n, k) float64 array and returns ``A^-1 rhs``. The
+backends:
+
+``"pardiso"``
+    Intel MKL PARDISO (``pypardiso`` finds and loads MKL; called through
+    MKL's C interface, see :class:`_Pardiso`): multithreaded supernodal
+    Cholesky or LU.
+``"cholmod"``
+    SuiteSparse CHOLMOD through ``scikit-sparse``: supernodal Cholesky,
+    symmetric positive definite blocks only.
+``"amg"``
+    Conjugate gradients preconditioned by smoothed-aggregation algebraic
+    multigrid (``pyamg``) to a relative residual ``tol``; symmetric positive
+    definite blocks only, no ordering.
+``"superlu"``
+    SciPy's SuperLU, always installed: symmetric mode with diagonal pivots
+    for symmetric positive definite blocks (in float32, refined to float64
+    accuracy, from ``SINGLE_MIN`` unknowns with a given order), a pivoting
+    LU otherwise.
+
+Given a fill-reducing ``order`` (a permutation of the unknowns), the direct
+backends factor ``A[order][:, order]`` with it instead of their own
+ordering. :data:`AUTO` is the one table of what ``solver="auto"`` tries.
+"""
+
+import ctypes
+import importlib
+import os
+import threading
+import weakref
+
+import numpy as np
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
+
+__all__ = ["SOLVERS", "AUTO", "available_solvers", "auto_candidates", "factor",
+           "is_symmetric", "NotPositiveDefinite"]
+
+#: Every backend name accepted by ``solver=``, besides ``"auto"``.
+SOLVERS = ("pardiso", "cholmod", "amg", "superlu")
+
+_MODULES = {"pardiso": "pypardiso", "cholmod": "sksparse.cholmod", "amg": "pyamg"}
+PACKAGES = {"pardiso": "pypardiso", "cholmod": "scikit-sparse", "amg": "pyamg"}
+
+_INF = float("inf")
+#: What ``solver="auto"`` tries, fastest first, by the kind of block, whether
+#: a fill-reducing order is given, and the number of unknowns (the first row
+#: whose bound is above it). Measured with benchmarks/bench_harmonic.py
+#: (benchmarks/README.md): small blocks factor in a fraction of a second and
+#: PARDISO's thread start-up dominates, so CHOLMOD and SuperLU come first;
+#: large ones go to PARDISO; AMG-CG beats SuperLU's own ordering on huge
+#: blocks, and SuperLU with a given order until its fill passes 3 GB.
+AUTO = (
+    # positive definite, ordered, below n: backends
+    (False, None, 100_000, ("superlu", "pardiso")),
+    (False, None, _INF, ("pardiso", "superlu")),
+    (True, False, 100_000, ("cholmod", "superlu", "pardiso")),
+    (True, False, 250_000, ("pardiso", "cholmod", "superlu")),
+    (True, False, _INF, ("pardiso", "cholmod", "amg", "superlu")),
+    (True, True, 50_000, ("cholmod", "superlu", "pardiso")),
+    (True, True, 1_200_000, ("pardiso", "cholmod", "superlu")),
+    (True, True, _INF, ("pardiso", "cholmod", "amg", "superlu")),
+)
+#: From this many unknowns, SuperLU with a given order factors in float32
+#: and refines (:class:`_MixedPrecision`): faster, a third less memory.
+SINGLE_MIN = 250_000
+
+
+def auto_candidates(n, spd, ordered=False):
+    """The backends of :data:`AUTO` for ``n`` unknowns, best first."""
+    for row_spd, row_ordered, below, candidates in AUTO:
+        if row_spd == spd and (row_ordered is None or row_ordered == ordered) and n < below:
+            return candidates
+    raise AssertionError("AUTO covers every case")  # pragma: no cover
+
+
+def module(name):
+    """The Python module of backend ``name``, or None when it is not installed."""
+    if name == "superlu":
+        return spla
+    try:
+        return importlib.import_module(_MODULES[name])
+    except (ImportError, OSError):  # pypardiso raises OSError without MKL
+        return None
+
+
+def available_solvers():
+    """Names of the installed solver backends.
+
+    Returns
+    -------
+    names : tuple of str
+        The installed subset of :data:`SOLVERS`, in that order; always
+        contains ``"superlu"``.
+
+    Examples
+    --------
+    >>> import nt_toolbox as nt
+    >>> "superlu" in nt.available_solvers()
+    True
+    """
+    return tuple(s for s in SOLVERS if module(s) is not None)
+
+
+class NotPositiveDefinite(Exception):
+    """A Cholesky-type backend met a non-positive pivot."""
+
+
+class Singular(Exception):
+    """The backend found the matrix exactly singular (its message says how)."""
+
+
+def factor(A, solver, *, spd, order=None, tol=1e-10, maxiter=None):
+    """Factor the square CSR matrix ``A`` (canonical) with backend ``solver``.
+
+    Parameters
+    ----------
+    A : (n, n) CSR matrix
+        Sorted indices; symmetric when ``spd``.
+    solver : str
+        One of :data:`SOLVERS` (installed).
+    spd : bool
+        Whether ``A`` may be symmetric positive definite: a Cholesky-type
+        factorization then (PARDISO falls back to its LU when it is not).
+    order : (n,) int array, optional
+        Fill-reducing order for the direct backends (ignored by ``"amg"``
+        and by SuperLU's pivoting LU).
+    tol, maxiter : float, int
+        Conjugate gradients' relative residual and iteration bound
+        (``"amg"`` only).
+
+    Returns
+    -------
+    solve : callable
+        ``solve(rhs)`` for an (n, k) array, k >= 0.
+
+    Raises
+    ------
+    NotPositiveDefinite
+        CHOLMOD met a non-positive pivot.
+    Singular
+        The factorization is exactly singular.
+    """
+    if solver == "amg":
+        return _factor_amg(A, tol, maxiter or max(1000, 10 * int(np.sqrt(A.shape[0]))))
+    if solver == "cholmod":
+        return _factor_cholmod(A, order)
+    if solver == "pardiso":
+        try:
+            return _factor_pardiso(A, spd, order).solve
+        except NotPositiveDefinite:
+            pass  # the failed Cholesky is freed before the LU
+        return _factor_pardiso(A, False, order).solve
+    return _factor_superlu(A, spd, order, single=order is not None and A.shape[0] >= SINGLE_MIN)
+
+
+def is_symmetric(A, rtol=1e-12):
+    """Whether the CSR matrix ``A`` equals its transpose, entry by entry, to
+    ``rtol`` times the larger of ``|a_ij|`` and ``|a_ji|`` (entry by entry,
+    so that small weights beside large ones are judged at their own scale).
+
+    With sorted indices and the same pattern as its transpose (every mesh
+    Laplacian), the two CSR structures are compared array to array, in
+    place, without forming ``A - A.T``; patterns that differ (an explicit
+    zero on one side) go through ``A - A.T``.
+    """
+    if A.format == "csr" and A.has_canonical_format:
+        T = sp.csr_array(A.T)  # the transpose (new arrays), its indices sorted
+        if np.array_equal(A.indptr, T.indptr) and np.array_equal(A.indices, T.indices):
+            if not A.nnz:
+                return True
+            if np.array_equal(A.data, T.data):  # exactly (the package's Laplacians)
+                return True
+            bound = np.maximum(np.abs(A.data), np.abs(T.data))
+            bound *= rtol
+            d = np.subtract(T.data, A.data, out=T.data)
+            np.abs(d, out=d)
+            return bool(np.all(d <= bound))
+    D = A - A.T
+    if D.nnz == 0:
+        return True
+    bound = abs(A).maximum(abs(A.T)) * rtol
+    return float((abs(D) - bound).max()) <= 0.0
+
+
+def _permuted(A, order):
+    """``A[order][:, order]`` of a CSR matrix with a symmetric pattern, as CSR."""
+    inv = np.empty_like(order)
+    inv[order] = np.arange(len(order))
+    P = A[order]
+    P.indices = inv[P.indices].astype(P.indices.dtype)
+    P.has_sorted_indices = False
+    P.sort_indices()
+    return P
+
+
+def _reordered(solve, order):
+    """``solve`` for ``A[order][:, order]``, turned into a solve for ``A``."""
+    def unpermuted(rhs):
+        out = np.empty_like(rhs)
+        out[order] = np.asarray(solve(np.asfortranarray(rhs[order]))).reshape(rhs.shape)
+        return out
+
+    return unpermuted
+
+
+def _splu_spd(C, dtype=np.float64):
+    """SuperLU of a symmetric positive definite CSC block, in its given order."""
+    return spla.splu(C.astype(dtype, copy=False), permc_spec="NATURAL",
+                     diag_pivot_thresh=0.0, options={"SymmetricMode": True})
+
+
+class _MixedPrecision:
+    """Solve with a float32 LU, refined to float64 accuracy.
+
+    Each step solves for the float64 residual with the float32 factors; the
+    error shrinks by about cond(A) * 6e-8 per step. The solve stops when the normwise backward error
+    ``|b - A x| / (|A| |x| + |b|)`` (max norms) is below 1e-14, as a float64
+    factorization's would be. If the steps stop gaining first (too
+    ill-conditioned for float32), the block is factored again in float64
+    and that factorization serves from then on.
+    """
+
+    steps = 10
+
+    def __init__(self, C):
+        self.C = C
+        self.norm = float(abs(C).sum(axis=0).max()) if C.nnz else 0.0  # symmetric: = inf-norm
+        # float32 holds magnitudes from 1e-38 to 3e38 only: the factored
+        # block (when its entries are far from 1) and each right-hand side
+        # are scaled by powers of two (exact) to a largest entry in [0.5, 1).
+        top = max(float(C.data.max()), -float(C.data.min())) if C.nnz else 1.0
+        self.scale = 0 if 2.0**-64 < top < 2.0**64 else int(np.frexp(top)[1])
+        if self.scale:
+            C = sp.csc_matrix((np.ldexp(C.data, -self.scale), C.indices, C.indptr), shape=C.shape)
+        self.lu32 = _splu_spd(C, np.float32)
+        self.lu64 = None
+        # solves from several threads take turns: the switch to float64
+        # replaces the factors one of them may be using
+        self._lock = threading.Lock()
+
+    def __call__(self, rhs):
+        with self._lock:
+            return self._call(rhs)
+
+    def _call(self, rhs):
+        if rhs.size == 0:
+            return np.zeros(rhs.shape)
+        if self.lu64 is not None:
+            return self._solve64(rhs)
+        x = self._solve32(rhs)
+        last = np.inf
+        for _ in range(self.steps):
+            r = rhs - self.C @ x
+            # the worst column's backward error (a small column is not
+            # judged by the scale of a large one)
+            err = float(np.max(np.abs(r).max(axis=0) / np.maximum(
+                self.norm * np.abs(x).max(axis=0) + np.abs(rhs).max(axis=0), 1e-300)))
+            if err <= 1e-14 or not np.isfinite(err):
+                break
+            if err > 0.5 * last:  # no longer converging
+                self.lu32 = None
+                return self._solve64(rhs)
+            last = err
+            x += self._solve32(r)
+        return x
+
+    def _solve32(self, rhs):
+        """``C^-1 rhs`` with the float32 factors of ``C / 2**scale``, each
+        column scaled to a largest entry in [0.5, 1) (NaN and inf pass
+        through, for the caller's check)."""
+        e = np.frexp(np.abs(rhs).max(axis=0, initial=0.0))[1]
+        y = self.lu32.solve(np.ldexp(rhs, -e).astype(np.float32))
+        return np.ldexp(y.astype(np.float64), e - self.scale)
+
+    def _solve64(self, rhs):
+        if self.lu64 is None:
+            self.lu64 = _splu_spd(self.C)
+        return self.lu64.solve(rhs)
+
+
+def _factor_superlu(A, spd, order=None, single=False):
+    """SuperLU: with ``order``, a symmetric-mode LU in that order (in float32
+    and refined when ``single``); without, its COLAMD order, which fills less
+    than MMD_AT_PLUS_A on mesh Laplacians (benchmarks/README.md)."""
+    try:
+        if spd and order is not None:
+            P = _permuted(A, order)  # symmetric: its CSR arrays are its CSC
+            C = sp.csc_matrix((P.data, P.indices, P.indptr), shape=P.shape)
+            if single:
+                try:
+                    return _reordered(_MixedPrecision(C), order)
+                except RuntimeError:  # a zero pivot in float32: try float64
+                    pass
+            return _reordered(_splu_spd(C).solve, order)
+        if spd:
+            lu = spla.splu(
+                A.tocsc(),
+                permc_spec="COLAMD",
+                diag_pivot_thresh=0.0,
+                options={"SymmetricMode": True},
+            )
+        else:
+            lu = spla.splu(A.tocsc(), permc_spec="COLAMD")
+    except RuntimeError as exc:  # "Factor is exactly singular"
+        raise Singular(str(exc)) from None
+    return lu.solve
+
+
+def _factor_cholmod(A, order=None):
+    cholmod = module("cholmod")
+    if order is not None:
+        P = _permuted(A, order)  # symmetric: its CSR arrays are its CSC
+        P = sp.csc_matrix((P.data, P.indices, P.indptr), shape=P.shape)
+        try:
+            factor = cholmod.cholesky(P, ordering_method="natural")
+        except cholmod.CholmodNotPositiveDefiniteError:
+            raise NotPositiveDefinite from None
+        if not (factor.D().min() > 0):
+            raise NotPositiveDefinite
+        return _reordered(factor, order)
+    A = A.tocsc()
+    try:
+        try:
+            # METIS nested dissection: less fill than CHOLMOD's default on meshes
+            factor = cholmod.cholesky(A, ordering_method="metis")
+        except cholmod.CholmodError as exc:  # SuiteSparse built without METIS
+            if isinstance(exc, cholmod.CholmodNotPositiveDefiniteError):
+                raise
+            factor = cholmod.cholesky(A)
+    except cholmod.CholmodNotPositiveDefiniteError:
+        raise NotPositiveDefinite from None
+    d = factor.D()
+    if not (d.min() > 0):
+        raise NotPositiveDefinite
+    return factor
+
+
+_MKL_RT = []  # path of MKL's runtime library, once pypardiso has found it
+
+
+def _upper(A):
+    """The upper triangle of a CSR matrix (diagonal included), as CSR.
+
+    One mask over the entries of a canonical ``A`` (``sp.triu`` goes
+    through COO); the same arrays as ``sp.triu``.
+    """
+    if A.format != "csr" or not A.has_canonical_format:
+        return sp.csr_array(sp.triu(A, format="csr"))
+    n = A.shape[0]
+    rows = np.repeat(np.arange(n, dtype=A.indices.dtype), np.diff(A.indptr))
+    keep = A.indices >= rows
+    indptr = np.zeros(n + 1, dtype=A.indptr.dtype)
+    np.cumsum(np.bincount(rows[keep], minlength=n), out=indptr[1:])
+    M = sp.csr_array((A.data[keep], A.indices[keep], indptr), shape=A.shape)
+    M.has_sorted_indices = True
+    return M
+
+
+def _pardiso_solver(mtype):
+    """A new ``PyPardisoSolver``, without its search for MKL after the first.
+
+    Without ``PYPARDISO_MKL_RT``, every ``PyPardisoSolver()`` walks the whole
+    of ``sys.prefix`` for ``libmkl_rt`` (tenths of a second): the path found
+    first is reused through that documented variable, set only while
+    constructing.
+    """
+    pypardiso = module("pardiso")
+    if not _MKL_RT:  # where pip's mkl wheel puts it, before pypardiso's deep search
+        import glob
+        import sys
+
+        _MKL_RT[:] = sorted(glob.glob(os.path.join(sys.prefix, "lib", "libmkl_rt.so*")))[:1]
+    if not _MKL_RT or "PYPARDISO_MKL_RT" in os.environ:
+        ps = pypardiso.PyPardisoSolver(mtype=mtype)
+        name = getattr(ps.libmkl, "_name", None)
+        if name and os.path.exists(name):
+            _MKL_RT[:] = [name]
+        return ps
+    os.environ["PYPARDISO_MKL_RT"] = _MKL_RT[0]
+    try:
+        return pypardiso.PyPardisoSolver(mtype=mtype)
+    finally:
+        del os.environ["PYPARDISO_MKL_RT"]
+
+
+def _pardiso_function():
+    """MKL's ``pardiso`` C function, from the library pypardiso loads."""
+    if not _PARDISO_FN:
+        fn = _pardiso_solver(11).libmkl.pardiso
+        i32 = ctypes.POINTER(ctypes.c_int32)
+        fn.argtypes = [ctypes.POINTER(ctypes.c_int64)] + [i32] * 5 + [ctypes.c_void_p] \
+            + [i32] * 6 + [ctypes.c_void_p] * 2 + [i32]
+        fn.restype = None
+        _PARDISO_FN.append(fn)
+    return _PARDISO_FN[0]
+
+
+_PARDISO_FN = []
+
+
+def _pardiso_release(fn, pt, mtype, iparm, keep):
+    """PARDISO's phase -1: free all the memory of the factorization ``pt``."""
+    _pardiso_call(fn, pt, mtype, -1, iparm, *keep)
+
+
+def _pardiso_call(fn, pt, mtype, phase, iparm, data, ia, ja, perm, b, x):
+    i32 = ctypes.c_int32
+    error = i32(0)
+    nrhs = 1 if b.ndim == 1 else b.shape[1]
+    fn(pt.ctypes.data_as(ctypes.POINTER(ctypes.c_int64)), ctypes.byref(i32(1)),
+       ctypes.byref(i32(1)), ctypes.byref(i32(mtype)), ctypes.byref(i32(phase)),
+       ctypes.byref(i32(len(ia) - 1)), data.ctypes.data, ia.ctypes.data_as(ctypes.POINTER(i32)),
+       ja.ctypes.data_as(ctypes.POINTER(i32)), perm.ctypes.data_as(ctypes.POINTER(i32)),
+       ctypes.byref(i32(nrhs)), iparm.ctypes.data_as(ctypes.POINTER(i32)),
+       ctypes.byref(i32(0)), b.ctypes.data, x.ctypes.data, ctypes.byref(error))
+    return error.value
+
+
+class _Pardiso:
+    """A PARDISO factorization, called through MKL's C interface.
+
+    pypardiso finds and loads MKL, but its public ``solve(A, b)`` hashes and
+    compares the matrix with the one it factored and converts both index
+    arrays to 1-based int32 on every call, which makes a re-solve (the
+    tour's slider) 2 to 6 times slower at 72k vertices
+    (benchmarks/bench_pardiso.py). Here the 1-based arrays are made once
+    (the factorization keeps them) and every solve is phase 33 alone. The
+    memory of the factorization is freed with the object. Solves from
+    several threads take turns: PARDISO's handle is not safe to share.
+    A factorization cannot be copied or pickled.
+
+    ``M``: the upper triangle (``mtype`` 2, symmetric positive definite) or
+    the whole matrix (11, real general LU), canonical CSR.
+    """
+
+    def __init__(self, M, mtype, order=None):
+        fn = _pardiso_function()
+        # PARDISO's handle, 64 pointers (MKL's wheels are 64-bit): zeros
+        # before the first phase
+        pt = np.zeros(64, dtype=np.int64)
+        iparm = np.zeros(64, dtype=np.int32)
+        # User-set parameters (iparm(1) = 1): MKL's defaults for the matrix
+        # type, except iparm(8) = 0: no iterative refinement on every solve
+        # (needed only when pivots are perturbed, which MKL then still does).
+        # iparm(24) stays 0: its two-level factorization crashes once
+        # SuiteSparse's CHOLMOD is loaded in the process.
+        spd = mtype == 2
+        settings = {1: 1, 2: 2, 8: 0, 10: 8 if spd else 13, 11: 0 if spd else 1,
+                    13: 0 if spd else 1}
+        perm = np.zeros(0, dtype=np.int32)
+        if order is not None:  # iparm(5) = 1: use this fill-reducing order
+            settings[5] = 1
+            perm = (order + 1).astype(np.int32)
+        for key, value in settings.items():
+            iparm[key - 1] = value
+        data = np.ascontiguousarray(M.data, dtype=np.float64)
+        ia = (M.indptr + 1).astype(np.int32)
+        ja = (M.indices + 1).astype(np.int32)
+        self.n = M.shape[0]
+        self._args = (fn, pt, mtype, iparm, (data, ia, ja, perm))
+        self._lock = threading.Lock()
+        b = np.zeros(1)  # no right-hand side in phase 12
+        error = _pardiso_call(fn, pt, mtype, 12, iparm, data, ia, ja, perm, b, np.zeros(1))
+        self._release = weakref.finalize(self, _pardiso_release, fn, pt, mtype, iparm,
+                                         (data, ia, ja, perm, b, b))
+        if error == -4 and spd:  # zero or negative pivot
+            raise NotPositiveDefinite
+        if error:
+            raise Singular(f"PARDISO error {error}")
+
+    def solve(self, rhs):
+        """``A^-1 rhs`` for an (n, k) array (any k, 0 included)."""
+        rhs = np.asarray(rhs, dtype=np.float64)
+        if rhs.ndim != 2 or rhs.shape[0] != self.n:  # MKL would read past the end
+            raise ValueError(
+                f"rhs must have shape ({self.n}, k); got {rhs.shape}"
+            )
+        if rhs.shape[1] == 0:
+            return np.empty(rhs.shape)
+        if rhs.shape[1] > 2:
+            return self._solve(np.asfortranarray(rhs))
+        # one or two columns: one at a time, PARDISO's multi-column solve is
+        # slower for so few (benchmarks/README.md)
+        out = np.empty(rhs.shape, order="F")
+        for c in range(rhs.shape[1]):
+            out[:, c] = self._solve(np.ascontiguousarray(rhs[:, c]))
+        return out
+
+    def __reduce__(self):
+        raise TypeError(
+            "a PARDISO factorization cannot be copied or pickled (it lives in "
+            "MKL's memory): make a new HarmonicSolver"
+        )
+
+    def _solve(self, b):
+        fn, pt, mtype, iparm, (data, ia, ja, perm) = self._args
+        x = np.empty_like(b, order="F")
+        with self._lock:
+            error = _pardiso_call(fn, pt, mtype, 33, iparm, data, ia, ja, perm, b, x)
+        if error:
+            raise ValueError(f"PARDISO's solve failed (error {error})")
+        return x
+
+
+def _factor_pardiso(A, spd, order=None):
+    M = _upper(A) if spd else sp.csr_matrix(A)
+    M.sort_indices()
+    return _Pardiso(M, 2 if spd else 11, order)
+
+
+def _factor_amg(A, tol, maxiter):
+    pyamg = module("amg")
+    A = sp.csr_matrix(A)
+    ml = pyamg.smoothed_aggregation_solver(A, symmetry="symmetric")
+    M = ml.aspreconditioner(cycle="V")
+
+    def solve(rhs):
+        out = np.empty_like(rhs)
+        for c in range(rhs.shape[1]):
+            b = rhs[:, c]
+            top = float(np.abs(b).max())
+            if not top > 0:
+                out[:, c] = 0.0 if top == 0 else np.nan
+                continue
+            # CG's inner products square the residual: b is scaled to a
+            # largest entry in [0.5, 1) (exact) so that they neither
+            # underflow nor overflow, and the solution scaled back.
+            e = int(np.frexp(top)[1])
+            x, info = spla.cg(A, np.ldexp(b, -e), rtol=tol, atol=0.0, maxiter=maxiter, M=M)
+            x = np.ldexp(x, e)
+            if info != 0:
+                raise ValueError(
+                    f"solver='amg': conjugate gradients did not reach tol={tol:g} "
+                    f"in {maxiter} iterations; the interior block may be singular "
+                    "or badly conditioned: use a direct solver"
+                )
+            out[:, c] = x
+        return out
+
+    return solve
+
