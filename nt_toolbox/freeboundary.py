@@ -14,10 +14,12 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
+from . import _backends
 from ._conditioning import check_probe, probe_error
+from ._ordering import geometric_ordering
 from ._validate import as_faces, as_index_array, as_vertices, check_bool
 from .operators import _exponent, _to_unit, _used_rows, cotangent_weights, laplacian
-from .topology import _pieces, boundary_loop, boundary_loops
+from .topology import _half_edges, _pieces, boundary_loop, boundary_loops
 
 __all__ = ["lscm", "arap", "arap_energy"]
 
@@ -165,6 +167,37 @@ def _lscm_matrix(V, F):
     return sp.coo_array((vals, (rows, cc)), shape=(2 * m, 2 * n)).tocsr()
 
 
+def _lscm_hessian(V, F):
+    """The (2n, 2n) matrix ``Q = A^T A`` of the LSCM energy ``[u; v]^T Q [u; v]``,
+    from existing operators (libigl's ``lscm_hessian``, there ``-L - 2 M``
+    with libigl's negative Laplacian):
+
+    ``Q = [[L, 0], [0, L]] / 2 - 2 M``
+
+    with ``L`` the cotangent Laplacian and ``[u; v]^T M [u; v]`` the signed
+    area of the image, ``1/2 sum (u_i v_j - u_j v_i)`` over the boundary
+    edges ``(i, j)`` oriented as their faces (Desbrun et al. 2002, eq. 7:
+    conformal energy = Dirichlet energy - area).
+    """
+    n = len(V)
+    L = laplacian(cotangent_weights(V, F))
+    H = _half_edges(F)
+    # a boundary edge is in one face only: its undirected key appears once
+    key = np.sort(H, axis=1)
+    order = np.lexsort((key[:, 1], key[:, 0]))
+    k = key[order]
+    same = np.all(k[1:] == k[:-1], axis=1)
+    once = np.ones(len(H), dtype=bool)
+    once[1:] &= ~same
+    once[:-1] &= ~same
+    i, j = H[order[once]].T
+    q = np.full(len(i), 0.25)
+    rows = np.concatenate([i, n + j, j, n + i])
+    cols = np.concatenate([n + j, i, n + i, j])
+    M = sp.csr_array((np.concatenate([q, q, -q, -q]), (rows, cols)), shape=(2 * n, 2 * n))
+    return (sp.block_diag([L, L], format="csr") * 0.5 - 2.0 * M).tocsr()
+
+
 def _require_connected(F):
     """A piece of the mesh without a pinned vertex would make the system
     singular: say so, rather than let the factorization fail."""
@@ -176,26 +209,31 @@ def _require_connected(F):
         )
 
 
-def _factor_spd(A):
+def _factor_spd(A, X):
     """Factor a sparse symmetric positive definite matrix: its solver and its
     probe error (:func:`nt_toolbox._conditioning.probe_error`).
 
-    The mesh has been checked (connected, no zero-area face, distinct pins),
-    so the system is regular in exact arithmetic; the probe tells how many
-    digits the factorization keeps.
+    ``X``: a position for each unknown, for the geometric nested-dissection
+    order (:func:`nt_toolbox._ordering.geometric_ordering`); the backend is
+    the first installed direct one of :data:`nt_toolbox._backends.AUTO`, as
+    for the harmonic map. The mesh has been checked (connected, no
+    zero-area face, distinct pins), so the system is regular in exact
+    arithmetic; the probe tells how many digits the factorization keeps.
     """
+    A = sp.csr_array(A)
+    A.sort_indices()
+    order = geometric_ordering(A.indptr, A.indices, X,
+                               max_separator=8 * int(np.sqrt(A.shape[0])) + 64)
+    candidates = _backends.auto_candidates(A.shape[0], True, order is not None)
+    solver = next(s for s in candidates if s != "amg" and _backends.module(s) is not None)
     try:
-        lu = spla.splu(
-            A.tocsc(),
-            permc_spec="MMD_AT_PLUS_A",
-            diag_pivot_thresh=0.0,
-            options={"SymmetricMode": True},
-        )
-    except RuntimeError as exc:
+        solve = _backends.factor(A, solver, spd=True, order=order)
+    except (_backends.Singular, _backends.NotPositiveDefinite) as exc:
         raise ValueError(
-            f"the system is singular ({exc}); are the pinned vertices distinct?"
+            f"the system is singular ({exc or 'a non-positive pivot'}); are the pinned "
+            "vertices distinct?"
         ) from None
-    return lu.solve, probe_error(A, lu.solve)
+    return solve, probe_error(A, solve)
 
 
 # What makes the free-boundary systems ill-conditioned, for the messages.
@@ -358,12 +396,10 @@ def lscm(V, F, *, pins=None, pin_uv=None):
     free = np.flatnonzero(free_mask)
     x = np.zeros(2 * n)
     x[fixed] = np.concatenate([pin_uv[:, 0] - c[0], pin_uv[:, 1] - c[1]])
-    A = A.tocsc()
-    Af, Ap = A[:, free], A[:, fixed]
-    N = (Af.T @ Af).tocsc()
-    solve, probe = _factor_spd(N)
-    b = -(Ap @ x[fixed])
-    x[free], estimate = _refined_least_squares(Af, b, solve)
+    # The pinned columns go to the right-hand side: Q_ff x_f = -Q_fp x_p.
+    Q = _lscm_hessian(V, F)
+    solve, probe = _factor_spd(Q[free][:, free], V[free % n])  # u_i and v_i at vertex i
+    x[free], estimate = _refined_least_squares(A, -(A @ x), solve, free)
     if not estimate <= 1e-8:  # the refinement did not reach 8 digits: the probe says why
         check_probe(max(probe, estimate), "least-squares system", _CAUSES)
     UV = np.column_stack([x[:n] + c[0], x[n:] + c[1]])
@@ -371,22 +407,27 @@ def lscm(V, F, *, pins=None, pin_uv=None):
     return np.ldexp(UV, out)
 
 
-def _refined_least_squares(A, b, solve, steps=12):
-    """``argmin |A x - b|`` from the normal equations, refined on the
-    least-squares residual ``A^T (b - A x)``.
+def _refined_least_squares(A, b, solve, free, steps=12):
+    """``argmin |A_f x - b|`` (``A_f`` the columns ``free`` of ``A``) from the
+    normal equations, whose factorization ``solve`` is, refined on the
+    least-squares residual ``A_f^T (b - A_f x)``.
 
-    The normal equations square the condition number: a long planar strip
-    (10,001 x 3 vertices) was reproduced only to 5e-4 of its size by one
-    solve, 1e-9 after one step and 7e-12 after three. A step is kept only
-    while the corrections shrink (a problem beyond the normal equations'
-    reach, 20,001 x 2, would otherwise diverge). Returns ``x`` and the size
+    The normal equations square the condition number: one solve reproduces
+    a long planar strip (10,001 x 3 vertices) to 5e-4 of its size, three
+    refinement steps to 7e-12. A step is kept only while the corrections
+    shrink (beyond the normal equations' reach, 20,001 x 2, they grow). Returns ``x`` and the size
     of the last correction relative to ``x``, an estimate of its error.
     """
-    x = solve(A.T @ b)
+    def correction(r):  # Q_ff^-1 (A^T r)_f
+        return solve((A.T @ r)[free][:, None])[:, 0]
+
+    y = np.zeros(A.shape[1])
+    x = correction(b)
     last = np.inf
     estimate = 0.0
     for _ in range(steps):
-        dx = solve(A.T @ (b - A @ x))
+        y[free] = x
+        dx = correction(b - A @ y)
         size = float(np.abs(dx).max()) if dx.size else 0.0
         top = float(np.abs(x).max()) if x.size else 0.0
         estimate = size / top if top > 0 else (0.0 if size == 0 else np.inf)
@@ -605,7 +646,7 @@ def arap(V, F, *, init="lscm", iterations=100, tol=1e-6, return_energies=False):
     # Laplacian (the tour's weights, cot a + cot b), positive semi-definite.
     L = laplacian(cotangent_weights(V, F)).tocsr()
     free = np.arange(1, n)
-    solve, probe = _factor_spd(L[free][:, free])
+    solve, probe = _factor_spd(L[free][:, free], V[free])
     check_probe(probe, "Laplacian of the global step", _CAUSES)
     # The energy does not change under translations: the map is moved to put
     # vertex 0 at the origin and moved back (an initial map at 1e6 from the
