@@ -76,14 +76,18 @@ def auto_candidates(n, spd, ordered=False):
     raise AssertionError("AUTO covers every case")  # pragma: no cover
 
 
+_FOUND = {"superlu": spla}
+
+
 def module(name):
-    """The Python module of backend ``name``, or None when it is not installed."""
-    if name == "superlu":
-        return spla
-    try:
-        return importlib.import_module(_MODULES[name])
-    except (ImportError, OSError):  # pypardiso raises OSError without MKL
-        return None
+    """The Python module of backend ``name``, or None when it is not installed
+    (looked up once: a failed import searches the file system each time)."""
+    if name not in _FOUND:
+        try:
+            _FOUND[name] = importlib.import_module(_MODULES[name])
+        except (ImportError, OSError):  # pypardiso raises OSError without MKL
+            _FOUND[name] = None
+    return _FOUND[name]
 
 
 def available_solvers():

@@ -458,20 +458,32 @@ def _edge_data(V, F):
 
 
 def _best_rotations(cot, DX, DU):
-    """Closest rotations to the per-face cross-covariances (vectorised SVD)."""
-    S = np.einsum("mk,mki,mkj->mij", cot, DU, DX)  # sum_k w_k du_k dx_k^T
-    U, _, Vt = np.linalg.svd(S)
-    R = U @ Vt
-    neg = np.linalg.det(R) < 0
-    if neg.any():
-        U[neg, :, 1] *= -1
-        R[neg] = U[neg] @ Vt[neg]
-    return R
+    """The rotation closest to each face's map, as ``(c, s)`` (m,) each: the
+    rotation ``R_t = [[c, -s], [s, c]]``.
+
+    ``R_t`` maximises ``<S_t, R>`` over the rotations of the plane, with the
+    cross-covariance ``S_t = sum_k w_k du_k dx_k^T`` (Liu et al. 2008, eq. 5;
+    the rotation of the polar decomposition of ``S_t``). As
+    ``<S, R> = c (S_00 + S_11) + s (S_10 - S_01)``, ``(c, s)`` is that vector
+    normalised; the identity when it is zero.
+    """
+    a = np.sum(cot * (DU[..., 0] * DX[..., 0] + DU[..., 1] * DX[..., 1]), axis=1)  # S_00 + S_11
+    b = np.sum(cot * (DU[..., 1] * DX[..., 0] - DU[..., 0] * DX[..., 1]), axis=1)  # S_10 - S_01
+    r = np.hypot(a, b)
+    zero = r == 0
+    r[zero] = 1.0
+    return np.where(zero, 1.0, a / r), b / r
+
+
+def _rotated(R, DX):
+    """``R_t dx_k`` for every face ``t`` and edge ``k``, (m, 3, 2)."""
+    c, s = R[0][:, None], R[1][:, None]
+    return np.stack([c * DX[..., 0] - s * DX[..., 1], s * DX[..., 0] + c * DX[..., 1]], axis=-1)
 
 
 def _energy(cot, DX, DU, R):
-    res = DU - np.einsum("mij,mkj->mki", R, DX)
-    return float(np.sum(cot * np.einsum("mki,mki->mk", res, res)))
+    res = DU - _rotated(R, DX)
+    return float(np.sum(cot * (res[..., 0] ** 2 + res[..., 1] ** 2)))
 
 
 def arap_energy(V, F, UV):
@@ -653,18 +665,18 @@ def arap(V, F, *, init="lscm", iterations=100, tol=1e-6, return_energies=False):
     # origin lost a thousand ulps of the offset in the right-hand side).
     c = UV[0].copy()
     UV0, UV = UV, UV - c
-    i = F[:, [1, 2, 0]].ravel()
-    j = F[:, [2, 0, 1]].ravel()
+    # each edge's term of b added at its first vertex, subtracted at its second
+    ij = np.concatenate([F[:, [1, 2, 0]].ravel(), F[:, [2, 0, 1]].ravel()])
     DU = UV[F[:, [1, 2, 0]]] - UV[F[:, [2, 0, 1]]]
     R = _best_rotations(cot, DX, DU)
     energies = [_energy(cot, DX, DU, R)]
     for _ in range(iterations):
         # b_i = sum over edges (i, j) of w_ij R_t (x_i - x_j): the gradient of
         # the energy with the rotations fixed is 2 (L u - b).
-        r = cot[..., None] * np.einsum("mij,mkj->mki", R, DX)  # (m, 3, 2)
-        b = np.zeros((n, 2))
-        np.add.at(b, i, r.reshape(-1, 2))
-        np.add.at(b, j, -r.reshape(-1, 2))
+        r = cot[..., None] * _rotated(R, DX)  # (m, 3, 2)
+        r = r.reshape(-1, 2)
+        b = np.column_stack([np.bincount(ij, np.concatenate([r[:, d], -r[:, d]]), minlength=n)
+                             for d in range(2)])
         UV[free] = solve(np.asfortranarray(b[free]))  # (UV[0] = 0)
         DU = UV[F[:, [1, 2, 0]]] - UV[F[:, [2, 0, 1]]]
         R = _best_rotations(cot, DX, DU)
