@@ -176,7 +176,9 @@ def parameterize(V, F, *, method="harmonic", boundary=None, weights=None, on_fli
     ----------
     V : (n, 3) float array
     F : (m, 3) int array
-        A disk: connected, one boundary loop, Euler characteristic 1.
+        A disk: connected, one boundary loop, Euler characteristic 1. For
+        ``lscm`` and ``arap``, any connected mesh with a boundary (several
+        boundary loops: holes).
     method : {'harmonic', 'tutte', 'mean_value', 'lscm', 'arap'}, optional
     boundary : {'circle', 'square', 'polygon'} or (p, 2) float array, optional
         Fixed-boundary methods only (default ``'circle'``): placement of the
@@ -272,7 +274,12 @@ def parameterize(V, F, *, method="harmonic", boundary=None, weights=None, on_fli
     # One pass gives the loops and the Euler characteristic (boundary_loops,
     # euler_characteristic and boundary_loop took three: 0.8 s at 1.15M vertices).
     loops, chi = _loops_and_euler(F)
-    if len(loops) != 1 or chi != 1:
+    if method in _FREE and not loops:  # LSCM and ARAP need a boundary, not a disk
+        raise ValueError(
+            f"F is a closed surface (no boundary loop, Euler characteristic {chi}); "
+            f"method={method!r} needs a boundary: cut it open first"
+        )
+    if method not in _FREE and (len(loops) != 1 or chi != 1):
         raise ValueError(
             f"F must be a disk (one boundary loop, Euler characteristic 1); got "
             f"{len(loops)} boundary loops and Euler characteristic {chi}"

@@ -7,6 +7,8 @@ import numpy as np
 import pytest
 
 import nt_toolbox as nt
+from _meshes import tetrahedron
+from conftest import grid_mesh
 
 
 def _grid(ku=9, kv=7, seed=0, jitter=0.3):
@@ -429,3 +431,66 @@ def test_lscm_refines_until_the_corrections_stop_shrinking():
         UV = nt.lscm(V, F)
     res, _ = _similarity_residual(V[:, :2], UV)
     assert res < 1e-10 * np.ptp(UV[:, 0])
+
+
+def _grid_with_a_hole(k=12, jitter=0.2, seed=0):
+    """A planar k x k grid of the unit square, jittered, without the faces of
+    its middle cells: a connected mesh with two boundary loops."""
+    V, F = grid_mesh(k, jitter=jitter, seed=seed)
+    centre = V[F].mean(axis=1)[:, :2]
+    keep = np.abs(centre - 0.5).max(axis=1) > 0.2
+    F = F[keep]
+    used = np.unique(F)
+    remap = np.full(len(V), -1)
+    remap[used] = np.arange(len(used))
+    return V[used], remap[F]
+
+
+def test_free_boundary_methods_on_a_grid_with_a_hole():
+    """LSCM needs no single loop: a planar mesh with a hole is reproduced up
+    to a similarity, without flips; ARAP keeps it flip-free and isometric;
+    parameterize takes both methods on it."""
+    V, F = _grid_with_a_hole()
+    assert len(nt.boundary_loops(F)) == 2 and nt.euler_characteristic(F) == 0
+    UV = nt.lscm(V, F)
+    res, _ = _similarity_residual(V[:, :2], UV)
+    assert res < 1e-10 * np.ptp(UV[:, 0])
+    assert nt.distortion(V, F, UV).flipped.sum() == 0
+    UV = nt.arap(V, F, iterations=10)
+    assert nt.distortion(V, F, UV).flipped.sum() == 0
+    assert nt.arap_energy(V, F, UV) < 1e-16  # a planar mesh: a rigid motion of itself
+    for method in ("lscm", "arap"):
+        UV, info = nt.parameterize(V, F, method=method, return_info=True)
+        assert nt.distortion(V, F, UV).flipped.sum() == 0
+
+
+def test_lscm_matches_igl_with_holes():
+    """The pig (7 holes) with the default pins: libigl's LSCM with the same pins."""
+    V, F = nt.load_mesh("pig")
+    assert len(nt.boundary_loops(F)) > 1
+    UV = nt.lscm(V, F)
+    pins = np.flatnonzero(np.all(UV == [0, 0], axis=1))[:1]
+    far = np.flatnonzero((UV[:, 1] == 0) & (UV[:, 0] > 0))
+    pins = np.r_[pins, far[:1]]
+    ref, _ = igl.lscm(V, F, pins, UV[pins])
+    np.testing.assert_allclose(UV, ref, rtol=0, atol=1e-8 * np.ptp(UV))
+
+
+def test_free_boundary_methods_refuse_closed_and_disconnected_meshes():
+    V, F = _grid_with_a_hole()
+    G = tetrahedron()
+    T = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]])
+    for method in ("lscm", "arap"):
+        with pytest.raises(ValueError, match="closed surface"):
+            nt.parameterize(T, G, method=method)
+        with pytest.raises(ValueError, match="closed surface"):
+            getattr(nt, method)(T, G)
+    V2 = np.vstack([V, V + [2.0, 0, 0]])
+    F2 = np.vstack([F, F + len(V)])
+    for f in (nt.lscm, nt.arap):
+        with pytest.raises(ValueError, match="2 connected pieces"):
+            f(V2, F2)
+    with pytest.raises(ValueError, match="2 connected pieces"):
+        nt.parameterize(V2, F2, method="lscm")
+    with pytest.raises(ValueError, match="must be a disk"):  # the fixed-boundary methods
+        nt.parameterize(V, F, method="harmonic")

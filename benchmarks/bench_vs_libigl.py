@@ -1,0 +1,192 @@
+"""The README's calls against libigl's, side by side in one process.
+
+Meshes: ``nefertiti-dense`` (4,565 vertices) refined by 1-to-4 midpoint
+subdivision (``--levels``: 0 to 4 for 4.5k to 1.15M vertices), and the tour's
+``nefertiti`` (299 vertices) for the per-call overhead.
+
+Rows, each the best of ``--repeat`` runs (wall time, in this process):
+
+``harmonic``  ``harmonic_map(laplacian(cotangent_weights(V, F)), B, Z)`` (no
+              ``V``, as in the README) against ``igl.harmonic(V, F, B, Z, 1)``,
+              ``B`` the boundary loop and ``Z`` its arclength circle, both
+              computed before the clock;
+``lscm``      ``nt.lscm(V, F, pins=P, pin_uv=Q)`` against ``igl.lscm`` with the
+              same two pins (the package's default ones);
+``arap``      ``nt.arap(V, F, init=U, iterations=k, tol=0)`` against libigl's
+              ARAP (per-triangle energy, vertex 0 fixed, ``max_iter = k``)
+              from the same initial map ``U`` (LSCM), up to ``--arap-max``
+              vertices;
+``pipeline``  on ``nefertiti``: weights, Laplacian, boundary loop, circle and
+              harmonic map, each call's time (the per-call Python overhead)
+              and their sum.
+
+Each row records the largest difference from libigl (relative to the size of
+the map) and the backends installed. ``--json`` writes the table,
+``--markdown FILE.json`` prints the README's table from such a file.
+
+Usage::
+
+    NT_TOOLBOX_DATA=/path/to/meshes python benchmarks/bench_vs_libigl.py --json vs.json
+    python benchmarks/bench_vs_libigl.py --markdown vs.json
+"""
+
+import argparse
+import json
+import os
+import platform
+import sys
+import time
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.dirname(HERE))
+sys.path.insert(0, HERE)
+
+import nt_toolbox as nt  # noqa: E402
+from bench_harmonic import mesh  # noqa: E402
+
+
+def best(f, repeat):
+    """Smallest wall time of ``repeat`` calls of ``f``, and its last result."""
+    times = []
+    for _ in range(repeat):
+        start = time.perf_counter()
+        out = f()
+        times.append(time.perf_counter() - start)
+    return min(times), out
+
+
+def harmonic_row(V, F, repeat):
+    import igl
+
+    B = nt.boundary_loop(F)
+    Z = nt.map_to_circle(V, B, spacing="arclength")
+    t_igl, ref = best(lambda: igl.harmonic(V, F, B.astype(np.int64), Z, 1), repeat)
+    t_nt, UV = best(lambda: nt.harmonic_map(nt.laplacian(nt.cotangent_weights(V, F)), B, Z),
+                    repeat)
+    return {"igl": t_igl, "nt": t_nt, "diff": float(np.abs(UV - ref).max())}
+
+
+def lscm_row(V, F, repeat):
+    import igl
+
+    from nt_toolbox.freeboundary import _farthest_boundary_pair
+
+    pins, d = _farthest_boundary_pair(V, F)
+    pin_uv = np.array([[0.0, 0.0], [d, 0.0]])
+    t_igl, ref = best(lambda: igl.lscm(V, F, pins.astype(np.int64), pin_uv), repeat)
+    ref = ref[0] if isinstance(ref, tuple) else ref
+    t_nt, UV = best(lambda: nt.lscm(V, F, pins=pins, pin_uv=pin_uv), repeat)
+    return {"igl": t_igl, "nt": t_nt, "diff": float(np.abs(UV - ref).max() / d)}
+
+
+def arap_row(V, F, repeat, iterations):
+    import igl
+
+    init = nt.lscm(V, F)
+
+    def libigl():
+        data = igl.ARAPData()
+        data.energy = igl.ARAP_ENERGY_TYPE_ELEMENTS
+        data.max_iter = iterations
+        # vertex 0 fixed at its initial position, as nt.arap keeps it
+        igl.arap_precomputation(V, F, 2, np.zeros(1, dtype=np.int64), data)
+        return igl.arap_solve(init[:1].copy(), data, init.copy())
+
+    try:
+        t_igl, ref = best(libigl, repeat)
+    except RuntimeError as exc:  # libigl's precomputation refuses some meshes
+        t_igl, ref = None, None
+        print(f"  libigl ARAP failed: {exc}", file=sys.stderr)
+    t_nt, UV = best(lambda: nt.arap(V, F, init=init, iterations=iterations, tol=0), repeat)
+    row = {"igl": t_igl, "nt": t_nt, "iterations": iterations}
+    if ref is not None:
+        row["energy_ratio"] = nt.arap_energy(V, F, UV) / nt.arap_energy(V, F, ref)
+    return row
+
+
+def pipeline_row(repeat):
+    V, F = nt.load_mesh("nefertiti")
+    W = nt.cotangent_weights(V, F)
+    L = nt.laplacian(W)
+    B = nt.boundary_loop(F)
+    Z = nt.map_to_circle(V, B)
+    calls = {
+        "cotangent_weights": lambda: nt.cotangent_weights(V, F),
+        "laplacian": lambda: nt.laplacian(W),
+        "boundary_loop": lambda: nt.boundary_loop(F),
+        "map_to_circle": lambda: nt.map_to_circle(V, B),
+        "harmonic_map": lambda: nt.harmonic_map(L, B, Z),
+    }
+    row = {name: best(f, repeat)[0] for name, f in calls.items()}
+    row["whole"] = best(lambda: nt.harmonic_map(
+        nt.laplacian(nt.cotangent_weights(V, F)), (b := nt.boundary_loop(F)),
+        nt.map_to_circle(V, b)), repeat)[0]
+    row["vertices"] = len(V)
+    return row
+
+
+def markdown(report):
+    lines = [
+        f"Measured {report['date']} on {report['machine']} (load {report['load']:.1f}), "
+        f"backends: {', '.join(report['solvers'])}.",
+        "",
+        "| vertices | harmonic libigl | ours | ratio | `igl.lscm` | `nt.lscm` | ratio "
+        "| libigl ARAP | `nt.arap` | ratio |",
+        "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+    ]
+
+    def cell(row):
+        if not row or row.get("igl") is None:
+            return "| | | "
+        return f"| {row['igl']:.3f} s | {row['nt']:.3f} s | {row['igl'] / row['nt']:.2f}x "
+
+    for r in report["rows"]:
+        lines.append(f"| {r['vertices']:,} " + cell(r.get("harmonic")) + cell(r.get("lscm"))
+                     + cell(r.get("arap")) + "|")
+    p = report.get("pipeline")
+    if p:
+        lines += ["", f"`nefertiti` ({p['vertices']} vertices), per call: "
+                  + ", ".join(f"`{k}` {1e3 * v:.2f} ms" for k, v in p.items()
+                              if k not in ("whole", "vertices"))
+                  + f"; the whole pipeline {1e3 * p['whole']:.2f} ms."]
+    return "\n".join(lines)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--levels", type=int, nargs="+", default=[0, 1, 2, 3])
+    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--lscm-max", type=int, default=300_000, help="largest mesh for LSCM")
+    ap.add_argument("--arap-max", type=int, default=80_000, help="largest mesh for ARAP")
+    ap.add_argument("--arap-iterations", type=int, default=20)
+    ap.add_argument("--json", help="write the results here")
+    ap.add_argument("--markdown", metavar="JSON", help="print the table of a results file")
+    args = ap.parse_args()
+    if args.markdown:
+        with open(args.markdown) as f:
+            print(markdown(json.load(f)))
+        return
+    report = {"date": time.strftime("%Y-%m-%d"), "machine": platform.processor() or platform.machine(),
+              "cores": os.cpu_count(), "solvers": list(nt.available_solvers()), "rows": []}
+    for level in args.levels:
+        V, F = mesh(level)
+        repeat = args.repeat if len(V) < 100_000 else 1
+        row = {"vertices": len(V), "harmonic": harmonic_row(V, F, repeat)}
+        if len(V) <= args.lscm_max:
+            row["lscm"] = lscm_row(V, F, repeat)
+        if len(V) <= args.arap_max:
+            row["arap"] = arap_row(V, F, repeat, args.arap_iterations)
+        print(json.dumps(row), flush=True)
+        report["rows"].append(row)
+    report["pipeline"] = pipeline_row(200)
+    report["load"] = os.getloadavg()[0]
+    print(markdown(report))
+    if args.json:
+        with open(args.json, "w") as f:
+            json.dump(report, f, indent=1)
+
+
+if __name__ == "__main__":
+    main()
