@@ -299,9 +299,9 @@ def _factor_superlu(A, spd, order=None, single=False):
                 except RuntimeError:  # a zero pivot in float32: try float64
                     pass
             return _reordered(_splu_spd(C).solve, order)
-        if spd:
+        if spd:  # symmetric: its CSR arrays are its CSC
             lu = spla.splu(
-                A.tocsc(),
+                sp.csc_matrix((A.data, A.indices, A.indptr), shape=A.shape),
                 permc_spec="COLAMD",
                 diag_pivot_thresh=0.0,
                 options={"SymmetricMode": True},

@@ -53,6 +53,26 @@ def _reference_harmonic_map(L, B, Z):
     return Y
 
 
+def _split(L, free, B):
+    """``(L[I][:, I], L[I][:, B])`` of a CSR ``L`` with sorted indices, ``I``
+    the free rows, in one pass over its entries (the first block sorted)."""
+    n = L.shape[0]
+    rows = np.repeat(np.arange(n), np.diff(L.indptr))
+    in_I = free[rows]
+    to_I = np.cumsum(free) - 1  # a free vertex's index among the free ones
+    to_B = np.empty(n, dtype=np.int64)
+    to_B[B] = np.arange(len(B))
+    blocks = []
+    for keep, index, width in ((in_I & free[L.indices], to_I, len(to_I) and int(to_I[-1]) + 1),
+                               (in_I & ~free[L.indices], to_B, len(B))):
+        indptr = np.zeros(int(to_I[-1]) + 2 if n else 1, dtype=np.int64)
+        np.cumsum(np.bincount(to_I[rows[keep]], minlength=len(indptr) - 1), out=indptr[1:])
+        blocks.append(sp.csr_array((L.data[keep], index[L.indices[keep]], indptr),
+                                   shape=(len(indptr) - 1, width)))
+    blocks[0].has_sorted_indices = True
+    return blocks
+
+
 def _singular(detail):
     return ValueError(
         f"the interior block of L is singular or numerically singular ({detail}); "
@@ -277,10 +297,7 @@ class HarmonicSolver:
         self._solver, self._ordering, self._solve = solver, "solver", None
         self.ordering_seconds = self.factor_seconds = 0.0
         # The Dirichlet split: L_II y_I = -L_IB z.
-        L_I = (L if L.has_sorted_indices else L.sorted_indices())[I]
-        self._L_IB = L_I[:, B].tocsr()
-        A = L_I[:, I].tocsr()
-        A.sort_indices()
+        A, self._L_IB = _split(L if L.has_sorted_indices else L.sorted_indices(), free, B)
         self._symmetric = _backends.is_symmetric(A)
         # The free rows' sums (0 up to rounding for any Laplacian D - W), for
         # the shift of Z towards the origin in solve().
