@@ -68,6 +68,13 @@ AUTO = (
 SINGLE_MIN = 250_000
 
 
+#: Below this many unknowns, SuperLU orders a symmetric positive definite
+#: block by minimum degree on A + A^T (less fill than COLAMD there: 222k
+#: against 273k entries at 4,429 unknowns); above, by COLAMD, as the minimum
+#: degree's own cost grows faster (0.58 s against 0.19 s at 17,849).
+SUPERLU_MMD_MAX = 5_000
+
+
 def auto_candidates(n, spd, ordered=False):
     """The backends of :data:`AUTO` for ``n`` unknowns, best first."""
     for row_spd, row_ordered, below, candidates in AUTO:
@@ -287,8 +294,8 @@ class _MixedPrecision:
 
 def _factor_superlu(A, spd, order=None, single=False):
     """SuperLU: with ``order``, a symmetric-mode LU in that order (in float32
-    and refined when ``single``); without, its COLAMD order, which fills less
-    than MMD_AT_PLUS_A on mesh Laplacians (benchmarks/README.md)."""
+    and refined when ``single``); without, its own order (minimum degree or
+    COLAMD, see :data:`SUPERLU_MMD_MAX`; COLAMD for the pivoting LU)."""
     try:
         if spd and order is not None:
             P = _permuted(A, order)  # symmetric: its CSR arrays are its CSC
@@ -302,7 +309,7 @@ def _factor_superlu(A, spd, order=None, single=False):
         if spd:  # symmetric: its CSR arrays are its CSC
             lu = spla.splu(
                 sp.csc_matrix((A.data, A.indices, A.indptr), shape=A.shape),
-                permc_spec="COLAMD",
+                permc_spec="MMD_AT_PLUS_A" if A.shape[0] < SUPERLU_MMD_MAX else "COLAMD",
                 diag_pivot_thresh=0.0,
                 options={"SymmetricMode": True},
             )
