@@ -298,9 +298,13 @@ def lscm(V, F, *, pins=None, pin_uv=None):
     Notes
     -----
     One sparse factorization: the energy is ``||A x||^2`` with a real
-    ``(2m, 2n)`` matrix ``A``; the pinned columns go to the right-hand side
-    and the normal equations ``A_f^T A_f x_f = -A_f^T A_p x_p`` (symmetric
-    positive definite when the mesh is connected) are factored once. The
+    ``(2m, 2n)`` matrix ``A``, and ``A^T A = [[L, 0], [0, L]] / 2 - 2 M``
+    (the cotangent Laplacian and the signed-area form of the boundary, as
+    libigl's ``lscm_hessian``); the pinned columns go to the right-hand side
+    and the normal equations ``Q_ff x_f = -Q_fp x_p`` (symmetric positive
+    definite when the mesh is connected) are factored once, in the
+    geometric nested-dissection order, by the harmonic map's backends
+    (PARDISO when installed, else SuperLU). The
     normal equations square the condition number of ``A_f``, so their
     solution is refined (up to twelve steps while the corrections shrink,
     each one more solve; one or two on ordinary meshes) on the
@@ -478,7 +482,10 @@ def _best_rotations(cot, DX, DU):
 def _rotated(R, DX):
     """``R_t dx_k`` for every face ``t`` and edge ``k``, (m, 3, 2)."""
     c, s = R[0][:, None], R[1][:, None]
-    return np.stack([c * DX[..., 0] - s * DX[..., 1], s * DX[..., 0] + c * DX[..., 1]], axis=-1)
+    out = np.empty(DX.shape)
+    out[..., 0] = c * DX[..., 0] - s * DX[..., 1]
+    out[..., 1] = s * DX[..., 0] + c * DX[..., 1]
+    return out
 
 
 def _energy(cot, DX, DU, R):
@@ -666,19 +673,19 @@ def arap(V, F, *, init="lscm", iterations=100, tol=1e-6, return_energies=False):
     c = UV[0].copy()
     UV0, UV = UV, UV - c
     # each edge's term of b added at its first vertex, subtracted at its second
-    ij = np.concatenate([F[:, [1, 2, 0]].ravel(), F[:, [2, 0, 1]].ravel()])
-    DU = UV[F[:, [1, 2, 0]]] - UV[F[:, [2, 0, 1]]]
+    F1, F2 = F[:, [1, 2, 0]], F[:, [2, 0, 1]]
+    ij = np.concatenate([F1.ravel(), F2.ravel()])
+    DU = UV[F1] - UV[F2]
     R = _best_rotations(cot, DX, DU)
     energies = [_energy(cot, DX, DU, R)]
     for _ in range(iterations):
         # b_i = sum over edges (i, j) of w_ij R_t (x_i - x_j): the gradient of
         # the energy with the rotations fixed is 2 (L u - b).
-        r = cot[..., None] * _rotated(R, DX)  # (m, 3, 2)
-        r = r.reshape(-1, 2)
+        r = (cot[..., None] * _rotated(R, DX)).reshape(-1, 2)
         b = np.column_stack([np.bincount(ij, np.concatenate([r[:, d], -r[:, d]]), minlength=n)
                              for d in range(2)])
         UV[free] = solve(np.asfortranarray(b[free]))  # (UV[0] = 0)
-        DU = UV[F[:, [1, 2, 0]]] - UV[F[:, [2, 0, 1]]]
+        DU = UV[F1] - UV[F2]
         R = _best_rotations(cot, DX, DU)
         energies.append(_energy(cot, DX, DU, R))
         if energies[-2] - energies[-1] <= tol * energies[-2]:
