@@ -48,15 +48,18 @@ _INF = float("inf")
 #: What ``solver="auto"`` tries, fastest first, by the kind of block, whether
 #: a fill-reducing order is given, and the number of unknowns (the first row
 #: whose bound is above it). Measured with benchmarks/bench_harmonic.py
-#: (benchmarks/README.md): small blocks factor in a fraction of a second and
-#: PARDISO's thread start-up dominates, so CHOLMOD and SuperLU come first;
-#: large ones go to PARDISO; AMG-CG beats SuperLU's own ordering on huge
-#: blocks, and SuperLU with a given order until its fill passes 3 GB.
+#: and bench_vs_libigl.py (benchmarks/README.md): small blocks factor in a
+#: fraction of a second and PARDISO's thread start-up dominates, so CHOLMOD
+#: and SuperLU come first; without a given order, SuperLU's own (COLAMD)
+#: falls behind PARDISO's METIS from about 10,000 unknowns; large blocks go
+#: to PARDISO; AMG-CG beats SuperLU's own ordering on huge blocks, and
+#: SuperLU with a given order until its fill passes 3 GB.
 AUTO = (
     # positive definite, ordered, below n: backends
     (False, None, 100_000, ("superlu", "pardiso")),
     (False, None, _INF, ("pardiso", "superlu")),
-    (True, False, 100_000, ("cholmod", "superlu", "pardiso")),
+    (True, False, 10_000, ("cholmod", "superlu", "pardiso")),
+    (True, False, 100_000, ("cholmod", "pardiso", "superlu")),
     (True, False, 250_000, ("pardiso", "cholmod", "superlu")),
     (True, False, _INF, ("pardiso", "cholmod", "amg", "superlu")),
     (True, True, 50_000, ("cholmod", "superlu", "pardiso")),

@@ -174,12 +174,13 @@ class HarmonicSolver:
     B : (p,) int array
         Indices of the vertices whose positions are fixed.
     solver : {'auto', 'pardiso', 'cholmod', 'amg', 'superlu'}, optional
-        Sparse backend (see the module docstring). ``'auto'`` (default) takes
-        the first installed of CHOLMOD, SuperLU, PARDISO below 100,000 free
-        vertices (50,000 with the geometric order), of PARDISO, CHOLMOD,
-        SuperLU above (and AMG before SuperLU
-        above 250,000 free vertices, or 1,200,000 with the geometric order,
-        where SuperLU is slower and needs gigabytes). A non-symmetric or
+        Sparse backend (see ``nt_toolbox._backends``). ``'auto'`` (default)
+        takes the first installed of the table ``_backends.AUTO``: CHOLMOD,
+        SuperLU, PARDISO below 10,000 free vertices (50,000 with the
+        geometric order); CHOLMOD, PARDISO, SuperLU below 100,000 without
+        it; PARDISO, CHOLMOD, SuperLU above (and AMG before SuperLU above
+        250,000 free vertices, or 1,200,000 with the geometric order, where
+        SuperLU is slower and needs gigabytes). A non-symmetric or
         non-positive-definite block (mean-value weights, or the opposite sign
         convention) goes to an LU: SuperLU's, or PARDISO's above 100,000.
     tol : float, optional
