@@ -27,6 +27,7 @@ the map) and the backends installed. ``--json`` writes the table,
 Usage::
 
     NT_TOOLBOX_DATA=/path/to/meshes python benchmarks/bench_vs_libigl.py --json vs.json
+    python benchmarks/bench_vs_libigl.py --hide pardiso cholmod --json vs-req.json  # requirements only
     python benchmarks/bench_vs_libigl.py --markdown vs.json
 """
 
@@ -161,6 +162,9 @@ def main():
     ap.add_argument("--lscm-max", type=int, default=300_000, help="largest mesh for LSCM")
     ap.add_argument("--arap-max", type=int, default=80_000, help="largest mesh for ARAP")
     ap.add_argument("--arap-iterations", type=int, default=20)
+    ap.add_argument("--hide", nargs="*", default=[], choices=["pardiso", "cholmod", "amg"],
+                    help="backends to treat as not installed (--hide pardiso cholmod: "
+                         "requirements.txt only)")
     ap.add_argument("--json", help="write the results here")
     ap.add_argument("--markdown", metavar="JSON", help="print the table of a results file")
     args = ap.parse_args()
@@ -168,6 +172,11 @@ def main():
         with open(args.markdown) as f:
             print(markdown(json.load(f)))
         return
+    if args.hide:
+        from nt_toolbox import _backends
+
+        found = _backends.module
+        _backends.module = lambda name: None if name in args.hide else found(name)
     report = {"date": time.strftime("%Y-%m-%d"), "machine": platform.processor() or platform.machine(),
               "cores": os.cpu_count(), "solvers": list(nt.available_solvers()), "rows": []}
     for level in args.levels:
