@@ -4,6 +4,7 @@ import warnings
 
 import igl
 import numpy as np
+import scipy.sparse as sp
 import pytest
 
 import nt_toolbox as nt
@@ -494,3 +495,44 @@ def test_free_boundary_methods_refuse_closed_and_disconnected_meshes():
         nt.parameterize(V2, F2, method="lscm")
     with pytest.raises(ValueError, match="must be a disk"):  # the fixed-boundary methods
         nt.parameterize(V, F, method="harmonic")
+
+
+def test_lscm_hessian_is_the_normal_matrix_of_the_energy():
+    """Q = [[L, 0], [0, L]] / 2 - 2 M, from the cotangent Laplacian and the
+    boundary's signed-area form, equals A^T A (||A x||^2 the LSCM energy),
+    on a disk and on a mesh with holes."""
+    from nt_toolbox.freeboundary import _lscm_hessian, _lscm_matrix
+
+    for V, F in (nt.load_mesh("nefertiti"), _grid_with_a_hole()):
+        A = _lscm_matrix(V, F)
+        Q = _lscm_hessian(V, F)
+        N = (A.T @ A).toarray()
+        assert np.abs(Q.toarray() - N).max() <= 1e-12 * np.abs(N).max()
+    # the area form alone: x^T M x is the signed area of the image
+    V, F = _grid_with_a_hole()
+    UV = V[:, :2] @ np.array([[2.0, 0.3], [-0.1, 1.5]])
+    L = nt.laplacian(nt.cotangent_weights(V, F))
+    x = np.r_[UV[:, 0], UV[:, 1]]
+    M = (sp.block_diag([L, L]) * 0.5 - _lscm_hessian(V, F)) / 2
+    P = UV[F]
+    area = 0.5 * np.sum((P[:, 1, 0] - P[:, 0, 0]) * (P[:, 2, 1] - P[:, 0, 1])
+                        - (P[:, 2, 0] - P[:, 0, 0]) * (P[:, 1, 1] - P[:, 0, 1]))
+    assert x @ (M @ x) == pytest.approx(area, rel=1e-12)
+
+
+def test_closest_rotations_match_the_svd():
+    """The closed form (S_00 + S_11, S_10 - S_01) normalised against the
+    rotation of the SVD with its sign fixed (the polar decomposition)."""
+    from nt_toolbox.freeboundary import _best_rotations
+
+    rng = np.random.default_rng(4)
+    cot, DX, DU = rng.standard_normal((500, 3)), rng.standard_normal((500, 3, 2)), rng.standard_normal((500, 3, 2))
+    S = np.einsum("mk,mki,mkj->mij", cot, DU, DX)
+    U, _, Vt = np.linalg.svd(S)
+    D = np.ones((500, 2))
+    D[:, 1] = np.sign(np.linalg.det(U @ Vt))
+    R = (U * D[:, None, :]) @ Vt
+    c, s = _best_rotations(cot, DX, DU)
+    np.testing.assert_allclose(np.stack([np.stack([c, -s], 1), np.stack([s, c], 1)], 1), R, atol=1e-12)
+    c0, s0 = _best_rotations(np.zeros((1, 3)), DX[:1], DU[:1])  # S = 0: the identity
+    assert (c0[0], s0[0]) == (1.0, 0.0)

@@ -807,3 +807,34 @@ def test_the_ill_conditioned_warning_points_at_the_callers_line():
         with pytest.warns(nt.IllConditionedWarning) as record:
             call()
         assert record[0].filename == __file__
+
+
+def test_split_equals_scipy_slicing():
+    """HarmonicSolver's one-pass split against scipy's fancy indexing, with B
+    in any order and an explicit zero stored."""
+    V, F = grid_mesh(9, jitter=0.3)
+    L = sp.csr_array(nt.laplacian(nt.cotangent_weights(V, F)))
+    L.data[3] = 0.0
+    rng = np.random.default_rng(0)
+    B = rng.permutation(nt.boundary_loop(F))
+    free = np.ones(len(V), dtype=bool)
+    free[B] = False
+    I = np.flatnonzero(free)
+    A, L_IB = nt_solve._split(L, free, B)
+    assert A.has_sorted_indices
+    np.testing.assert_array_equal(A.toarray(), L[I][:, I].toarray())
+    np.testing.assert_array_equal(L_IB.toarray(), L[I][:, B].toarray())
+    assert A.nnz == L[I][:, I].nnz  # the stored zero kept, as slicing keeps it
+
+
+@pytest.mark.parametrize("mmd_max", [0, 10**9])
+def test_superlu_own_orders_match_the_reference(monkeypatch, mmd_max):
+    """SuperLU without a given order: COLAMD (mmd_max 0) and minimum degree
+    on A + A^T, both against spsolve."""
+    monkeypatch.setattr(_backends, "SUPERLU_MMD_MAX", mmd_max)
+    V, F = grid_mesh(20, jitter=0.3)
+    L = nt.laplacian(nt.cotangent_weights(V, F))
+    B = nt.boundary_loop(F)
+    Z = nt.map_to_circle(V, B)
+    UV = nt.harmonic_map(L, B, Z, solver="superlu", ordering="solver")
+    np.testing.assert_allclose(UV, nt_solve._reference_harmonic_map(L, B, Z), rtol=0, atol=1e-12)
