@@ -9,17 +9,21 @@ bijection: triangles may flip, and the boundary may even overlap itself
 """
 
 import numbers
-import warnings
 
 import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from ._validate import _user_stacklevel, as_faces, as_index_array, as_vertices, check_bool
-from ._geometry import double_areas, exponent as _exponent, face_frames, to_unit as _to_unit, used_rows as _used_rows
+from . import _backends
+from ._conditioning import check_probe, probe_error
+from ._geometry import double_areas, face_frames
+from ._geometry import exponent as _exponent
+from ._geometry import to_unit as _to_unit
+from ._geometry import used_rows as _used_rows
+from ._ordering import geometric_ordering
+from ._validate import as_faces, as_index_array, as_vertices, check_bool
 from .operators import cotangent_weights, laplacian
-from .solve import _ILL_TOL, _PROBE_TOL, IllConditionedWarning
-from .topology import _pieces, boundary_loop, boundary_loops
+from .topology import _half_edges, _pieces, boundary_loop, boundary_loops
 
 __all__ = ["lscm", "arap", "arap_energy"]
 
@@ -157,6 +161,37 @@ def _lscm_matrix(V, F):
     return sp.coo_array((vals, (rows, cc)), shape=(2 * m, 2 * n)).tocsr()
 
 
+def _lscm_hessian(V, F):
+    """The (2n, 2n) matrix ``Q = A^T A`` of the LSCM energy ``[u; v]^T Q [u; v]``,
+    from existing operators (libigl's ``lscm_hessian``, there ``-L - 2 M``
+    with libigl's negative Laplacian):
+
+    ``Q = [[L, 0], [0, L]] / 2 - 2 M``
+
+    with ``L`` the cotangent Laplacian and ``[u; v]^T M [u; v]`` the signed
+    area of the image, ``1/2 sum (u_i v_j - u_j v_i)`` over the boundary
+    edges ``(i, j)`` oriented as their faces (Desbrun et al. 2002, eq. 7:
+    conformal energy = Dirichlet energy - area).
+    """
+    n = len(V)
+    L = laplacian(cotangent_weights(V, F))
+    H = _half_edges(F)
+    # a boundary edge is in one face only: its undirected key appears once
+    key = np.sort(H, axis=1)
+    order = np.lexsort((key[:, 1], key[:, 0]))
+    k = key[order]
+    same = np.all(k[1:] == k[:-1], axis=1)
+    once = np.ones(len(H), dtype=bool)
+    once[1:] &= ~same
+    once[:-1] &= ~same
+    i, j = H[order[once]].T
+    q = np.full(len(i), 0.25)
+    rows = np.concatenate([i, n + j, j, n + i])
+    cols = np.concatenate([n + j, i, n + i, j])
+    M = sp.csr_array((np.concatenate([q, q, -q, -q]), (rows, cols)), shape=(2 * n, 2 * n))
+    return (sp.block_diag([L, L], format="csr") * 0.5 - 2.0 * M).tocsr()
+
+
 def _require_connected(F):
     """A piece of the mesh without a pinned vertex would make the system
     singular: say so, rather than let the factorization fail."""
@@ -168,50 +203,35 @@ def _require_connected(F):
         )
 
 
-def _factor_spd(A):
-    """Factor a sparse symmetric positive definite matrix: its solver and a
-    probe error.
+def _factor_spd(A, X):
+    """Factor a sparse symmetric positive definite matrix: its solver and its
+    probe error (:func:`nt_toolbox._conditioning.probe_error`).
 
-    The mesh has been checked (connected, no zero-area face, distinct pins),
-    so the system is regular in exact arithmetic; the probe, the relative
-    error of ``x`` solved from ``A x`` for a random ``x``, tells how many
-    digits the factorization keeps. (A ratio of pivots is no test of
-    singularity: one valid sliver face, cotangent 1e12, made it look
-    singular.) See :func:`_check_probe`.
+    ``X``: a position for each unknown, for the geometric nested-dissection
+    order (:func:`nt_toolbox._ordering.geometric_ordering`); the backend is
+    the first installed direct one of :data:`nt_toolbox._backends.AUTO`, as
+    for the harmonic map. The mesh has been checked (connected, no
+    zero-area face, distinct pins), so the system is regular in exact
+    arithmetic; the probe tells how many digits the factorization keeps.
     """
+    A = sp.csr_array(A)
+    A.sort_indices()
+    order = geometric_ordering(A.indptr, A.indices, X,
+                               max_separator=8 * int(np.sqrt(A.shape[0])) + 64)
+    candidates = _backends.auto_candidates(A.shape[0], True, order is not None)
+    solver = next(s for s in candidates if s != "amg" and _backends.module(s) is not None)
     try:
-        lu = spla.splu(
-            A.tocsc(),
-            permc_spec="MMD_AT_PLUS_A",
-            diag_pivot_thresh=0.0,
-            options={"SymmetricMode": True},
-        )
-    except RuntimeError as exc:
+        solve = _backends.factor(A, solver, spd=True, order=order)
+    except (_backends.Singular, _backends.NotPositiveDefinite) as exc:
         raise ValueError(
-            f"the system is singular ({exc}); are the pinned vertices distinct?"
+            f"the system is singular ({exc or 'a non-positive pivot'}); are the pinned "
+            "vertices distinct?"
         ) from None
-    x = np.random.default_rng(0).standard_normal(A.shape[0])
-    err = float(np.abs(lu.solve(A @ x) - x).max() / np.abs(x).max()) if len(x) else 0.0
-    return lu.solve, err
+    return solve, probe_error(A, solve)
 
 
-def _check_probe(err, what):
-    """Up to 1e-6, nothing; to 1e-2 an :class:`IllConditionedWarning`; past
-    it (or NaN), a ValueError: the system is numerically singular."""
-    if not err <= _ILL_TOL:
-        raise ValueError(
-            f"the {what} is numerically singular (a probe solve is off by {err:.1e}): "
-            "faces of nearly zero area, pins nearly at one position, or a very long "
-            "and thin mesh?"
-        )
-    if err > _PROBE_TOL:
-        warnings.warn(
-            f"the {what} is ill-conditioned (a probe solve is off by {err:.1e}): faces "
-            "of nearly zero area, or a long and thin mesh? The map may keep fewer digits "
-            "than usual",
-            IllConditionedWarning,
-            stacklevel=_user_stacklevel(),
-        )
+# What makes the free-boundary systems ill-conditioned, for the messages.
+_CAUSES = "faces of nearly zero area, pins nearly at one position, or a very long and thin mesh"
 
 
 def _check_referenced(n, F):
@@ -272,9 +292,13 @@ def lscm(V, F, *, pins=None, pin_uv=None):
     Notes
     -----
     One sparse factorization: the energy is ``||A x||^2`` with a real
-    ``(2m, 2n)`` matrix ``A``; the pinned columns go to the right-hand side
-    and the normal equations ``A_f^T A_f x_f = -A_f^T A_p x_p`` (symmetric
-    positive definite when the mesh is connected) are factored once. The
+    ``(2m, 2n)`` matrix ``A``, and ``A^T A = [[L, 0], [0, L]] / 2 - 2 M``
+    (the cotangent Laplacian and the signed-area form of the boundary, as
+    libigl's ``lscm_hessian``); the pinned columns go to the right-hand side
+    and the normal equations ``Q_ff x_f = -Q_fp x_p`` (symmetric positive
+    definite when the mesh is connected) are factored once, in the
+    geometric nested-dissection order, by the harmonic map's backends
+    (PARDISO when installed, else SuperLU). The
     normal equations square the condition number of ``A_f``, so their
     solution is refined (up to twelve steps while the corrections shrink,
     each one more solve; one or two on ordinary meshes) on the
@@ -370,35 +394,38 @@ def lscm(V, F, *, pins=None, pin_uv=None):
     free = np.flatnonzero(free_mask)
     x = np.zeros(2 * n)
     x[fixed] = np.concatenate([pin_uv[:, 0] - c[0], pin_uv[:, 1] - c[1]])
-    A = A.tocsc()
-    Af, Ap = A[:, free], A[:, fixed]
-    N = (Af.T @ Af).tocsc()
-    solve, probe = _factor_spd(N)
-    b = -(Ap @ x[fixed])
-    x[free], estimate = _refined_least_squares(Af, b, solve)
+    # The pinned columns go to the right-hand side: Q_ff x_f = -Q_fp x_p.
+    Q = _lscm_hessian(V, F)
+    solve, probe = _factor_spd(Q[free][:, free], V[free % n])  # u_i and v_i at vertex i
+    x[free], estimate = _refined_least_squares(A, -(A @ x), solve, free)
     if not estimate <= 1e-8:  # the refinement did not reach 8 digits: the probe says why
-        _check_probe(max(probe, estimate), "least-squares system")
+        check_probe(max(probe, estimate), "least-squares system", _CAUSES)
     UV = np.column_stack([x[:n] + c[0], x[n:] + c[1]])
     UV[pins] = pin_uv  # exactly, not (p - c) + c
     return np.ldexp(UV, out)
 
 
-def _refined_least_squares(A, b, solve, steps=12):
-    """``argmin |A x - b|`` from the normal equations, refined on the
-    least-squares residual ``A^T (b - A x)``.
+def _refined_least_squares(A, b, solve, free, steps=12):
+    """``argmin |A_f x - b|`` (``A_f`` the columns ``free`` of ``A``) from the
+    normal equations, whose factorization ``solve`` is, refined on the
+    least-squares residual ``A_f^T (b - A_f x)``.
 
-    The normal equations square the condition number: a long planar strip
-    (10,001 x 3 vertices) was reproduced only to 5e-4 of its size by one
-    solve, 1e-9 after one step and 7e-12 after three. A step is kept only
-    while the corrections shrink (a problem beyond the normal equations'
-    reach, 20,001 x 2, would otherwise diverge). Returns ``x`` and the size
+    The normal equations square the condition number: one solve reproduces
+    a long planar strip (10,001 x 3 vertices) to 5e-4 of its size, three
+    refinement steps to 7e-12. A step is kept only while the corrections
+    shrink (beyond the normal equations' reach, 20,001 x 2, they grow). Returns ``x`` and the size
     of the last correction relative to ``x``, an estimate of its error.
     """
-    x = solve(A.T @ b)
+    def correction(r):  # Q_ff^-1 (A^T r)_f
+        return solve((A.T @ r)[free][:, None])[:, 0]
+
+    y = np.zeros(A.shape[1])
+    x = correction(b)
     last = np.inf
     estimate = 0.0
     for _ in range(steps):
-        dx = solve(A.T @ (b - A @ x))
+        y[free] = x
+        dx = correction(b - A @ y)
         size = float(np.abs(dx).max()) if dx.size else 0.0
         top = float(np.abs(x).max()) if x.size else 0.0
         estimate = size / top if top > 0 else (0.0 if size == 0 else np.inf)
@@ -429,20 +456,35 @@ def _edge_data(V, F):
 
 
 def _best_rotations(cot, DX, DU):
-    """Closest rotations to the per-face cross-covariances (vectorised SVD)."""
-    S = np.einsum("mk,mki,mkj->mij", cot, DU, DX)  # sum_k w_k du_k dx_k^T
-    U, _, Vt = np.linalg.svd(S)
-    R = U @ Vt
-    neg = np.linalg.det(R) < 0
-    if neg.any():
-        U[neg, :, 1] *= -1
-        R[neg] = U[neg] @ Vt[neg]
-    return R
+    """The rotation closest to each face's map, as ``(c, s)`` (m,) each: the
+    rotation ``R_t = [[c, -s], [s, c]]``.
+
+    ``R_t`` maximises ``<S_t, R>`` over the rotations of the plane, with the
+    cross-covariance ``S_t = sum_k w_k du_k dx_k^T`` (Liu et al. 2008, eq. 5;
+    the rotation of the polar decomposition of ``S_t``). As
+    ``<S, R> = c (S_00 + S_11) + s (S_10 - S_01)``, ``(c, s)`` is that vector
+    normalised; the identity when it is zero.
+    """
+    a = np.sum(cot * (DU[..., 0] * DX[..., 0] + DU[..., 1] * DX[..., 1]), axis=1)  # S_00 + S_11
+    b = np.sum(cot * (DU[..., 1] * DX[..., 0] - DU[..., 0] * DX[..., 1]), axis=1)  # S_10 - S_01
+    r = np.hypot(a, b)
+    zero = r == 0
+    r[zero] = 1.0
+    return np.where(zero, 1.0, a / r), b / r
+
+
+def _rotated(R, DX):
+    """``R_t dx_k`` for every face ``t`` and edge ``k``, (m, 3, 2)."""
+    c, s = R[0][:, None], R[1][:, None]
+    out = np.empty(DX.shape)
+    out[..., 0] = c * DX[..., 0] - s * DX[..., 1]
+    out[..., 1] = s * DX[..., 0] + c * DX[..., 1]
+    return out
 
 
 def _energy(cot, DX, DU, R):
-    res = DU - np.einsum("mij,mkj->mki", R, DX)
-    return float(np.sum(cot * np.einsum("mki,mki->mk", res, res)))
+    res = DU - _rotated(R, DX)
+    return float(np.sum(cot * (res[..., 0] ** 2 + res[..., 1] ** 2)))
 
 
 def arap_energy(V, F, UV):
@@ -617,27 +659,27 @@ def arap(V, F, *, init="lscm", iterations=100, tol=1e-6, return_energies=False):
     # Laplacian (the tour's weights, cot a + cot b), positive semi-definite.
     L = laplacian(cotangent_weights(V, F)).tocsr()
     free = np.arange(1, n)
-    solve, probe = _factor_spd(L[free][:, free])
-    _check_probe(probe, "Laplacian of the global step")
+    solve, probe = _factor_spd(L[free][:, free], V[free])
+    check_probe(probe, "Laplacian of the global step", _CAUSES)
     # The energy does not change under translations: the map is moved to put
     # vertex 0 at the origin and moved back (an initial map at 1e6 from the
     # origin lost a thousand ulps of the offset in the right-hand side).
     c = UV[0].copy()
     UV0, UV = UV, UV - c
-    i = F[:, [1, 2, 0]].ravel()
-    j = F[:, [2, 0, 1]].ravel()
-    DU = UV[F[:, [1, 2, 0]]] - UV[F[:, [2, 0, 1]]]
+    # each edge's term of b added at its first vertex, subtracted at its second
+    F1, F2 = F[:, [1, 2, 0]], F[:, [2, 0, 1]]
+    ij = np.concatenate([F1.ravel(), F2.ravel()])
+    DU = UV[F1] - UV[F2]
     R = _best_rotations(cot, DX, DU)
     energies = [_energy(cot, DX, DU, R)]
     for _ in range(iterations):
         # b_i = sum over edges (i, j) of w_ij R_t (x_i - x_j): the gradient of
         # the energy with the rotations fixed is 2 (L u - b).
-        r = cot[..., None] * np.einsum("mij,mkj->mki", R, DX)  # (m, 3, 2)
-        b = np.zeros((n, 2))
-        np.add.at(b, i, r.reshape(-1, 2))
-        np.add.at(b, j, -r.reshape(-1, 2))
+        r = (cot[..., None] * _rotated(R, DX)).reshape(-1, 2)
+        b = np.column_stack([np.bincount(ij, np.concatenate([r[:, d], -r[:, d]]), minlength=n)
+                             for d in range(2)])
         UV[free] = solve(np.asfortranarray(b[free]))  # (UV[0] = 0)
-        DU = UV[F[:, [1, 2, 0]]] - UV[F[:, [2, 0, 1]]]
+        DU = UV[F1] - UV[F2]
         R = _best_rotations(cot, DX, DU)
         energies.append(_energy(cot, DX, DU, R))
         if energies[-2] - energies[-1] <= tol * energies[-2]:

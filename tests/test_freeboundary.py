@@ -4,9 +4,12 @@ import warnings
 
 import igl
 import numpy as np
+import scipy.sparse as sp
 import pytest
 
 import nt_toolbox as nt
+from _meshes import tetrahedron
+from conftest import grid_mesh
 
 
 def _grid(ku=9, kv=7, seed=0, jitter=0.3):
@@ -455,3 +458,107 @@ def test_arap_stops_at_the_documented_relative_decrease():
         drops = [(a - b) / a for a, b in zip(E[:-1], E[1:])]
         assert len(E) < 501, tol
         assert drops[-1] <= tol and all(d > tol for d in drops[:-1]), (tol, drops)
+
+
+def _grid_with_a_hole(k=12, jitter=0.2, seed=0):
+    """A planar k x k grid of the unit square, jittered, without the faces of
+    its middle cells: a connected mesh with two boundary loops."""
+    V, F = grid_mesh(k, jitter=jitter, seed=seed)
+    centre = V[F].mean(axis=1)[:, :2]
+    keep = np.abs(centre - 0.5).max(axis=1) > 0.2
+    F = F[keep]
+    used = np.unique(F)
+    remap = np.full(len(V), -1)
+    remap[used] = np.arange(len(used))
+    return V[used], remap[F]
+
+
+def test_free_boundary_methods_on_a_grid_with_a_hole():
+    """LSCM needs no single loop: a planar mesh with a hole is reproduced up
+    to a similarity, without flips; ARAP keeps it flip-free and isometric;
+    parameterize takes both methods on it."""
+    V, F = _grid_with_a_hole()
+    assert len(nt.boundary_loops(F)) == 2 and nt.euler_characteristic(F) == 0
+    UV = nt.lscm(V, F)
+    res, _ = _similarity_residual(V[:, :2], UV)
+    assert res < 1e-10 * np.ptp(UV[:, 0])
+    assert nt.distortion(V, F, UV).flipped.sum() == 0
+    UV = nt.arap(V, F, iterations=10)
+    assert nt.distortion(V, F, UV).flipped.sum() == 0
+    assert nt.arap_energy(V, F, UV) < 1e-16  # a planar mesh: a rigid motion of itself
+    for method in ("lscm", "arap"):
+        UV, info = nt.parameterize(V, F, method=method, return_info=True)
+        assert nt.distortion(V, F, UV).flipped.sum() == 0
+
+
+def test_lscm_matches_igl_with_holes():
+    """The pig (7 holes) with the default pins: libigl's LSCM with the same pins."""
+    V, F = nt.load_mesh("pig")
+    assert len(nt.boundary_loops(F)) > 1
+    UV = nt.lscm(V, F)
+    pins = np.flatnonzero(np.all(UV == [0, 0], axis=1))[:1]
+    far = np.flatnonzero((UV[:, 1] == 0) & (UV[:, 0] > 0))
+    pins = np.r_[pins, far[:1]]
+    ref, _ = igl.lscm(V, F, pins, UV[pins])
+    np.testing.assert_allclose(UV, ref, rtol=0, atol=1e-8 * np.ptp(UV))
+
+
+def test_free_boundary_methods_refuse_closed_and_disconnected_meshes():
+    V, F = _grid_with_a_hole()
+    G = tetrahedron()
+    T = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]])
+    for method in ("lscm", "arap"):
+        with pytest.raises(ValueError, match="closed surface"):
+            nt.parameterize(T, G, method=method)
+        with pytest.raises(ValueError, match="closed surface"):
+            getattr(nt, method)(T, G)
+    V2 = np.vstack([V, V + [2.0, 0, 0]])
+    F2 = np.vstack([F, F + len(V)])
+    for f in (nt.lscm, nt.arap):
+        with pytest.raises(ValueError, match="2 connected pieces"):
+            f(V2, F2)
+    with pytest.raises(ValueError, match="2 connected pieces"):
+        nt.parameterize(V2, F2, method="lscm")
+    with pytest.raises(ValueError, match="must be a disk"):  # the fixed-boundary methods
+        nt.parameterize(V, F, method="harmonic")
+
+
+def test_lscm_hessian_is_the_normal_matrix_of_the_energy():
+    """Q = [[L, 0], [0, L]] / 2 - 2 M, from the cotangent Laplacian and the
+    boundary's signed-area form, equals A^T A (||A x||^2 the LSCM energy),
+    on a disk and on a mesh with holes."""
+    from nt_toolbox.freeboundary import _lscm_hessian, _lscm_matrix
+
+    for V, F in (nt.load_mesh("nefertiti"), _grid_with_a_hole()):
+        A = _lscm_matrix(V, F)
+        Q = _lscm_hessian(V, F)
+        N = (A.T @ A).toarray()
+        assert np.abs(Q.toarray() - N).max() <= 1e-12 * np.abs(N).max()
+    # the area form alone: x^T M x is the signed area of the image
+    V, F = _grid_with_a_hole()
+    UV = V[:, :2] @ np.array([[2.0, 0.3], [-0.1, 1.5]])
+    L = nt.laplacian(nt.cotangent_weights(V, F))
+    x = np.r_[UV[:, 0], UV[:, 1]]
+    M = (sp.block_diag([L, L]) * 0.5 - _lscm_hessian(V, F)) / 2
+    P = UV[F]
+    area = 0.5 * np.sum((P[:, 1, 0] - P[:, 0, 0]) * (P[:, 2, 1] - P[:, 0, 1])
+                        - (P[:, 2, 0] - P[:, 0, 0]) * (P[:, 1, 1] - P[:, 0, 1]))
+    assert x @ (M @ x) == pytest.approx(area, rel=1e-12)
+
+
+def test_closest_rotations_match_the_svd():
+    """The closed form (S_00 + S_11, S_10 - S_01) normalised against the
+    rotation of the SVD with its sign fixed (the polar decomposition)."""
+    from nt_toolbox.freeboundary import _best_rotations
+
+    rng = np.random.default_rng(4)
+    cot, DX, DU = rng.standard_normal((500, 3)), rng.standard_normal((500, 3, 2)), rng.standard_normal((500, 3, 2))
+    S = np.einsum("mk,mki,mkj->mij", cot, DU, DX)
+    U, _, Vt = np.linalg.svd(S)
+    D = np.ones((500, 2))
+    D[:, 1] = np.sign(np.linalg.det(U @ Vt))
+    R = (U * D[:, None, :]) @ Vt
+    c, s = _best_rotations(cot, DX, DU)
+    np.testing.assert_allclose(np.stack([np.stack([c, -s], 1), np.stack([s, c], 1)], 1), R, atol=1e-12)
+    c0, s0 = _best_rotations(np.zeros((1, 3)), DX[:1], DU[:1])  # S = 0: the identity
+    assert (c0[0], s0[0]) == (1.0, 0.0)

@@ -9,7 +9,7 @@ import nt_toolbox as nt
 DISKS = [
     name
     for name in nt.dataset_names()["meshes"]
-    if name not in {"mushroom", "pig"}  # closed, and several boundary loops
+    if name not in {"mushroom", "bunny-closed", "torus", "pig"}  # closed, and several boundary loops
 ]
 
 
