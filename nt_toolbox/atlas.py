@@ -599,10 +599,14 @@ def _pack(shapes, boundaries, scale, W, pad):
             win = np.lib.stride_tricks.sliding_window_view(horizon, w)
             y = np.maximum((win - bot).max(axis=1), 0)
             end = y + int(top.max())
-            # lowest top first, then the least area lost under the chart
-            x = int(np.argmin(end))
-            if best is None or end[x] < best[0]:
-                best = (int(end[x]), r, x, int(y[x]), bot, top, w)
+            # the least area lost under the chart, then the lowest top
+            lost = (y[:, None] + bot - win).sum(axis=1)
+            cost = lost + end * 1e-3 * w
+            x = int(np.argmin(cost))
+            if end[x] > W:
+                x = int(np.argmin(end))
+            if best is None or (cost[x], end[x]) < best[0]:
+                best = ((cost[x], end[x]), r, x, int(y[x]), bot, top, w)
         if best is None:
             return np.inf, None
         _, r, x, y, bot, top, w = best
