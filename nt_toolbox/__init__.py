@@ -13,6 +13,7 @@ are re-exported here lazily, so that importing the package imports neither
 matplotlib nor ipywidgets.
 """
 
+from .atlas import Atlas, atlas
 from .boundary import map_to_circle, map_to_polygon, map_to_square
 from .checks import MeshProblem, MeshReport, check_mesh, remove_unreferenced
 from .datasets import (
@@ -107,6 +108,8 @@ __all__ = [
     "FlippedTrianglesError",
     "FlippedTrianglesWarning",
     "write_textured_obj",
+    "atlas",
+    "Atlas",
     "geometry_image",
     "mesh_from_geometry_image",
     "surface_distance",

@@ -82,7 +82,7 @@ def _rows(A, fmt):
     return "\n".join(fmt % tuple(row) for row in A) + "\n"
 
 
-def write_textured_obj(path, V, F, UV, texture, *, material="material0"):
+def write_textured_obj(path, V, F, UV, texture, *, material="material0", FUV=None, seams="corners"):
     """Write a textured mesh: ``path`` (OBJ), its ``.mtl`` and its ``.png``.
 
     Parameters
@@ -107,6 +107,20 @@ def write_textured_obj(path, V, F, UV, texture, *, material="material0"):
         (as :func:`nt_toolbox.load_texture` returns it).
     material : str, optional
         Name of the material in the MTL file (no whitespace).
+    FUV : (m, 3) int array, optional
+        Per-corner texture coordinates, for a map with seams (an
+        :class:`~nt_toolbox.Atlas`): corner ``j`` of face ``f`` has
+        ``UV[FUV[f, j]]``, and ``UV`` is then (k, 2) for any ``k``; the faces
+        are written ``f v/vt`` with ``vt = FUV + 1``. Default: ``UV`` has one
+        row per vertex, ``vt`` the vertex's own index.
+    seams : {'corners', 'split'}, optional
+        How a map with ``FUV`` is written. ``'corners'`` (default): each
+        vertex once, the faces ``f v/vt`` (the mesh stays welded; trimesh,
+        Blender and :func:`read_mesh` with ``per_corner=True`` read it).
+        ``'split'``: one vertex per distinct (vertex, texture coordinate)
+        pair of the corners, each with its own ``vt`` (``f a/a``), for
+        readers that take ``vt`` as per-vertex data and ignore the faces'
+        ``vt`` indices (meshio). Without ``FUV`` both are the same.
 
     Returns
     -------
@@ -117,7 +131,8 @@ def write_textured_obj(path, V, F, UV, texture, *, material="material0"):
     ------
     ValueError
         ``path`` does not end in ``.obj``, its folder does not exist, bad
-        arrays (shapes, non-finite values, ``UV`` not one row per vertex),
+        arrays (shapes, non-finite values, ``UV`` not one row per vertex
+        without ``FUV``, ``FUV`` not one row per face or out of range),
         or an image with values out of range; a file name with whitespace;
         a ``material`` name that is empty or holds whitespace.
     TypeError
@@ -127,7 +142,8 @@ def write_textured_obj(path, V, F, UV, texture, *, material="material0"):
 
     See Also
     --------
-    nt_toolbox.read_mesh : ``read_mesh(path, return_uv=True)`` reads it back.
+    nt_toolbox.read_mesh : ``read_mesh(path, return_uv=True)`` reads it back
+        (with ``per_corner=True`` after ``FUV``).
     nt_toolbox.write_mesh : OBJ or OFF without a material.
 
     Notes
@@ -154,12 +170,12 @@ def write_textured_obj(path, V, F, UV, texture, *, material="material0"):
     if p.suffix.lower() == ".obj" and not folder.is_dir():
         what = "is a file, not a folder" if folder.exists() else "does not exist"
         raise ValueError(f"path {str(p)!r}: the folder {str(folder)!r} {what}")
-    items, paths = _textured_obj_items(path, V, F, UV, texture, material)
+    items, paths = _textured_obj_items(path, V, F, UV, texture, material, FUV, seams)
     atomic_write_files(items)
     return paths
 
 
-def _textured_obj_items(path, V, F, UV, texture, material="material0"):
+def _textured_obj_items(path, V, F, UV, texture, material="material0", FUV=None, seams="corners"):
     """The checked contents of :func:`write_textured_obj`'s three files:
     ``[(path, bytes), ...]`` in the order of writing, and the paths dict."""
     p = _as_path(path)
@@ -179,8 +195,26 @@ def _textured_obj_items(path, V, F, UV, texture, material="material0"):
     V = as_vertices(V)
     F = as_faces(F, len(V))
     UV = as_vertices(UV, "UV", dim=2)
-    if len(UV) != len(V):
-        raise ValueError(f"UV must have one row per vertex ({len(V)}); got {len(UV)} rows")
+    if FUV is None:
+        if len(UV) != len(V):
+            raise ValueError(f"UV must have one row per vertex ({len(V)}); got {len(UV)} rows")
+        FUV = F  # vt index = v index
+    else:
+        FUV = as_faces(FUV, len(UV), "FUV")
+        if len(FUV) != len(F):
+            raise ValueError(f"FUV must have one row per face, shape ({len(F)}, 3); got {FUV.shape}")
+    if seams not in ("corners", "split"):
+        raise ValueError(f"seams must be 'corners' or 'split'; got {seams!r}")
+    if seams == "split" and FUV is not F:
+        # one vertex per distinct (v, vt) pair, in the order of first use
+        pairs = F.ravel() * len(UV) + FUV.ravel()
+        _, first, inverse = np.unique(pairs, return_index=True, return_inverse=True)
+        order = np.argsort(first, kind="stable")
+        rank = np.empty_like(order)
+        rank[order] = np.arange(len(order))
+        keep = first[order]
+        V, UV = V[F.ravel()[keep]], UV[FUV.ravel()[keep]]
+        F = FUV = rank[inverse].reshape(-1, 3)
     png = _png(_as_image(texture, "texture"))  # validates the image before anything is written
 
     mtl_path = p.with_suffix(".mtl")
@@ -195,7 +229,8 @@ def _textured_obj_items(path, V, F, UV, texture, material="material0"):
         "illum 1\n"
         f"map_Kd {tex_path.name}\n"
     )
-    G = np.repeat(F + 1, 2, axis=1)  # f v/vt with vt index = v index
+    G = np.empty((len(F), 6), dtype=np.int64)  # f v/vt, 1-based
+    G[:, 0::2], G[:, 1::2] = F + 1, FUV + 1
     obj = "".join([
         "# written by nt_toolbox\n",
         f"mtllib {mtl_path.name}\n",

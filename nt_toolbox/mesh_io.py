@@ -265,7 +265,7 @@ def _read_off(path, text, *, want_uv=False, fast=True):
     return V, _fan(polygons), None
 
 
-def _read_obj(path, text, *, want_uv=False):
+def _read_obj(path, text, *, want_uv=False, per_corner=False):
     verts, uvs, polygons = [], [], []
     for number, line in _meaningful(_lines(text)):
         parts = line.split()
@@ -324,6 +324,8 @@ def _read_obj(path, text, *, want_uv=False):
         raise ValueError(f"{path}: no vertices ('v' lines) found")
     V = np.array(verts, dtype=np.float64)
     F = _fan([[i for i, _ in poly] for _, poly in polygons])
+    if want_uv and per_corner:
+        return (V, F, *_corner_uv(path, uvs, polygons))
     UV = None
     if want_uv and uvs and polygons:
         # A per-vertex UV exists when each vertex always uses the same vt.
@@ -360,10 +362,25 @@ def _read_obj(path, text, *, want_uv=False):
     return V, F, UV
 
 
+def _corner_uv(path, uvs, polygons):
+    """The texture coordinates as the file has them, ``(k, 2)``, and the
+    index of each face corner's, ``(m, 3)`` (fan-triangulated as the faces):
+    what OBJ's ``f v/vt`` holds, seams included. ``(None, None)`` when the
+    file has no ``vt`` line."""
+    if not uvs:
+        return None, None
+    for number, poly in polygons:
+        for i, t in poly:
+            if t is None:
+                raise _line_error(path, number, f"vertex {i + 1} is used without a texture coordinate")
+    FUV = _fan([[t for _, t in poly] for _, poly in polygons])
+    return np.array(uvs, dtype=np.float64), FUV
+
+
 _READERS = {".off": _read_off, ".obj": _read_obj}
 
 
-def read_mesh(path, *, return_uv=False):
+def read_mesh(path, *, return_uv=False, per_corner=False):
     """Read a triangle mesh from an OFF or Wavefront OBJ file.
 
     Parameters
@@ -373,6 +390,12 @@ def read_mesh(path, *, return_uv=False):
     return_uv : bool, optional
         Also return the per-vertex texture coordinates of an OBJ file
         (``vt`` lines), or None when the file has none (always None for OFF).
+    per_corner : bool, optional
+        With ``return_uv``: return the texture coordinates as the file
+        stores them, with seams, ``UV`` (k, 2) and ``FUV`` (m, 3), corner
+        ``j`` of face ``f`` at ``UV[FUV[f, j]]`` (as written by
+        ``write_textured_obj(..., FUV=FUV)`` and made by :func:`atlas`);
+        ``None, None`` when the file has no ``vt`` line (and for OFF).
 
     Returns
     -------
@@ -383,7 +406,9 @@ def read_mesh(path, *, return_uv=False):
         (``(a, b, c, d)`` gives ``(a, b, c)`` and ``(a, c, d)``), keeping their
         orientation.
     UV : (n, 2) float64 array or None
-        Only with ``return_uv=True``.
+        Only with ``return_uv=True``; (k, 2) with ``per_corner=True``.
+    FUV : (m, 3) int64 array or None
+        Only with ``return_uv=True, per_corner=True``.
 
     Raises
     ------
@@ -394,7 +419,8 @@ def read_mesh(path, *, return_uv=False):
         tokens, NaN or infinite coordinates, face indices out of range,
         faces with fewer than 3 vertices, no faces at all, data after the
         last face of an OFF file; with ``return_uv=True`` also OBJ texture
-        coordinates that are not per-vertex (seams, or vertices without one).
+        coordinates that are not per-vertex (seams, or vertices without one;
+        ``per_corner=True`` reads seams), or a face corner without one.
     FileNotFoundError
         No file at ``path``.
     TypeError
@@ -420,6 +446,9 @@ def read_mesh(path, *, return_uv=False):
     ((299, 3), (562, 3))
     """
     return_uv = check_bool(return_uv, "return_uv")
+    per_corner = check_bool(per_corner, "per_corner")
+    if per_corner and not return_uv:
+        raise ValueError("per_corner=True needs return_uv=True")
     p = _as_path(path)
     reader = _READERS.get(p.suffix.lower())
     if reader is None:
@@ -427,9 +456,17 @@ def read_mesh(path, *, return_uv=False):
             f"{p}: unknown mesh extension {p.suffix!r}; expected one of {sorted(_READERS)}"
         )
     p, text = _read_text(p)
-    V, F, UV = reader(p, text, want_uv=return_uv)
+    if per_corner:
+        V, F, UV, FUV = (
+            _read_obj(p, text, want_uv=True, per_corner=True) if reader is _read_obj
+            else (*reader(p, text)[:2], None, None)
+        )
+    else:
+        V, F, UV = reader(p, text, want_uv=return_uv)
     if F.shape[0] == 0:
         raise ValueError(f"{p}: the file holds no faces")
+    if per_corner:
+        return V, F, UV, FUV
     return (V, F, UV) if return_uv else (V, F)
 
 

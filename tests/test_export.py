@@ -209,3 +209,88 @@ def test_a_bytes_path_that_is_not_utf8_and_the_material_type(tmp_path):
     assert b"mtllib t\xe9te.mtl" in Path(paths["obj"]).read_bytes()
     with pytest.raises(TypeError, match="material must be a string; got int"):
         nt.write_textured_obj(tmp_path / "m.obj", V, F, V[:, :2], np.ones((2, 2)), material=3)
+
+
+def _atlas_of_a_tetrahedron():
+    V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]])
+    F = np.array([[0, 2, 1], [0, 1, 3], [1, 2, 3], [0, 3, 2]])
+    return V, F, nt.atlas(V, F)
+
+
+def test_per_corner_uv_is_written_as_f_v_vt(tmp_path):
+    V, F, A = _atlas_of_a_tetrahedron()
+    out = write_textured_obj(tmp_path / "a.obj", V, F, A.UV, np.zeros((4, 4)), FUV=A.FUV)
+    lines = out["obj"].read_text().splitlines()
+    assert sum(line.startswith("vt ") for line in lines) == len(A.UV)
+    faces = [line.split()[1:] for line in lines if line.startswith("f ")]
+    pairs = np.array([[t.split("/") for t in f] for f in faces], dtype=np.int64)
+    np.testing.assert_array_equal(pairs[..., 0], F + 1)
+    np.testing.assert_array_equal(pairs[..., 1], A.FUV + 1)
+
+
+def test_per_corner_round_trip_read_mesh(tmp_path):
+    V, F, A = _atlas_of_a_tetrahedron()
+    write_textured_obj(tmp_path / "a.obj", V, F, A.UV, np.zeros((4, 4)), FUV=A.FUV)
+    V2, F2, UV2, FUV2 = read_mesh(tmp_path / "a.obj", return_uv=True, per_corner=True)
+    np.testing.assert_array_equal(V2, V)
+    np.testing.assert_array_equal(F2, F)
+    np.testing.assert_array_equal(UV2, A.UV)
+    np.testing.assert_array_equal(FUV2, A.FUV)
+    # a seam: the per-vertex reading says so
+    with pytest.raises(ValueError, match="seam"):
+        read_mesh(tmp_path / "a.obj", return_uv=True)
+
+
+def test_per_corner_round_trip_trimesh(tmp_path):
+    """trimesh splits the vertices on the seams: each of its vertices is one
+    (position, texture coordinate) pair of ours."""
+    trimesh = pytest.importorskip("trimesh")
+    V, F, A = _atlas_of_a_tetrahedron()
+    write_textured_obj(tmp_path / "a.obj", V, F, A.UV, np.zeros((4, 4, 3)), FUV=A.FUV)
+    mesh = trimesh.load(tmp_path / "a.obj", process=False)
+    corners_xyz = mesh.vertices[mesh.faces]
+    corners_uv = mesh.visual.uv[mesh.faces]
+    np.testing.assert_array_equal(corners_xyz, V[F])
+    np.testing.assert_allclose(corners_uv, A.UV[A.FUV], atol=1e-12)
+
+
+def test_split_seams_round_trip_meshio(tmp_path):
+    """meshio takes vt as per-vertex data (it ignores the faces' vt indices):
+    seams='split' writes the cut mesh, which it reads exactly; the welded
+    file has more vt than v, which it refuses."""
+    meshio = pytest.importorskip("meshio")
+    V, F, A = _atlas_of_a_tetrahedron()
+    write_textured_obj(tmp_path / "s.obj", V, F, A.UV, np.zeros((4, 4)), FUV=A.FUV, seams="split")
+    m = meshio.read(tmp_path / "s.obj")
+    tri = m.cells_dict["triangle"]
+    np.testing.assert_array_equal(m.points[tri], V[F])
+    np.testing.assert_array_equal(m.point_data["obj:vt"][tri][..., :2], A.UV[A.FUV])
+    assert len(m.points) == len(np.unique(np.column_stack([F.ravel(), A.FUV.ravel()]), axis=0))
+    # and read_mesh reads it as a per-vertex map of the cut mesh
+    V2, F2, UV2 = read_mesh(tmp_path / "s.obj", return_uv=True)
+    np.testing.assert_array_equal(V2[F2], V[F])
+    np.testing.assert_array_equal(UV2[F2], A.UV[A.FUV])
+    write_textured_obj(tmp_path / "w.obj", V, F, A.UV, np.zeros((4, 4)), FUV=A.FUV)
+    with pytest.raises(ValueError, match="point_data"):
+        meshio.read(tmp_path / "w.obj")
+
+
+def test_seams_option_is_checked(tmp_path):
+    V, F, A = _atlas_of_a_tetrahedron()
+    with pytest.raises(ValueError, match="seams must be"):
+        write_textured_obj(tmp_path / "a.obj", V, F, A.UV, np.zeros((4, 4)), FUV=A.FUV, seams="weld")
+
+
+@pytest.mark.parametrize(
+    "FUV, error, match",
+    [
+        (np.zeros((3, 3), dtype=int), ValueError, "FUV must have one row per face"),
+        (np.full((4, 3), 99), ValueError, "FUV holds vertex index 99"),
+        (np.zeros((4, 3)), TypeError, "FUV must hold integer"),
+    ],
+)
+def test_per_corner_errors_write_nothing(tmp_path, FUV, error, match):
+    V, F, A = _atlas_of_a_tetrahedron()
+    with pytest.raises(error, match=match):
+        write_textured_obj(tmp_path / "a.obj", V, F, A.UV, np.zeros((4, 4)), FUV=FUV)
+    assert not list(tmp_path.iterdir())

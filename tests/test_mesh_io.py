@@ -688,3 +688,27 @@ def test_paths_may_be_bytes_and_bad_paths_are_named(tmp_path):
     for call in (lambda: nt.read_mesh(None), lambda: nt.write_mesh(3, V, F)):
         with pytest.raises(TypeError, match="path must be a str or os.PathLike; got"):
             call()
+
+
+def test_per_corner_uv_with_a_seam_and_a_quad(tmp_path):
+    """A quad whose two corners share a position but not a texture
+    coordinate: UV as the file has it, FUV fan-triangulated as F."""
+    text = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvt 0.5 0.5\n" \
+           "f 1/1 2/2 3/3 4/4\nf 1/5 3/3 2/2\n"
+    V, F, UV, FUV = nt.read_mesh(write(tmp_path, "q.obj", text), return_uv=True, per_corner=True)
+    np.testing.assert_array_equal(F, [[0, 1, 2], [0, 2, 3], [0, 2, 1]])
+    np.testing.assert_array_equal(FUV, [[0, 1, 2], [0, 2, 3], [4, 2, 1]])
+    np.testing.assert_array_equal(UV, [[0, 0], [1, 0], [1, 1], [0, 1], [0.5, 0.5]])
+
+
+def test_per_corner_uv_errors_and_none(tmp_path):
+    text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2 3/1\n"
+    with pytest.raises(ValueError, match="without a texture coordinate"):
+        nt.read_mesh(write(tmp_path, "m.obj", text), return_uv=True, per_corner=True)
+    plain = write(tmp_path, "p.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+    assert nt.read_mesh(plain, return_uv=True, per_corner=True)[2:] == (None, None)
+    assert nt.read_mesh(write(tmp_path, "sq.off", SQUARE_OFF), return_uv=True, per_corner=True)[2:] == (None, None)
+    with pytest.raises(ValueError, match="per_corner=True needs return_uv=True"):
+        nt.read_mesh(plain, per_corner=True)
+    with pytest.raises(TypeError, match="per_corner must be True or False"):
+        nt.read_mesh(plain, return_uv=True, per_corner="yes")

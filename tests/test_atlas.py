@@ -1,0 +1,253 @@
+"""Tests of nt_toolbox.atlas: charts that are disks, no folds, no overlaps,
+texture coordinates in the unit square, the stretch against nt.distortion."""
+
+import os
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import nt_toolbox as nt
+from nt_toolbox.atlas import _is_disk, _segment_crossings, _stretch_terms
+
+from _meshes import tetrahedron as _tetrahedron_faces
+
+
+def tetrahedron():
+    V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]])
+    return V, _tetrahedron_faces()
+
+
+@pytest.fixture
+def torus_mesh():
+    """The torus dataset (genus 1, 12,800 vertices), from NT_TOOLBOX_DATA."""
+    path = Path(os.environ.get("NT_TOOLBOX_DATA", "")) / "torus.off"
+    if not path.is_file():
+        pytest.skip("torus.off is not in NT_TOOLBOX_DATA")
+    return nt.read_mesh(path)
+
+
+def double_torus(n=30):
+    """A closed surface of genus 2: marching cubes of an implicit double
+    torus, ``(x (x-1)^2 (x-2) + y^2)^2 + z^2 = 0.03``."""
+    from skimage.measure import marching_cubes
+
+    x = np.linspace(-0.6, 2.6, 2 * n)
+    y = np.linspace(-1.1, 1.1, n)
+    z = np.linspace(-0.4, 0.4, n // 2)
+    X, Y, Z = np.meshgrid(x, y, z, indexing="ij")
+    f = (X * (X - 1) ** 2 * (X - 2) + Y**2) ** 2 + Z**2 - 0.03
+    V, F, _, _ = marching_cubes(f, 0.0, spacing=(x[1] - x[0], y[1] - y[0], z[1] - z[0]))
+    return V.astype(np.float64), F.astype(np.int64)
+
+
+def uv_sphere(k=12):
+    """A closed genus-0 surface: latitude-longitude sphere with two poles."""
+    th = np.linspace(0, np.pi, k + 1)[1:-1]
+    ph = np.linspace(0, 2 * np.pi, 2 * k, endpoint=False)
+    T, P = np.meshgrid(th, ph, indexing="ij")
+    V = np.column_stack([np.sin(T).ravel() * np.cos(P).ravel(), np.sin(T).ravel() * np.sin(P).ravel(),
+                         np.cos(T).ravel()])
+    V = np.vstack([[0, 0, 1], V, [0, 0, -1]])
+    r, c = len(th), len(ph)
+    idx = 1 + np.arange(r * c).reshape(r, c)
+    F = [[0, idx[0, j], idx[0, (j + 1) % c]] for j in range(c)]
+    for i in range(r - 1):
+        for j in range(c):
+            a, b = idx[i, j], idx[i, (j + 1) % c]
+            d, e = idx[i + 1, j], idx[i + 1, (j + 1) % c]
+            F += [[a, d, e], [a, e, b]]
+    F += [[len(V) - 1, idx[-1, (j + 1) % c], idx[-1, j]] for j in range(c)]
+    return V, np.array(F)
+
+
+def check_atlas(V, F, A):
+    """The facts every atlas must satisfy, checked independently of the
+    construction."""
+    m = len(F)
+    assert A.FUV.shape == (m, 3) and A.chart.shape == (m,)
+    assert A.UV.shape[1] == 2 and A.UV.min() >= 0 and A.UV.max() <= 1
+    np.testing.assert_array_equal(A.vertex[A.FUV], F)  # the same faces, cut at the seams
+    assert A.chart.min() == 0 and A.chart.max() == A.charts - 1
+    # each chart is one disk of the cut mesh, its texture coordinates its own
+    for c in range(A.charts):
+        Fc = A.FUV[A.chart == c]
+        assert _is_disk(Fc[_areas(V, F)[A.chart == c] > 0]) or len(Fc) == 1
+    owners = np.full(len(A.UV), -1)
+    owners[A.FUV.ravel()] = np.repeat(A.chart, 3)
+    assert np.all(owners[A.FUV] == A.chart[:, None])
+    # no folds: every face of non-zero 3D area is counter-clockwise in UV
+    P = A.UV[A.FUV]
+    e1, e2 = P[:, 1] - P[:, 0], P[:, 2] - P[:, 0]
+    a = (e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0]) / 2
+    nonzero = _areas(V, F) > 0
+    assert np.all(a[nonzero] > 0) and np.all(a[~nonzero] == 0)
+    assert A.folds == 0 and A.overlaps == 0
+    # no overlaps: no pixel centre of a fine raster strictly inside two faces
+    assert _raster_overlaps(A.UV, A.FUV[nonzero], 1024) == 0
+    # the summary's stretch is nt.distortion's L2 stretch on the cut mesh
+    d = nt.distortion(V[A.vertex], A.FUV[nonzero], A.UV)
+    assert A.stretch == pytest.approx(d.summary()["stretch_l2_mesh"], rel=1e-9)
+    side = max(np.ptp(A.UV[:, 0]), np.ptp(A.UV[:, 1]))
+    assert A.packing_efficiency == pytest.approx(a[nonzero].sum() / side**2, rel=1e-12)
+
+
+def _areas(V, F):
+    P = V[F]
+    two = np.linalg.norm(np.cross(P[:, 1] - P[:, 0], P[:, 2] - P[:, 0]), axis=1)
+    longest = np.max([np.sum((P[:, i] - P[:, (i + 1) % 3]) ** 2, axis=1) for i in range(3)], axis=0)
+    return np.where(two <= 1e-12 * longest, 0.0, two / 2)
+
+
+def _raster_overlaps(UV, F, size):
+    """Pixel centres of a ``size`` x ``size`` grid strictly inside more than
+    one triangle (barycentric coordinates all > 1e-9)."""
+    count = np.zeros(size * size, dtype=np.int64)
+    P = UV[F] * size - 0.5  # pixel (i, j) has its centre at (j, i)
+    lo = np.floor(P.min(axis=1)).astype(int).clip(0, size - 1)
+    hi = np.ceil(P.max(axis=1)).astype(int).clip(0, size - 1)
+    for f in range(len(F)):
+        xs, ys = np.meshgrid(np.arange(lo[f, 0], hi[f, 0] + 1), np.arange(lo[f, 1], hi[f, 1] + 1))
+        x, y = xs.ravel().astype(float), ys.ravel().astype(float)
+        (x0, y0), (x1, y1), (x2, y2) = P[f]
+        det = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)
+        b1 = ((x - x0) * (y2 - y0) - (x2 - x0) * (y - y0)) / det
+        b2 = ((x1 - x0) * (y - y0) - (x - x0) * (y1 - y0)) / det
+        inside = (b1 > 1e-9) & (b2 > 1e-9) & (1 - b1 - b2 > 1e-9)
+        count[ys.ravel()[inside] * size + xs.ravel()[inside]] += 1
+    return int(np.count_nonzero(count > 1))
+
+
+def test_tetrahedron():
+    V, F = tetrahedron()
+    A = nt.atlas(V, F)
+    check_atlas(V, F, A)
+    assert A.charts >= 1 and A.summary()["charts"] == A.charts
+
+
+def test_disk_is_one_chart():
+    """A planar disk flattens isometrically in one chart: stretch 1."""
+    from conftest import grid_mesh
+
+    V, F = grid_mesh(8, jitter=0.2)
+    A = nt.atlas(V, F)
+    check_atlas(V, F, A)
+    assert A.charts == 1
+    assert A.stretch == pytest.approx(1.0, abs=1e-9)
+
+
+def test_closed_sphere():
+    V, F = uv_sphere()
+    A = nt.atlas(V, F)
+    check_atlas(V, F, A)
+    assert 2 <= A.charts <= 8
+    assert A.stretch < 1.1
+
+
+def test_genus_two_and_a_second_component():
+    """A closed genus-2 surface and a tetrahedron beside it: each piece gets
+    its own charts."""
+    V1, F1 = double_torus()
+    assert nt.euler_characteristic(F1) == -2 and not nt.boundary_loops(F1)
+    V2, F2 = tetrahedron()
+    V = np.vstack([V1, V2 + [5.0, 0, 0]])
+    F = np.vstack([F1, F2 + len(V1)])
+    A = nt.atlas(V, F)
+    check_atlas(V, F, A)
+    tet = np.unique(A.chart[len(F1):])
+    assert not np.isin(tet, A.chart[: len(F1)]).any()
+
+
+def test_zero_area_faces_keep_zero_area():
+    """Faces with collinear or repeated corners are not folds: their UV
+    area is exactly zero, and the other faces are mapped as before."""
+    from conftest import grid_mesh
+
+    V, F = grid_mesh(6)
+    # a vertex in the middle of edge (0, 1) and a sliver face along it;
+    # and a face that repeats a vertex
+    V = np.vstack([V, (V[0] + V[1]) / 2])
+    k = len(V) - 1
+    F = np.vstack([F, [[0, k, 1], [2, 2, 3]]])
+    A = nt.atlas(V, F)
+    check_atlas(V, F, A)
+    assert A.chart.shape == (len(F),)
+
+
+def test_torus_dataset(torus_mesh):
+    V, F = torus_mesh
+    A = nt.atlas(V, F)
+    check_atlas(V, F, A)
+    assert A.stretch < 1.05
+
+
+def test_non_manifold_edge_is_refused():
+    V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1]])
+    F = np.array([[0, 1, 2], [1, 0, 3], [0, 1, 4]])
+    with pytest.raises(ValueError, match="manifold"):
+        nt.atlas(V, F)
+
+
+@pytest.mark.parametrize(
+    "kwargs, error, match",
+    [
+        ({"resolution": 0}, ValueError, "resolution must be a positive"),
+        ({"resolution": 2.5}, TypeError, "resolution must be an integer"),
+        ({"padding": -1}, ValueError, "padding must be"),
+        ({"max_angle": 0}, ValueError, "max_angle must be"),
+        ({"max_stretch": 0.5}, ValueError, "max_stretch must be"),
+        ({"merge_cost": "a"}, TypeError, "merge_cost must be a number"),
+    ],
+)
+def test_bad_options(kwargs, error, match):
+    V, F = tetrahedron()
+    with pytest.raises(error, match=match):
+        nt.atlas(V, F, **kwargs)
+
+
+def test_padding_is_kept_between_charts():
+    """Charts at least ``padding`` texels apart (the closest points of two
+    charts' boundaries), and at least half of it from the square's edges."""
+    V, F = uv_sphere()
+    A = nt.atlas(V, F, resolution=256, padding=4)
+    assert A.charts >= 2
+    texel = A.UV * 256
+    assert texel.min() >= 2 - 1e-9 and texel.max() <= 254 + 1e-9
+    for c in range(A.charts):
+        Pc = texel[np.unique(A.FUV[A.chart == c])]
+        Po = texel[np.unique(A.FUV[A.chart != c])]
+        # the vertices of two charts are at least the padding apart in the
+        # max norm (the packing dilates each chart by a square)
+        d = np.abs(Pc[:, None] - Po[None]).max(axis=2)
+        assert d.min() >= 4 - 1e-9
+
+
+def test_segment_crossings_against_brute_force():
+    rng = np.random.default_rng(1)
+    P = rng.random((60, 2))
+    S = rng.integers(0, 60, (80, 2))
+    S = S[S[:, 0] != S[:, 1]]
+    got = {tuple(p) for p in _segment_crossings(P, S).tolist()}
+    want = set()
+    for i in range(len(S)):
+        for j in range(i + 1, len(S)):
+            if set(S[i]) & set(S[j]):
+                continue
+            a, b, c, d = P[S[i, 0]], P[S[i, 1]], P[S[j, 0]], P[S[j, 1]]
+
+            def o(p, q, r):
+                return np.sign((q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]))
+
+            if o(c, d, a) * o(c, d, b) <= 0 and o(a, b, c) * o(a, b, d) <= 0:
+                want.add((i, j))
+    assert got == want and want
+
+
+def test_stretch_terms_of_an_isometry_and_a_scaling():
+    """Sander's L2 stretch is 1 for an isometry, 1/s for a scaling by s."""
+    V = np.array([[0.0, 0, 0], [1, 0, 0], [0.3, 0.8, 0]])
+    F = np.array([[0, 1, 2]])
+    A, a, AL2 = _stretch_terms(V, V[:, :2], F)
+    assert AL2[0] / A[0] == pytest.approx(1.0)
+    A, a, AL2 = _stretch_terms(V, 2 * V[:, :2], F)
+    assert np.sqrt(AL2[0] / A[0]) == pytest.approx(0.5)
