@@ -298,6 +298,9 @@ def build_parser():
     p.add_argument("--geometry-image", type=_positive_int, default=None, metavar="SIZE",
                    help="also write the SIZE x SIZE geometry image (.npy and .png) and its "
                    "reconstruction error (needs --boundary square)")
+    p.add_argument("--atlas", action="store_true",
+                   help="make a texture atlas (charts flattened and packed, nt_toolbox.atlas) "
+                   "instead of one map; the default for a mesh that is not a disk")
     p.add_argument("--render", action="store_true",
                    help="also write a picture of the textured mesh (NAME_render.png)")
     p.add_argument("-q", "--quiet", action="store_true",
@@ -522,6 +525,8 @@ def _run(args, progress):
     with progress.step("read", f"reading {args.mesh}"):
         V, F = _load_mesh(args.mesh)
     progress.say(f"{len(V)} vertices, {len(F)} faces")
+    if args.atlas or (args.geometry_image is None and _not_a_disk(F)):
+        return _run_atlas(args, progress, V, F, texture, out, name)
 
     what = args.method + (f", {args.weights} weights" if args.weights else "")
     what += f", {args.boundary}" if args.boundary else ", free boundary"
@@ -617,6 +622,87 @@ def _run(args, progress):
         f"wrote {len(written)} files to {out} "
         f"({info['flips']} flipped or collapsed of {summary['faces']} faces)"
     )
+    return report
+
+
+# --------------------------------------------------------------------------
+# Texture atlas: --atlas, and any mesh that is not a disk
+
+
+def _not_a_disk(F):
+    """Why F is not a disk, in a few words, or '' when it is one."""
+    from .topology import _pieces, boundary_loops, euler_characteristic
+
+    loops, chi, pieces = len(boundary_loops(F)), euler_characteristic(F), _pieces(F)
+    if pieces == 1 and loops == 1 and chi == 1:
+        return ""
+    what = [f"{pieces} connected pieces"] if pieces > 1 else [f"genus {(2 - chi - loops) // 2}"]
+    what.append(f"{loops} boundary loop" + ("" if loops == 1 else "s"))
+    return ", ".join(what)
+
+
+def _run_atlas(args, progress, V, F, texture, out, name):
+    """The atlas run: the same files as a single map's, with seams in the
+    OBJ (``f v/vt``) and the charts drawn in NAME_uv.png."""
+    from .atlas import atlas
+    from .export import _textured_obj_items, encode_png
+    from .mesh_io import atomic_write_files
+
+    if args.geometry_image is not None:
+        raise CLIError("--geometry-image needs one map of a disk, not an atlas (drop --atlas)")
+    why = _not_a_disk(F)
+    progress.say(f"the mesh is not a disk ({why}): making a texture atlas" if why
+                 else "making a texture atlas (--atlas)")
+    with progress.step("parameterize", "charts, flattening, packing"):
+        A = atlas(V, F)
+    progress.say(f"{A.charts} charts, stretch {A.stretch:.4f}, packing {A.packing_efficiency:.2f}")
+    with progress.step("distortion", "distortion"):
+        summary = _distortion_summary(V[A.vertex], A.FUV, A.UV)
+    staged, written = [], {}
+    with progress.step("write", f"encoding {name}.obj, .mtl, .png"):
+        items, files = _textured_obj_items(out / f"{name}.obj", V, F, A.UV, texture, FUV=A.FUV)
+        staged += items
+        written.update({k: str(v) for k, v in files.items()})
+    with progress.step("plot", f"drawing {name}_uv.png"):
+        from matplotlib.collections import PolyCollection
+
+        def draw(fig):
+            import matplotlib.pyplot as plt
+
+            ax = fig.add_axes((0.02, 0.02, 0.96, 0.96))
+            ax.imshow(texture, extent=(0, 1, 0, 1), origin="upper", cmap="gray", alpha=0.5)
+            colours = plt.get_cmap("tab20")(A.chart % 20)
+            ax.add_collection(PolyCollection(A.UV[A.FUV], facecolors=colours, alpha=0.7,
+                                             edgecolors=(0, 0, 0, 0.3), linewidths=0.2))
+            ax.set(xlim=(0, 1), ylim=(0, 1), aspect="equal", xticks=[], yticks=[])
+
+        staged.append((out / f"{name}_uv.png", _figure_png(draw)))
+        written["domain"] = str(out / f"{name}_uv.png")
+    if args.render:
+        with progress.step("render", f"rendering {name}_render.png"):
+            from .plotting import render_textured_mesh
+
+            img = render_textured_mesh(V[A.vertex], A.FUV, A.UV, texture, size=600)
+            staged.append((out / f"{name}_render.png", encode_png(img)))
+            written["render"] = str(out / f"{name}_render.png")
+    report = {
+        "mesh": args.mesh,
+        "vertices": len(V),
+        "faces": len(F),
+        "not_a_disk": why or None,
+        "options": {"atlas": True, "texture": args.texture},
+        "atlas": A.summary(),
+        "distortion": summary,
+    }
+    written["report"] = str(out / f"{name}_distortion.json")
+    report["files"] = written
+    report["seconds"] = progress.timings
+    text = json.dumps(_jsonable(report), indent=2, allow_nan=False)
+    staged.append((out / f"{name}_distortion.json", (text + "\n").encode("utf-8")))
+    with progress.step("save", f"writing {len(staged)} files to {out}"):
+        out.mkdir(parents=True, exist_ok=True)
+        atomic_write_files(staged)
+    progress.say(f"wrote {len(written)} files to {out} ({A.charts} charts, {A.folds} folds)")
     return report
 
 

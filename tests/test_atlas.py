@@ -251,3 +251,47 @@ def test_stretch_terms_of_an_isometry_and_a_scaling():
     assert AL2[0] / A[0] == pytest.approx(1.0)
     A, a, AL2 = _stretch_terms(V, 2 * V[:, :2], F)
     assert np.sqrt(AL2[0] / A[0]) == pytest.approx(0.5)
+
+
+def _write_off(path, V, F):
+    nt.write_mesh(path, V, F)
+    return str(path)
+
+
+def test_cli_makes_an_atlas_of_a_closed_mesh_and_says_so(tmp_path):
+    import io
+
+    from nt_toolbox.cli import main
+
+    V, F = uv_sphere(8)
+    mesh = _write_off(tmp_path / "ball.off", V, F)
+    err = io.StringIO()
+    assert main([mesh, "-o", str(tmp_path / "out"), "--texture", "checkerboard"], stderr=err) == 0
+    lines = err.getvalue().splitlines()
+    said = [line for line in lines if "not a disk" in line]
+    assert said == ["nt-param: the mesh is not a disk (genus 0, 0 boundary loops): making a texture atlas"]
+    V2, F2, UV, FUV = nt.read_mesh(tmp_path / "out" / "ball.obj", return_uv=True, per_corner=True)
+    np.testing.assert_array_equal(F2, F)
+    np.testing.assert_allclose(V2, V, rtol=0, atol=1e-15)
+    assert UV.min() >= 0 and UV.max() <= 1 and len(UV) > len(V)  # seams
+    import json
+
+    report = json.loads((tmp_path / "out" / "ball_distortion.json").read_text())
+    assert report["atlas"]["folds"] == 0 and report["atlas"]["charts"] >= 2
+
+
+def test_cli_atlas_option_on_a_disk(tmp_path):
+    import io
+
+    from conftest import grid_mesh
+    from nt_toolbox.cli import main
+
+    V, F = grid_mesh(5)
+    mesh = _write_off(tmp_path / "sq.off", V, F)
+    err = io.StringIO()
+    assert main([mesh, "-o", str(tmp_path / "out"), "--atlas"], stderr=err) == 0
+    assert "nt-param: making a texture atlas (--atlas)" in err.getvalue().splitlines()
+    err = io.StringIO()
+    assert main([mesh, "-o", str(tmp_path / "out2"), "--atlas", "--geometry-image", "8"], stderr=err) == 1
+    assert "--geometry-image needs one map of a disk" in err.getvalue()
+    assert not (tmp_path / "out2").exists()
