@@ -268,8 +268,7 @@ def test_bad_options_exit_2(tmp_path, capsys, argv, match):
 @pytest.mark.parametrize(
     "argv, match",
     [
-        (["pig", "-o", "{tmp}"], "the mesh is not a disk: it has 7 boundary loops"),
-        (["mushroom", "-o", "{tmp}"], "the mesh is not a disk"),
+        # (a mesh that is not a disk gets an atlas: tests/test_atlas.py)
         (["nosuchmesh", "-o", "{tmp}"], "MESH 'nosuchmesh' is neither a file nor a dataset name"),
         (["missing.off", "-o", "{tmp}"], "no mesh file at missing.off"),
         (["{mesh}", "-o", "{tmp}", "--texture", "nosuch"], "--texture 'nosuch' is neither an image file"),
@@ -380,8 +379,8 @@ def test_textures_of_16_bits_and_floats(tmp_path, small_mesh, mode):
 
 
 def test_quiet_error_is_the_only_line(tmp_path):
-    code, err = run(["pig", "-o", tmp_path / "out", "-q"])
-    assert code == 1 and err.count("\n") == 1 and err.startswith("nt-param: error: the mesh is not a disk")
+    code, err = run([tmp_path / "missing.off", "-o", tmp_path / "out", "-q"])
+    assert code == 1 and err.count("\n") == 1 and err.startswith("nt-param: error: no mesh file")
 
 
 def test_subprocess_python_m(tmp_path, small_mesh):
