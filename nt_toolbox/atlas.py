@@ -490,6 +490,30 @@ def _merge(V, F, charts, chart_of, adj, normal, area, *, max_stretch, cos_merge,
     return list(alive.values())
 
 
+def _cut_long(V, F, charts, grower, centroid, **flat):
+    """Charts cut in two across their length while they are longer than
+    half the side of the square they will be packed in (estimated at 60%
+    efficiency) and more than three times longer than wide: one long strip
+    would set the scale of the whole packing."""
+    out = []
+    todo = list(charts)
+    side = np.sqrt(sum(np.sqrt(ch.a * ch.b) for ch in charts) / 0.6)
+    while todo:
+        ch = todo.pop()
+        Q = _min_area_rotation(ch.UV * (ch.a / ch.b) ** 0.25)
+        w, h = np.ptp(Q[:, 0]), np.ptp(Q[:, 1])
+        if len(ch.faces) < 2 or w <= 0.5 * side or w <= 3 * h:
+            out.append(ch)
+            continue
+        d = centroid[ch.faces] - centroid[ch.faces].mean(axis=0)
+        t = d @ np.linalg.svd(d, full_matrices=False)[2][0]
+        half = t <= np.median(t)
+        parts = grower.grow(ch.faces[half], -2.0) + grower.grow(ch.faces[~half], -2.0)
+        for fs in parts:
+            todo += _split(V, F, fs, grower, centroid, -2.0, **flat)
+    return out
+
+
 # ---------------------------------------------------------------------------
 # packing
 
@@ -584,8 +608,10 @@ def _pack(shapes, boundaries, scale, W, pad):
     first, goes where its bottom profile rests lowest on the horizon of the
     charts already placed, in whichever of four quarter turns ends lowest.
 
-    Returns ``(height, placements)``, placements ``(rotation, x, y)`` in
-    texels, or ``(inf, None)`` when a chart is wider than the texture.
+    Returns ``(height, placements)``, placements ``(rotation, x, y)``: the
+    chart turned by ``rotation`` quarter turns, scaled, then moved by
+    ``(x, y)`` texels; or ``(inf, None)`` when a chart is wider than the
+    texture.
     """
     horizon = np.zeros(W, dtype=np.int64)
     place = [None] * len(shapes)
@@ -611,8 +637,73 @@ def _pack(shapes, boundaries, scale, W, pad):
             return np.inf, None
         _, r, x, y, bot, top, w = best
         horizon[x:x + w] = np.maximum(horizon[x:x + w], y + top)
-        place[i] = (r, x, y)
+        place[i] = (r, x + pad, y + pad)
     return int(horizon.max()), place
+
+
+def _pack_bitmap(shapes, tris, scale, W, padding, G):
+    """Bottom-left packing on a grid of G x G cells: each chart, largest
+    first, goes to the lowest free place where its cells, dilated by the
+    padding, meet no cell already taken (all places tested at once by one
+    FFT correlation). Charts nest in each other's hollows, which the
+    horizon cannot do; the cells cost some area at the edges.
+
+    Returns placements as :func:`_pack` does, or None when a chart does not
+    fit.
+    """
+    from scipy.ndimage import maximum_filter
+    from scipy.signal import fftconvolve
+
+    cell = W / G
+    p = int(np.ceil(padding / cell - 1e-9))
+    occupied = np.zeros((G, G))
+    place = [None] * len(shapes)
+    sizes = [np.ptp(R[:, 0]) * np.ptp(R[:, 1]) for R in (rots[0] for rots in shapes)]
+    for i in np.argsort(sizes)[::-1]:
+        best = None
+        for r in (0, 1):
+            P = shapes[i][r] * (scale / cell)
+            T = P[tris[i]]
+            c0 = np.floor(T.min(axis=1) - 1e-9).astype(np.int64).clip(0)
+            c1 = np.floor(T.max(axis=1) + 1e-9).astype(np.int64)
+            mw, mh = int(c1[:, 0].max()) + 1 + 2 * p, int(c1[:, 1].max()) + 1 + 2 * p
+            if mw > G or mh > G:
+                continue
+            nx, ny = c1[:, 0] - c0[:, 0] + 1, c1[:, 1] - c0[:, 1] + 1
+            cnt = nx * ny
+            t = np.repeat(np.arange(len(T)), cnt)
+            k = np.arange(len(t)) - np.repeat(np.cumsum(cnt) - cnt, cnt)
+            mask = np.zeros((mh, mw))
+            mask[c0[t, 1] + k // nx[t] + p, c0[t, 0] + k % nx[t] + p] = 1.0
+            if p:
+                mask = maximum_filter(mask, size=2 * p + 1, mode="constant")
+            hits = fftconvolve(occupied, mask[::-1, ::-1], mode="valid")
+            free = np.argwhere(hits < 0.5)
+            if not len(free):
+                continue
+            j = int(np.argmin(free[:, 0] * G + free[:, 1]))
+            y, x = (int(v) for v in free[j])
+            if best is None or y + mh < best[0]:
+                best = (y + mh, r, x, y, mask)
+        if best is None:
+            return None
+        _, r, x, y, mask = best
+        mh, mw = mask.shape
+        core = np.zeros_like(mask)  # the chart's own cells, undilated
+        core[p:mh - p, p:mw - p] = mask[p:mh - p, p:mw - p] if not p else 0
+        if p:
+            P = shapes[i][r] * (scale / cell)
+            T = P[tris[i]]
+            c0 = np.floor(T.min(axis=1) - 1e-9).astype(np.int64).clip(0)
+            c1 = np.floor(T.max(axis=1) + 1e-9).astype(np.int64)
+            nx, ny = c1[:, 0] - c0[:, 0] + 1, c1[:, 1] - c0[:, 1] + 1
+            cnt = nx * ny
+            t = np.repeat(np.arange(len(T)), cnt)
+            k = np.arange(len(t)) - np.repeat(np.cumsum(cnt) - cnt, cnt)
+            core[c0[t, 1] + k // nx[t] + p, c0[t, 0] + k % nx[t] + p] = 1.0
+        occupied[y:y + mh, x:x + mw] = np.maximum(occupied[y:y + mh, x:x + mw], core)
+        place[i] = (r, (x + p) * cell, (y + p) * cell)
+    return place
 
 
 # ---------------------------------------------------------------------------
@@ -747,6 +838,7 @@ def atlas(V, F, *, resolution=1024, padding=2, max_angle=75.0, max_stretch=1.5, 
         chart_of[ch.faces] = i
     charts = _merge(V, Fg, charts, chart_of, adj_g, normal, area, min_gain=merge_cost,
                     cos_merge=float(np.cos(np.radians(min(2 * max_angle, 180.0)))), **flat)
+    charts = _cut_long(V, Fg, charts, grower, centroid, **flat)
     charts = [_relax(V, Fg, ch, iterations=arap_iterations) for ch in charts]
 
     # Sander et al. 2001, Section 4.3: chart scales minimising the atlas's
@@ -784,6 +876,21 @@ def atlas(V, F, *, resolution=1024, padding=2, max_angle=75.0, max_stretch=1.5, 
                 f"with padding {padding}: raise resolution or lower padding"
             )
     s = lo
+    # the grid packing, where it fits the charts at a larger scale
+    tris = [np.searchsorted(ch.verts, Fg[ch.faces]) for ch in charts]
+    G = min(W, 192)
+    lo_b, hi_b = s, W / np.sqrt(total)
+    for _ in range(8):
+        t = (lo_b + hi_b) / 2
+        place = _pack_bitmap(shapes, tris, t, W, padding, G)
+        if place is not None:
+            lo_b, best_b = t, place
+        else:
+            hi_b = t
+        if lo_b > s and (hi_b - lo_b) < 0.01 * lo_b:
+            break
+    if lo_b > s:
+        s, best = lo_b, best_b
 
     # assemble: one texture coordinate per (chart, vertex)
     UV_parts, vert_parts = [], []
@@ -792,7 +899,7 @@ def atlas(V, F, *, resolution=1024, padding=2, max_angle=75.0, max_stretch=1.5, 
     offset = 0
     for i, ch in enumerate(charts):
         r, x, y = best[i]
-        P = shapes[i][r] * s + pad + np.array([x, y])
+        P = shapes[i][r] * s + np.array([x, y])
         UV_parts.append(P / W)
         vert_parts.append(ch.verts)
         FUV[good[ch.faces]] = np.searchsorted(ch.verts, Fg[ch.faces]) + offset
