@@ -418,49 +418,51 @@ def _relax(V, F, ch, *, iterations):
     return _Chart(ch.faces, ch.verts, UV, float(AL2.sum()), float(a.sum()), ch.A)
 
 
-def _split(V, F, faces, grower, centroid, cos_max, **flat):
-    """Charts of ``faces`` that flatten: grown again inside a chart that
-    does not, with the cone narrowed (or cut in two along its main axis when
-    that does not split it); a single triangle always flattens."""
+def _split(V, F, faces, grower, centroid, **flat):
+    """Charts of ``faces`` that flatten: a chart that does not is cut in two
+    across its main axis (each half grown again as disks), until each
+    flattens; a single triangle always does."""
     out = []
-    todo = [(faces, cos_max)]
+    todo = [faces]
     while todo:
-        fs, c = todo.pop()
+        fs = todo.pop()
         ch = _flatten(V, F, fs, **flat)
         if ch is not None:
             out.append(ch)
             continue
-        narrower = float(np.cos(min(np.arccos(np.clip(c, -1, 1)) * 0.7, np.pi / 2)))
-        parts = grower.grow(fs, narrower)
-        if len(parts) == 1:
-            d = centroid[fs] - centroid[fs].mean(axis=0)
-            t = d @ np.linalg.svd(d, full_matrices=False)[2][0]
-            half = t <= np.median(t)
-            parts = grower.grow(fs[half], -2.0) + grower.grow(fs[~half], -2.0)
-        todo.extend((p, narrower) for p in parts)
+        d = centroid[fs] - centroid[fs].mean(axis=0)
+        t = d @ np.linalg.svd(d, full_matrices=False)[2][0]
+        half = t <= np.median(t)
+        todo += grower.grow(fs[half], -2.0) + grower.grow(fs[~half], -2.0)
     return out
 
 
 def _merge(V, F, charts, chart_of, adj, normal, area, *, max_stretch, cos_merge, min_gain):
     """Merge neighbouring charts, smallest first, while the union is a disk
     that flattens with stretch at most ``max_stretch`` and the whole atlas's
-    stretch grows by at most a factor ``1 + min_gain``."""
+    stretch grows by at most a factor ``1 + min_gain``; only charts smaller
+    than the mean start a merge, trying their three longest contacts."""
     alive = {i: ch for i, ch in enumerate(charts)}
     failed = set()
     changed = True
     while changed:
         changed = False
+        # the charts smaller than the mean look for a neighbour to join:
+        # merging two large charts rarely flattens, and costs the most to try
+        mean = sum(ch.A for ch in alive.values()) / len(alive)
         for i in sorted(alive, key=lambda j: alive[j].A):
             if i not in alive:
                 continue
             ch = alive[i]
+            if ch.A >= mean:
+                break
             nb = adj[ch.faces].ravel()
             nb = chart_of[nb[nb >= 0]]
             nb = nb[nb != i]
             if not len(nb):
                 continue
             ids, counts = np.unique(nb, return_counts=True)
-            for j in ids[np.argsort(-counts, kind="stable")]:
+            for j in ids[np.argsort(-counts, kind="stable")][:3]:
                 j = int(j)
                 key = (min(i, j), max(i, j), len(ch.faces), len(alive[j].faces))
                 if key in failed:
@@ -510,7 +512,7 @@ def _cut_long(V, F, charts, grower, centroid, **flat):
         half = t <= np.median(t)
         parts = grower.grow(ch.faces[half], -2.0) + grower.grow(ch.faces[~half], -2.0)
         for fs in parts:
-            todo += _split(V, F, fs, grower, centroid, -2.0, **flat)
+            todo += _split(V, F, fs, grower, centroid, **flat)
     return out
 
 
@@ -737,6 +739,8 @@ def atlas(V, F, *, resolution=1024, padding=2, max_angle=75.0, max_stretch=1.5, 
         Two neighbouring charts are merged when the merged chart's stretch
         numerator is at most ``1 + merge_cost`` times the two charts'
         (fewer charts for a little more stretch).
+    arap_iterations : int, optional
+        ARAP iterations run on each chart at the end (0 for LSCM alone).
 
     Returns
     -------
@@ -758,21 +762,27 @@ def atlas(V, F, *, resolution=1024, padding=2, max_angle=75.0, max_stretch=1.5, 
     Every chart is a topological disk: a face joins a growing chart only if
     it shares one edge with it (its third vertex new) or two consecutive
     boundary edges, which keeps the Euler characteristic 1 and creates no
-    pinched vertex. Each chart is flattened by :func:`lscm`, followed by
-    :func:`arap` where its stretch is above 1.1; a chart whose map folds a
-    triangle, whose boundary crosses itself, or whose stretch is above
-    ``max_stretch`` is grown again inside itself with a narrower cone (or
-    halved), until every chart flattens. Neighbouring charts are then merged
-    smallest first while the union is a disk that flattens (checked by
-    flattening it).
+    pinched vertex. Each chart is flattened by :func:`lscm`; a chart whose
+    map folds a triangle, whose boundary crosses itself, whose solve is
+    ill-conditioned or whose stretch is above ``max_stretch`` is cut in two
+    across its main axis, until every chart flattens. Neighbouring charts
+    are then merged, smallest first, while the union is a disk that
+    flattens (checked by flattening it) at a small cost in stretch; charts
+    longer than half the square are cut across; last, each chart's map is
+    relaxed by ``arap_iterations`` of :func:`arap`, kept where it lowers the
+    stretch without a fold or a crossing.
 
     Each chart is scaled by ``(a_c / b_c) ** (1/4)`` (``a_c`` the sum of
     ``A L2^2`` over its faces, ``b_c`` its UV area), the scaling that
-    minimises the atlas's L2 stretch (Sander et al. 2001, Section 4.3), rotated
-    to its smallest bounding box, and packed by the horizon ("Tetris")
-    method of Lévy et al. (2002), the largest scale that fits the square
-    found by bisection. The charts' profiles are dilated by half the
-    padding, so they never overlap.
+    minimises the atlas's L2 stretch (Sander et al. 2001, Section 4.3), and
+    rotated to its smallest bounding box. Two packings are tried, each at
+    the largest scale that fits the square (found by bisection), and the
+    larger kept: the horizon ("Tetris") method of Lévy et al. (2002), on
+    the charts' column profiles dilated by half the padding, and a
+    bottom-left placement on a grid of at most 192 x 192 cells, the charts'
+    cells dilated by the padding, where charts nest in each other's hollows.
+    Both are conservative: the charts never overlap, and never come closer
+    than ``padding`` texels.
 
     Faces of zero area (collinear or repeated corners) belong to no chart's
     map: each is given the chart of a neighbour and its three corners one
@@ -804,6 +814,7 @@ def atlas(V, F, *, resolution=1024, padding=2, max_angle=75.0, max_stretch=1.5, 
     max_angle = _number(max_angle, "max_angle", lo=0, hi=180, open_lo=True)
     max_stretch = _number(max_stretch, "max_stretch", lo=1)
     merge_cost = _number(merge_cost, "merge_cost", lo=0)
+    arap_iterations = _positive_int(arap_iterations, "arap_iterations", lo=0)
     m = len(F)
     repeated = (F[:, 0] == F[:, 1]) | (F[:, 1] == F[:, 2]) | (F[:, 2] == F[:, 0])
     if np.all(repeated):
@@ -832,7 +843,7 @@ def atlas(V, F, *, resolution=1024, padding=2, max_angle=75.0, max_stretch=1.5, 
     flat = dict(max_stretch=max_stretch)
     charts = []
     for fs in grown:
-        charts += _split(V, Fg, fs, grower, centroid, cos_max, **flat)
+        charts += _split(V, Fg, fs, grower, centroid, **flat)
     chart_of = np.empty(len(Fg), dtype=np.int64)
     for i, ch in enumerate(charts):
         chart_of[ch.faces] = i
@@ -963,13 +974,13 @@ def _attach_zero_area(F, bad, chart, FUV, UV, vertex):
     return np.concatenate([UV, *extra_uv]), np.concatenate([vertex, *extra_v])
 
 
-def _positive_int(value, name):
+def _positive_int(value, name, lo=1):
     import numbers
 
     if isinstance(value, bool) or not isinstance(value, numbers.Integral):
         raise TypeError(f"{name} must be an integer; got {type(value).__name__}")
-    if value < 1:
-        raise ValueError(f"{name} must be a positive integer; got {value}")
+    if value < lo:
+        raise ValueError(f"{name} must be {'a positive integer' if lo == 1 else f'an integer >= {lo}'}; got {value}")
     return int(value)
 
 

@@ -197,6 +197,8 @@ def test_non_manifold_edge_is_refused():
         ({"max_angle": 0}, ValueError, "max_angle must be"),
         ({"max_stretch": 0.5}, ValueError, "max_stretch must be"),
         ({"merge_cost": "a"}, TypeError, "merge_cost must be a number"),
+        ({"arap_iterations": -1}, ValueError, "arap_iterations must be an integer >= 0"),
+        ({"arap_iterations": 1.0}, TypeError, "arap_iterations must be an integer"),
     ],
 )
 def test_bad_options(kwargs, error, match):
