@@ -297,3 +297,30 @@ def test_cli_atlas_option_on_a_disk(tmp_path):
     assert main([mesh, "-o", str(tmp_path / "out2"), "--atlas", "--geometry-image", "8"], stderr=err) == 1
     assert "--geometry-image needs one map of a disk" in err.getvalue()
     assert not (tmp_path / "out2").exists()
+
+
+def test_the_benchmark_measures_an_atlas_as_the_atlas_does():
+    """benchmarks/bench_atlas.py measures xatlas and nt.atlas by one
+    function; on nt.atlas's output it must give the atlas's own summary."""
+    import importlib.util
+
+    path = Path(__file__).resolve().parent.parent / "benchmarks" / "bench_atlas.py"
+    spec = importlib.util.spec_from_file_location("bench_atlas", path)
+    bench = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(bench)
+    V, F = uv_sphere(8)
+    A = nt.atlas(V, F)
+    r = bench.measure(V, F, A.UV, A.FUV, A.charts)
+    assert r["charts"] == A.charts and r["folds"] == A.folds == 0 and r["overlaps"] == A.overlaps == 0
+    assert r["stretch"] == pytest.approx(A.stretch, rel=1e-12)
+    assert r["packing"] == pytest.approx(A.packing_efficiency, rel=1e-12)
+    # a chart mirrored as a whole is not folded; one face turned against its chart is
+    UV = A.UV.copy()
+    UV[:, 0] = 1 - UV[:, 0]
+    assert bench.measure(V, F, UV, A.FUV, A.charts)["folds"] == 0
+    Vs = np.array([[0.0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]])
+    Fs = np.array([[0, 1, 2], [0, 2, 3]])
+    folded = np.array([[0.0, 0], [1, 0], [1, 1], [0.8, 0.2]])  # vertex 3 across edge (0, 2)
+    assert bench.measure(Vs, Fs, Vs[:, :2], Fs, 1)["folds"] == 0
+    assert bench.measure(Vs, Fs, folded, Fs, 1)["folds"] == 1
+    assert bench.double_torus(20)[1].shape[1] == 3
