@@ -628,7 +628,8 @@ def _pack(shapes, boundaries, scale, W, pad):
             y = np.maximum((win - bot).max(axis=1), 0)
             end = y + int(top.max())
             # the least area lost under the chart, then the lowest top
-            lost = (y[:, None] + bot - win).sum(axis=1)
+            csum = np.concatenate([[0], np.cumsum(horizon)])
+            lost = w * y + bot.sum() - (csum[w:] - csum[:-w])  # sum over c of y + bot[c] - horizon[x + c]
             cost = lost + end * 1e-3 * w
             x = int(np.argmin(cost))
             if end[x] > W:
