@@ -405,7 +405,7 @@ def _relax(V, F, ch, *, iterations):
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         try:
-            UV = arap(Vc, Fc, init=ch.UV, iterations=iterations, tol=1e-4)
+            UV = arap(Vc, Fc, init=ch.UV, iterations=iterations, tol=1e-6)
         except ValueError:
             return ch
     if caught:
@@ -664,7 +664,7 @@ def _pack_bitmap(shapes, tris, scale, W, padding, G):
     sizes = [np.ptp(R[:, 0]) * np.ptp(R[:, 1]) for R in (rots[0] for rots in shapes)]
     for i in np.argsort(sizes)[::-1]:
         best = None
-        for r in (0, 1):
+        for r in range(4):
             P = shapes[i][r] * (scale / cell)
             T = P[tris[i]]
             c0 = np.floor(T.min(axis=1) - 1e-9).astype(np.int64).clip(0)
@@ -712,7 +712,7 @@ def _pack_bitmap(shapes, tris, scale, W, padding, G):
 # ---------------------------------------------------------------------------
 
 
-def atlas(V, F, *, resolution=1024, padding=2, max_angle=75.0, max_stretch=1.5, merge_cost=0.02,
+def atlas(V, F, *, resolution=1024, padding=2, max_angle=75.0, max_stretch=1.02, merge_cost=0.02,
           arap_iterations=10):
     """A texture atlas of any triangle mesh: charts, flattened and packed.
 
@@ -734,8 +734,8 @@ def atlas(V, F, *, resolution=1024, padding=2, max_angle=75.0, max_stretch=1.5, 
         mean normal while the charts grow (the charts are then split where
         they fold or stretch, and merged where they do not).
     max_stretch : float, optional
-        Largest normalised L2 stretch of a single chart; above it the chart
-        is split.
+        Largest normalised L2 stretch of a single chart's conformal map;
+        above it the chart is split (and two charts are not merged).
     merge_cost : float, optional
         Two neighbouring charts are merged when the merged chart's stretch
         numerator is at most ``1 + merge_cost`` times the two charts'
@@ -780,7 +780,7 @@ def atlas(V, F, *, resolution=1024, padding=2, max_angle=75.0, max_stretch=1.5, 
     the largest scale that fits the square (found by bisection), and the
     larger kept: the horizon ("Tetris") method of Lévy et al. (2002), on
     the charts' column profiles dilated by half the padding, and a
-    bottom-left placement on a grid of at most 192 x 192 cells, the charts'
+    bottom-left placement on a grid of at most 256 x 256 cells, the charts'
     cells dilated by the padding, where charts nest in each other's hollows.
     Both are conservative: the charts never overlap, and never come closer
     than ``padding`` texels.
@@ -890,7 +890,7 @@ def atlas(V, F, *, resolution=1024, padding=2, max_angle=75.0, max_stretch=1.5, 
     s = lo
     # the grid packing, where it fits the charts at a larger scale
     tris = [np.searchsorted(ch.verts, Fg[ch.faces]) for ch in charts]
-    G = min(W, 192)
+    G = min(W, 256)
     lo_b, hi_b = s, W / np.sqrt(total)
     for _ in range(8):
         t = (lo_b + hi_b) / 2
