@@ -892,14 +892,14 @@ def atlas(V, F, *, resolution=1024, padding=2, max_angle=75.0, max_stretch=1.02,
     tris = [np.searchsorted(ch.verts, Fg[ch.faces]) for ch in charts]
     G = min(W, 256)
     lo_b, hi_b = s, W / np.sqrt(total)
-    for _ in range(8):
+    for _ in range(10):
         t = (lo_b + hi_b) / 2
         place = _pack_bitmap(shapes, tris, t, W, padding, G)
         if place is not None:
             lo_b, best_b = t, place
         else:
             hi_b = t
-        if lo_b > s and (hi_b - lo_b) < 0.01 * lo_b:
+        if lo_b > s and (hi_b - lo_b) < 0.003 * lo_b:
             break
     if lo_b > s:
         s, best = lo_b, best_b
