@@ -13,9 +13,10 @@ on a seam has one texture coordinate per chart).
 
 The steps, in order::
 
-    grow charts on normals, each a disk -> flatten (LSCM, ARAP) -> split
-    what folds or stretches -> merge neighbours -> scale (Sander et al.)
-    -> rotate to the smallest bounding box -> pack (Tetris horizon)
+    grow charts on normals, each a disk -> flatten (LSCM) -> split what
+    folds or stretches -> merge neighbours -> cut long strips -> relax
+    (ARAP) -> scale (Sander et al.) -> rotate to the smallest bounding box
+    -> pack (Tetris horizon, or bottom-left on a grid, whichever is larger)
 """
 
 import dataclasses
@@ -371,6 +372,7 @@ class _Chart:
 
     @property
     def stretch(self):
+        """Normalised L2 stretch of the chart (Sander et al. 2001)."""
         return float(np.sqrt(self.a * self.b) / self.A)
 
 
