@@ -14,6 +14,7 @@ matplotlib nor ipywidgets.
 """
 
 from .batch import BatchRecord, parameterize_many
+from .atlas import Atlas, atlas
 from .boundary import map_to_circle, map_to_polygon, map_to_square
 from .checks import MeshProblem, MeshReport, check_mesh, remove_unreferenced
 from .cut import cut_graph, cut_to_disk
@@ -115,6 +116,8 @@ __all__ = [
     "write_textured_obj",
     "parameterize_many",
     "BatchRecord",
+    "atlas",
+    "Atlas",
     "geometry_image",
     "mesh_from_geometry_image",
     "surface_distance",

@@ -850,15 +850,16 @@ def parameterize_many(inputs, outdir, *, jobs=None, client=None, force=False, pr
     >>> import nt_toolbox as nt
     >>> records = nt.parameterize_many(["nefertiti", "pig"], "out", method="tutte")  # doctest: +SKIP
     >>> [(r.input, r.status, r.faces, r.flipped) for r in records]  # doctest: +SKIP
-    [('nefertiti', 'ok', 562, 0), ('pig', 'error', None, None)]
-    >>> records[1].message  # doctest: +SKIP
-    'the mesh is not a disk: it has 7 boundary loops and Euler characteristic -5 (a disk has 1 loop and characteristic 1)'
+    [('nefertiti', 'ok', 562, 0), ('pig', 'ok', 3560, 0)]
     >>> again = nt.parameterize_many(["nefertiti", "pig"], "out", method="tutte")  # doctest: +SKIP
     >>> [r.status for r in again]  # doctest: +SKIP
-    ['skipped', 'error']
+    ['skipped', 'skipped']
     >>> with open("out/summary.csv", newline="") as fh:  # doctest: +SKIP
     ...     [row["status"] for row in csv.DictReader(fh)]
-    ['skipped', 'error']
+    ['skipped', 'skipped']
+
+    ``pig`` has seven holes: not a disk, it gets a texture atlas
+    (:func:`nt_toolbox.atlas`), as with ``nt-param``.
     """
     started = time.perf_counter()
     inputs = _as_inputs(inputs)

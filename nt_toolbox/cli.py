@@ -137,6 +137,8 @@ def _resolve(args):
         args.clamp = None
     if args.on_flip == "fallback" and not fixed:
         raise CLIError(f"--on-flip fallback applies to fixed-boundary methods only, not to --method {args.method}")
+    if args.atlas and args.geometry_image is not None:
+        raise CLIError("--geometry-image needs one map of a disk, not an atlas (drop --atlas)")
     if args.geometry_image is not None and args.boundary != "square":
         raise CLIError("--geometry-image needs a fixed-boundary --method with --boundary square "
                        "(a geometry image samples the square)")
@@ -326,6 +328,9 @@ def build_parser():
     p.add_argument("--geometry-image", type=_positive_int, default=None, metavar="SIZE",
                    help="also write the SIZE x SIZE geometry image (.npy and .png) and its "
                    "reconstruction error (needs --boundary square)")
+    p.add_argument("--atlas", action="store_true",
+                   help="make a texture atlas (charts flattened and packed, nt_toolbox.atlas) "
+                   "instead of one map; the default for a mesh that is not a disk")
     p.add_argument("--render", action="store_true",
                    help="also write a picture of the textured mesh (NAME_render.png)")
     p.add_argument("-j", "--jobs", type=_jobs, default=None, metavar="N",
@@ -718,6 +723,8 @@ def _run(args, progress):
     V, F = _read(args, progress)
     if args.geometry_image is not None and _is_closed(F):
         return _run_closed_geometry_image(V, F, args, progress)
+    if args.atlas or (args.geometry_image is None and _not_a_disk(F)):
+        return _run_atlas(V, F, texture, args, progress)
     B, UV, info = _map(V, F, args, progress)
     UVt = _texture_coordinates(UV, args.boundary)
     summary = _measure(V, F, UV, progress)
@@ -799,6 +806,78 @@ def _error_message(exc):
     if isinstance(exc, (ValueError, TypeError, OSError, RuntimeError)):
         return text[0] if text else type(exc).__name__
     return type(exc).__name__ + (f": {text[0]}" if text else "")
+
+
+# --------------------------------------------------------------------------
+# Texture atlas: --atlas, and any mesh that is not a disk
+
+
+def _not_a_disk(F):
+    """Why F is not a disk, in a few words, or '' when it is one."""
+    from .topology import _pieces, boundary_loops, euler_characteristic
+
+    loops, chi, pieces = len(boundary_loops(F)), euler_characteristic(F), _pieces(F)
+    if pieces == 1 and loops == 1 and chi == 1:
+        return ""
+    what = [f"{pieces} connected pieces"] if pieces > 1 else [f"genus {(2 - chi - loops) // 2}"]
+    what.append(f"{loops} boundary loop" + ("" if loops == 1 else "s"))
+    return ", ".join(what)
+
+
+def _run_atlas(V, F, texture, args, progress):
+    """The atlas run: the same files as a single map's, with seams in the
+    OBJ (``f v/vt``) and the charts drawn in NAME_uv.png."""
+    from .atlas import atlas
+    from .export import _textured_obj_items, encode_png
+
+    why = _not_a_disk(F)
+    progress.say(f"the mesh is not a disk ({why}): making a texture atlas" if why
+                 else "making a texture atlas (--atlas)")
+    with progress.step("parameterize", "charts, flattening, packing"):
+        A = atlas(V, F)
+    progress.say(f"{A.charts} charts, stretch {A.stretch:.4f}, packing {A.packing_efficiency:.2f}")
+    with progress.step("distortion", "distortion"):
+        summary = _distortion_summary(V[A.vertex], A.FUV, A.UV)
+
+    files = _Files(args.output, _output_name(args))
+    with progress.step("write", f"encoding {files.name}.obj, .mtl, .png"):
+        items, paths = _textured_obj_items(files.path(".obj"), V, F, A.UV, texture, FUV=A.FUV)
+        files.staged += items
+        files.written.update({k: str(v) for k, v in paths.items()})
+    with progress.step("plot", f"drawing {files.name}_uv.png"):
+        from matplotlib.collections import PolyCollection
+
+        def draw(fig):
+            import matplotlib.pyplot as plt
+
+            ax = fig.add_axes((0.02, 0.02, 0.96, 0.96))
+            ax.imshow(texture, extent=(0, 1, 0, 1), origin="upper", cmap="gray", alpha=0.5)
+            colours = plt.get_cmap("tab20")(A.chart % 20)
+            ax.add_collection(PolyCollection(A.UV[A.FUV], facecolors=colours, alpha=0.7,
+                                             edgecolors=(0, 0, 0, 0.3), linewidths=0.2))
+            ax.set(xlim=(0, 1), ylim=(0, 1), aspect="equal", xticks=[], yticks=[])
+
+        files.add("domain", "_uv.png", _figure_png(draw))
+    if args.render:
+        with progress.step("render", f"rendering {files.name}_render.png"):
+            from .plotting import render_textured_mesh
+
+            img = render_textured_mesh(V[A.vertex], A.FUV, A.UV, texture, size=600)
+            files.add("render", "_render.png", encode_png(img))
+    report = {
+        "mesh": args.mesh,
+        "vertices": len(V),
+        "faces": len(F),
+        "not_a_disk": why or None,
+        "options": {"atlas": True, "texture": args.texture},
+        "atlas": A.summary(),
+        "distortion": summary,
+    }
+    _stage_report(files, report, progress)
+    with progress.step("save", f"writing {len(files.staged)} files to {files.folder}"):
+        files.write()
+    progress.say(f"wrote {len(files.written)} files to {files.folder} ({A.charts} charts, {A.folds} folds)")
+    return report
 
 
 @contextlib.contextmanager

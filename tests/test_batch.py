@@ -82,7 +82,7 @@ def collection(tmp_path_factory):
 
 # (input, status, output) of the collection, in input order
 EXPECTED = [
-    ("a/closed/mushroom.off", "error", "closed/mushroom"),
+    ("a/closed/mushroom.off", "ok", "closed/mushroom"),  # not a disk: an atlas
     ("a/mannequin.off", "ok", "mannequin"),
     ("a/nefertiti.off", "ok", "nefertiti"),
     ("a/truncated.off", "error", "truncated"),
@@ -112,28 +112,29 @@ def check_batch(tmp_path, collection, out, rows):
             continue
         assert code == 0 and (out / f"{row['output']}.obj").read_bytes() == obj
         V0, F0 = nt.read_mesh(row["input"])
-        V, F, UV = nt.read_mesh(out / f"{row['output']}.obj", return_uv=True)
+        V, F, UV, FUV = nt.read_mesh(out / f"{row['output']}.obj", return_uv=True, per_corner=True)
         np.testing.assert_array_equal(V, V0)
-        s = nt.distortion(V, F, UV).summary()  # the square's UV are the map itself
+        corners = np.zeros((len(UV), 3))
+        corners[FUV] = V[F]  # the surface point of each texture coordinate (seams in an atlas)
+        s = nt.distortion(corners, FUV, UV).summary()  # the OBJ's UV are the map itself
         assert (int(row["vertices"]), int(row["faces"])) == (len(V0), len(F0))
         assert int(row["flipped"]) == s["flipped"] and row["method"] == "harmonic"
         assert float(row["conformal_mean"]) == pytest.approx(s["conformal"]["mean"], rel=1e-6)
         assert float(row["seconds"]) > 0
     messages = {r["output"]: r["message"] for r in rows}
-    assert messages["closed/mushroom"].startswith("the mesh is not a disk: it has 0 boundary loops")
     assert "truncated.off, line 2: header announces" in messages["truncated"]
 
 
 def test_a_batch_on_the_local_pool(tmp_path, collection):
     out = tmp_path / "out"
     code, err = run([collection / "a", collection / "b", "-o", out, "--jobs", "2"])
-    assert code == 1  # every input done, two failed
+    assert code == 1  # every input done, one failed (the truncated file)
     check_batch(tmp_path, collection, out, summary(out))
     lines = err.splitlines()
-    assert sum(line.startswith("nt-param: error: ") for line in lines) == 2
+    assert sum(line.startswith("nt-param: error: ") for line in lines) == 1
     assert sum(bool(re.match(r"nt-param: \[\d/5\] .*: [\d.]+ s, \d+ faces, \d+ flipped$", line))
-               for line in lines) == 3  # not a TTY: a line per mesh
-    assert re.fullmatch(r"nt-param: 3 done, 0 up to date, 2 failed of 5 meshes in [\d.]+ s; "
+               for line in lines) == 4  # not a TTY: a line per mesh
+    assert re.fullmatch(r"nt-param: 4 done, 0 up to date, 1 failed of 5 meshes in [\d.]+ s; "
                         r"summary in .*summary.csv", lines[-1])
     assert not list(out.rglob("*.tmp"))
 
