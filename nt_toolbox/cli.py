@@ -81,11 +81,11 @@ WEIGHTS = {
 }
 #: CLI on-flip policy -> help
 ON_FLIP = {
-    "ignore": "keep the map and report the count of flipped triangles",
+    "raise": "fail, saying what can help (the API's default)",
+    "ignore": "keep the map, with a warning that counts the flipped triangles",
     "fallback": "re-solve with mean-value weights on the same boundary, which cannot "
                 "flip on the circle, nor on the square unless an interior edge joins two "
                 "boundary vertices of one side (fixed-boundary methods)",
-    "raise": "fail",
 }
 
 BOUNDARIES = {"circle": "the unit circle, rescaled into the texture's square",
@@ -123,6 +123,9 @@ def _resolve(args):
         if "clamp" in given:
             raise CLIError("--clamp applies to --weights cotan-clamped only")
         args.clamp = None
+    if args.no_align and args.landmarks is not None:
+        raise CLIError("--landmarks and --no-align do not go together (--landmarks aligns "
+                       "the texture)")
     if args.on_flip == "fallback" and not fixed:
         raise CLIError(f"--on-flip fallback applies to fixed-boundary methods only, not to --method {args.method}")
     if args.geometry_image is not None and args.boundary != "square":
@@ -135,7 +138,9 @@ def _parameterize(V, F, B, args):
     the info dict of :func:`nt_toolbox.parameterize`."""
     from .parameterize import FlippedTrianglesError, parameterize
 
-    kwargs = {"method": METHODS[args.method][1], "on_flip": args.on_flip, "return_info": True}
+    # (--on-flip ignore keeps the map, but never silently: parameterize warns)
+    on_flip = "warn" if args.on_flip == "ignore" else args.on_flip
+    kwargs = {"method": METHODS[args.method][1], "on_flip": on_flip, "return_info": True}
     if METHODS[args.method][2]:
         from .boundary import map_to_circle, map_to_square
 
@@ -227,6 +232,12 @@ def _positive_float(text):
     return value
 
 
+def _hyphens(text):
+    """Choices are spelled with hyphens; the API's underscores are accepted too
+    (``mean_value`` is ``mean-value``)."""
+    return text.replace("_", "-")
+
+
 def _choices_help(table):
     return "; ".join(f"'{k}': {v}" for k, v in table.items())
 
@@ -257,7 +268,7 @@ def build_parser():
             "  NAME_render.png                 with --render\n\n"
             "examples:\n"
             f"  {PROG} -o out              # the tour's Nefertiti, square, astronaut texture\n"
-            f"  {PROG} mannequin -o out --boundary circle --texture checkerboard\n"
+            f"  {PROG} mannequin -o out --boundary circle --texture checkerboard --on-flip fallback\n"
             f"  {PROG} my_mesh.off -o out --geometry-image 64 --render\n\n"
             "Dataset meshes are found in $NT_TOOLBOX_DATA, then in the user cache, then\n"
             "downloaded from a pinned URL (SHA-256 checked). Exit status: 0 on success,\n"
@@ -273,9 +284,9 @@ def build_parser():
                    help="stem of the files written (default: the mesh's name)")
     free = [k for k, v in METHODS.items() if not v[2]]
     free_note = (f" Not for {', '.join(free)} (free boundary)." if free else "")
-    p.add_argument("--method", choices=list(METHODS), default="harmonic",
+    p.add_argument("--method", choices=list(METHODS), default="harmonic", type=_hyphens,
                    help=f"parameterization method (default: harmonic). {_choices(METHODS)}")
-    p.add_argument("--weights", choices=list(WEIGHTS), default=None,
+    p.add_argument("--weights", choices=list(WEIGHTS), default=None, type=_hyphens,
                    help="edge weights of the Laplacian of --method harmonic (default: cotan). "
                    f"{_choices(WEIGHTS)}")
     p.add_argument("--clamp", type=_positive_float, default=None, metavar="X",
@@ -290,11 +301,12 @@ def build_parser():
     p.add_argument("--shift", type=int, default=None, metavar="K",
                    help="rotate the boundary placement by K vertices: vertex B[(k + K) %% p] "
                    "takes the place of B[k] (default: 0)." + free_note)
-    p.add_argument("--on-flip", choices=list(ON_FLIP), default="ignore",
-                   help=f"what to do when the map flips triangles (default: ignore). {_choices_help(ON_FLIP)}")
+    p.add_argument("--on-flip", choices=list(ON_FLIP), default="raise",
+                   help=f"what to do when the map flips triangles (default: raise). {_choices_help(ON_FLIP)}")
     p.add_argument("--texture", default="astronaut", metavar="TEXTURE",
                    help="texture image: 'astronaut' (a face from scikit-image), 'checkerboard', "
                    "or the path of an image file (PNG, JPEG, ...); default: astronaut")
+    _add_alignment_options(p)
     p.add_argument("--geometry-image", type=_positive_int, default=None, metavar="SIZE",
                    help="also write the SIZE x SIZE geometry image (.npy and .png) and its "
                    "reconstruction error (needs --boundary square)")
@@ -304,6 +316,96 @@ def build_parser():
                    help="no progress messages on stderr")
     p.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
     return p
+
+
+# --------------------------------------------------------------------------
+# Texture alignment: an affine map of the image that puts its landmarks (eyes,
+# mouth) on the mesh's landmark vertices, as the tour does.
+
+def _add_alignment_options(p):
+    p.add_argument("--no-align", action="store_true",
+                   help="keep the raw map: do not warp the texture to put its landmarks "
+                   "(eyes, mouth) on the mesh's. By default the texture is aligned when "
+                   "both the mesh (a dataset with landmarks, or --landmarks) and the "
+                   "texture (astronaut, or --landmarks) have them")
+    p.add_argument("--landmarks", default=None, metavar="FILE",
+                   help="mesh vertex ids and the texture's (row, col) points of the same "
+                   "features, as JSON: {\"vertices\": [...], \"image_points\": [[r, c], ...]}"
+                   " (see docs/cli.md)")
+
+
+def _read_landmarks(path):
+    """``(vertices (k,) int, points (k, 2) float)`` from a --landmarks file."""
+    try:
+        data = json.loads(Path(path).read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError) as exc:
+        raise CLIError(f"cannot read --landmarks {path}: {exc}") from None
+    except json.JSONDecodeError as exc:
+        raise CLIError(f"--landmarks {path} is not JSON ({exc})") from None
+    if not isinstance(data, dict) or not {"vertices", "image_points"} <= set(data):
+        raise CLIError(f"--landmarks {path} must be a JSON object with \"vertices\" and "
+                       "\"image_points\"")
+    ids, pts = data["vertices"], data["image_points"]
+    if not (isinstance(ids, list) and all(isinstance(i, int) and not isinstance(i, bool)
+                                          for i in ids)):
+        raise CLIError(f"--landmarks {path}: \"vertices\" must be a list of integers; got {ids!r}")
+    try:
+        P = np.asarray(pts, dtype=np.float64)
+    except (TypeError, ValueError):
+        P = None
+    if P is None or P.ndim != 2 or P.shape[1:] != (2,) or not np.all(np.isfinite(P)):
+        raise CLIError(f"--landmarks {path}: \"image_points\" must be a list of [row, col] "
+                       "pairs of finite numbers")
+    if len(ids) != len(P) or len(ids) < 3:
+        raise CLIError(f"--landmarks {path}: expected as many vertices as image points, 3 "
+                       f"or more; got {len(ids)} vertices and {len(P)} points")
+    return np.asarray(ids, dtype=np.int64), P
+
+
+def _landmarks(args, n):
+    """Mesh vertices and texture points to align by, or None (and why)."""
+    from .datasets import dataset_names, mesh_landmarks, texture_landmarks
+
+    if args.landmarks is not None:
+        ids, P = _read_landmarks(args.landmarks)
+        if ids.min() < 0 or ids.max() >= n:
+            raise CLIError(f"--landmarks {args.landmarks}: vertex ids must be in [0, {n - 1}] "
+                           f"for this mesh; got {ids.tolist()}")
+        return (ids, P), f"landmarks of {args.landmarks}"
+    if Path(args.mesh).is_file() or args.mesh not in dataset_names()["meshes"]:
+        return None, "the mesh is not a dataset with landmarks (see --landmarks)"
+    if Path(args.texture).is_file() or args.texture not in dataset_names()["textures"]:
+        return None, "the texture has no landmarks (see --landmarks)"
+    try:
+        ids = mesh_landmarks(args.mesh)
+    except ValueError:  # a dataset without landmarks
+        return None, f"{args.mesh} has no landmarks (see --landmarks)"
+    return (ids, texture_landmarks(args.texture)), f"landmarks of {args.mesh} and {args.texture}"
+
+
+def _align_texture(args, V, UVt, texture, progress):
+    """The texture warped so that its landmarks fall on the mesh's, as the tour
+    does with ``image_similitude``; the raw texture with --no-align or
+    without landmarks. Returns the texture and what the report records."""
+    from .texture import fit_affine, image_similitude, uv_to_pixel
+
+    if args.no_align:
+        return texture, {"aligned": False, "reason": "--no-align"}
+    marks, source = _landmarks(args, len(V))
+    if marks is None:
+        progress.say(f"texture not aligned: {source}")
+        return texture, {"aligned": False, "reason": source}
+    ids, src = marks
+    dst = uv_to_pixel(UVt[ids], texture.shape)  # where the mesh's landmarks fall
+    with progress.step("align", f"aligning the texture ({source})"):
+        try:
+            warped = image_similitude(texture, src, dst)
+        except ValueError as exc:  # landmarks collinear or collapsed in the map
+            raise CLIError(f"cannot align the texture by the {source}: {exc}; "
+                           "pass --no-align to keep the raw map") from None
+        A, t = fit_affine(src, dst)
+    return warped, {"aligned": True, "source": source, "vertices": ids.tolist(),
+                    "image_points": src.tolist(), "A": A.tolist(), "t": t.tolist()}
 
 
 # --------------------------------------------------------------------------
@@ -531,6 +633,7 @@ def _run(args, progress):
     if info.get("fallback"):
         progress.say(f"{info['flips_before_fallback']} flipped triangles: fell back to mean-value weights")
     UVt = _texture_coordinates(UV, args.boundary)
+    texture, alignment = _align_texture(args, V, UVt, texture, progress)
 
     with progress.step("distortion", "distortion"):
         summary = _distortion_summary(V, F, UV)
@@ -569,7 +672,10 @@ def _run(args, progress):
             "shift": args.shift,
             "on_flip": args.on_flip,
             "texture": args.texture,
+            "align": not args.no_align,
+            "landmarks": args.landmarks,
         },
+        "alignment": alignment,
         "parameterize": {k: v for k, v in info.items() if k != "seconds"},
         "distortion": summary,
     }

@@ -90,6 +90,11 @@ def _grid_pixels(UV, size):
     return np.column_stack([UV[:, 0] * s, (1.0 - UV[:, 1]) * s])
 
 
+# A map narrower than one spacing of this grid has collapsed (or needs a
+# rescale): no geometry image of a sensible size samples it.
+_COLLAPSED_SIZE = 1 << 16
+
+
 def geometry_image(V, F, UV, size, *, normals=False, fill="nearest"):
     """Resample a surface on a regular grid of its square parameterization.
 
@@ -196,10 +201,20 @@ def geometry_image(V, F, UV, size, *, normals=False, fill="nearest"):
     face = np.where(face >= 0, order[np.maximum(face, 0)], -1)
     hit = face >= 0
     if not hit.any():
+        extent = float((hi - lo).max())
+        where = f"UV in [{lo[0]:g}, {hi[0]:g}] x [{lo[1]:g}, {hi[1]:g}]"
+        if extent * (_COLLAPSED_SIZE - 1) < 1:  # no sensible grid reaches it
+            raise ValueError(
+                f"UV covers no sample of the {size} x {size} grid because the map has "
+                f"collapsed to a point: it spans {extent:.3g} of the unit square ({where}), "
+                f"less than a grid of {_COLLAPSED_SIZE} samples a side resolves. A larger "
+                "size cannot help: check the map (distortion(V, F, UV).degenerate; "
+                "parameterize refuses a collapsed map and says why), or, if it is right "
+                "but small, rescale it to fill [0, 1]^2"
+            )
         raise ValueError(
             f"UV covers no sample of the {size} x {size} grid: its triangles fall "
-            f"between the samples (UV in [{lo[0]:g}, {hi[0]:g}] x [{lo[1]:g}, {hi[1]:g}]); "
-            "take a larger size"
+            f"between the samples ({where}); take a larger size"
         )
     values = V if not normals else np.hstack([V, vertex_normals(V, F)])
     out = interpolate(face, bary, F, values)

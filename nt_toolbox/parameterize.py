@@ -77,6 +77,147 @@ def _orientation_hint(flipped, degenerate_3d):
     return ""
 
 
+# A fixed boundary whose isoperimetric ratio L^2 / (4 pi A) is below this is
+# far too small for the surface it bounds (a flat disk has 1, a hemisphere
+# 1/2; a closed mesh with one face removed about 1e-3 or less): the harmonic
+# map squeezes the interior towards a point, faster than exponentially along
+# the surface, and double precision runs out of digits.
+_SMALL_BOUNDARY = 1e-2
+
+
+def _boundary_ratio(V, F, B):
+    """The isoperimetric ratio ``L**2 / (4 pi A)`` of the boundary loop ``B``:
+    its 3D length ``L`` against the surface area ``A`` of ``(V, F)``."""
+    L = np.linalg.norm(V[np.roll(B, -1)] - V[B], axis=1).sum()
+    A = 0.5 * np.linalg.norm(np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]]), axis=1).sum()
+    return L * L / (4.0 * np.pi * A) if A > 0 else np.inf
+
+
+def _collapse_message(V, F, B, collapsed):
+    """What a collapse is, and the way out, when the boundary is far too small.
+
+    Returns "" unless triangles collapsed to zero UV area (below rounding)
+    and the boundary loop is far too short for the surface (see
+    ``_SMALL_BOUNDARY``); then no other weights or flip policy can help.
+    """
+    if not collapsed.any():
+        return ""
+    ratio = _boundary_ratio(V, F, B)
+    if ratio >= _SMALL_BOUNDARY:
+        return ""
+    return (
+        f": {int(collapsed.sum())} UV triangles have areas below rounding (collapsed "
+        f"to points), because the boundary loop ({len(B)} vertices) is far too small "
+        f"for the mesh (length^2 / (4 pi area) = {ratio:.2g}; a flat disk has 1): a "
+        "fixed boundary squeezes the rest of the surface into a point, which double "
+        "precision cannot resolve, whatever the weights. Cut a larger hole (a longer "
+        "boundary), use a free-boundary method (method='lscm' or 'arap'), or cut the "
+        "mesh into charts (an atlas)"
+    )
+
+
+def _flip_report(flipped, collapsed, method, weights, n_faces):
+    what = f"{int(flipped.sum() + collapsed.sum())} of {n_faces} triangles are flipped"
+    if collapsed.any():
+        what += f" ({int(collapsed.sum())} of them collapsed to zero area)"
+    what += f" by method={method!r}"
+    if weights:
+        what += f" with weights={weights!r}"
+    return what
+
+
+def _apply_flip_policy(V, F, UV, B, Z, flipped, collapsed, degenerate_3d, *, on_flip,
+                      method, info):
+    """What :func:`parameterize` does with a map that flips triangles.
+
+    Parameters
+    ----------
+    V : (n, 3) float array
+    F : (m, 3) int array
+    UV : (n, 2) float array
+        The map, with ``flipped.sum() + collapsed.sum() > 0``.
+    B : (p,) int array
+        The boundary loop of ``F``.
+    Z : (p, 2) float array or None
+        The fixed boundary positions of ``B`` (None: a free-boundary method).
+    flipped, collapsed, degenerate_3d : (m,) bool arrays
+        From ``distortion(V, F, UV)``: ``flipped``, ``degenerate`` and
+        ``degenerate_3d``.
+    on_flip : {'raise', 'warn', 'fallback', 'ignore'}
+    method : str
+    info : dict
+        :func:`parameterize`'s info; ``weights`` and ``fallback`` are updated
+        when the fallback runs.
+
+    Returns
+    -------
+    UV : (n, 2) float array
+        The map kept (the mean-value one after a fallback).
+    flips : int
+        Flipped or collapsed triangles of that map.
+
+    Raises
+    ------
+    FlippedTrianglesError
+        With ``on_flip='raise'``. The advice says what can help: the mean-value
+        fallback when other weights were used on a fixed boundary, the
+        orientation when every triangle is flipped, and, when triangles
+        collapsed because the boundary is far too small for the mesh, a
+        larger hole, a free-boundary method or an atlas.
+
+    Warns
+    -----
+    FlippedTrianglesWarning
+        With ``'warn'``, and with ``'fallback'`` when the mean-value weights
+        cannot help or their map still flips.
+    """
+    flips = int(flipped.sum() + collapsed.sum())
+    what = _flip_report(flipped, collapsed, method, info["weights"], len(F))
+    # (fixed boundaries only: no other weights help then)
+    hint = _orientation_hint(flipped, degenerate_3d) if Z is not None else ""
+    if Z is not None:  # (a free boundary cannot be too small)
+        hint = hint or _collapse_message(V, F, B, collapsed)
+    # the fallback's weights already used: solving again would give the same map
+    same = info["weights"] == "mean_value"
+    level = _user_stacklevel()
+    if on_flip == "raise":
+        advice = ("; pass on_flip='fallback' (mean-value weights), 'warn' or 'ignore'"
+                  if Z is not None and not same else "; pass on_flip='warn' or 'ignore'")
+        raise FlippedTrianglesError(what + (hint or advice))
+    if on_flip == "ignore":
+        return UV, flips
+    if on_flip == "warn":
+        warnings.warn(what + hint, FlippedTrianglesWarning, stacklevel=level)
+        return UV, flips
+    if same:
+        warnings.warn(what + (hint or " (the mean-value fallback's own weights: no other "
+                              "weights are tried)"),
+                      FlippedTrianglesWarning, stacklevel=level)
+        return UV, flips
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", DegenerateFaceWarning)
+        UV = harmonic_map(laplacian(mean_value_weights(V, F)), B, Z, V=V)
+        flipped, collapsed, _ = _folds(V, F, UV, method)
+    flips = int(flipped.sum() + collapsed.sum())
+    info["weights"] = "mean_value"
+    info["fallback"] = True
+    if flips:
+        hint = hint or _collapse_message(V, F, B, collapsed)
+        # (a triangle is always convex: then only a collapse explains the flips)
+        if not hint and len(B) > 3:
+            hint = (" (mean-value maps are bijective onto a strictly convex boundary, "
+                    "or a convex polygon where no interior edge joins two boundary "
+                    "vertices of one side: is this boundary convex, and does such an "
+                    "edge lie along a side?)")
+        warnings.warn(
+            f"{flips} of {len(F)} triangles are still flipped after the mean-value "
+            f"fallback" + hint,
+            FlippedTrianglesWarning,
+            stacklevel=level,
+        )
+    return UV, flips
+
+
 def _weights(V, F, weights, clamp):
     if sp.issparse(weights):
         n = len(V)
@@ -178,6 +319,7 @@ def parameterize(V, F, *, method="harmonic", boundary=None, weights=None, on_fli
     F : (m, 3) int array
         A disk: connected, one boundary loop, Euler characteristic 1.
     method : {'harmonic', 'tutte', 'mean_value', 'lscm', 'arap'}, optional
+        ``'mean-value'`` (the command line's spelling) is ``'mean_value'``.
     boundary : {'circle', 'square', 'polygon'} or (p, 2) float array, optional
         Fixed-boundary methods only (default ``'circle'``): placement of the
         boundary loop ``boundary_loop(F)``, through :func:`map_to_circle`,
@@ -187,7 +329,8 @@ def parameterize(V, F, *, method="harmonic", boundary=None, weights=None, on_fli
     weights : {'cotangent', 'intrinsic_delaunay', 'uniform', 'mean_value'} or sparse (n, n), optional
         ``method='harmonic'`` only (default ``'cotangent'``); ``'tutte'`` and
         ``'mean_value'`` are the harmonic map with ``'uniform'`` and
-        ``'mean_value'`` weights.
+        ``'mean_value'`` weights. Hyphens are read as underscores
+        (``'mean-value'``, ``'intrinsic-delaunay'``).
     on_flip : {'raise', 'warn', 'fallback', 'ignore'}, optional
         What to do when triangles are flipped in the result, that is, where
         the map is not locally injective: ``distortion(V, F, UV).flipped``
@@ -197,7 +340,11 @@ def parameterize(V, F, *, method="harmonic", boundary=None, weights=None, on_fli
         warn (:class:`FlippedTrianglesWarning`), re-solve with mean-value
         weights on the same boundary (fixed-boundary methods only; mean-value
         maps are bijective on the terms of the table above, and a
-        :class:`FlippedTrianglesWarning` says when flips remain), or nothing.
+        :class:`FlippedTrianglesWarning` says when flips remain), or nothing
+        (``info['flips']`` still counts them). When triangles collapse
+        because a fixed boundary is far too small for the surface (a closed
+        mesh with one face removed), the message says so: no weights can
+        help then.
     return_info : bool, optional
         Also return a dict: ``method``, ``weights``, ``flips`` (count of
         flipped or collapsed triangles in the returned map),
@@ -258,6 +405,9 @@ def parameterize(V, F, *, method="harmonic", boundary=None, weights=None, on_fli
     start = time.perf_counter()
     V = as_vertices(V)
     F = as_faces(F, len(V))
+    # the command line's spellings ('mean-value', 'intrinsic-delaunay') too
+    method = method.replace("-", "_") if isinstance(method, str) else method
+    weights = weights.replace("-", "_") if isinstance(weights, str) else weights
     if not isinstance(method, str) or method not in _METHODS:
         raise ValueError(f"method must be one of {sorted(_METHODS)}; got {method!r}")
     if not isinstance(on_flip, str) or on_flip not in _ON_FLIP:
@@ -308,44 +458,9 @@ def parameterize(V, F, *, method="harmonic", boundary=None, weights=None, on_fli
     flips = int(flipped.sum() + collapsed.sum())
     info["flips_before_fallback"] = flips
     if flips:
-        what = f"{flips} of {len(F)} triangles are flipped"
-        if collapsed.any():
-            what += f" ({int(collapsed.sum())} of them collapsed to zero area)"
-        what += f" by method={method!r}"
-        if info["weights"]:
-            what += f" with weights={info['weights']!r}"
-        # (fixed boundaries only: no other weights help then)
-        hint = _orientation_hint(flipped, degenerate_3d) if Z is not None else ""
-        # the fallback's weights already used: solving again would give the same map
-        same = info["weights"] == "mean_value"
-        if on_flip == "raise":
-            advice = ("; pass on_flip='fallback' (mean-value weights), 'warn' or 'ignore'"
-                      if Z is not None and not same else "; pass on_flip='warn' or 'ignore'")
-            raise FlippedTrianglesError(what + (hint or advice))
-        if on_flip == "fallback" and same:
-            warnings.warn(what + (hint or " (the mean-value fallback's own weights: no "
-                                  "other weights are tried)"),
-                          FlippedTrianglesWarning, stacklevel=_user_stacklevel())
-        elif on_flip == "warn":
-            warnings.warn(what + hint, FlippedTrianglesWarning, stacklevel=_user_stacklevel())
-        elif on_flip == "fallback":
-            with warnings.catch_warnings():
-                warnings.simplefilter("ignore", DegenerateFaceWarning)
-                UV = harmonic_map(laplacian(mean_value_weights(V, F)), B, Z, V=V)
-                flips = int(sum(mask.sum() for mask in _folds(V, F, UV, method)[:2]))
-            info["weights"] = "mean_value"
-            info["fallback"] = True
-            if flips:  # e.g. a boundary that is not convex: nothing is guaranteed
-                warnings.warn(
-                    f"{flips} of {len(F)} triangles are still flipped after the "
-                    "mean-value fallback"
-                    + (hint or " (mean-value maps are bijective onto a strictly convex "
-                       "boundary, or a convex polygon where no interior edge joins two "
-                       "boundary vertices of one side: is this boundary convex, and "
-                       "does such an edge lie along a side?)"),
-                    FlippedTrianglesWarning,
-                    stacklevel=_user_stacklevel(),
-                )
+        UV, flips = _apply_flip_policy(V, F, UV, loops[0], Z, flipped, collapsed,
+                                      degenerate_3d, on_flip=on_flip, method=method,
+                                      info=info)
     info["flips"] = flips
     info["seconds"] = time.perf_counter() - start
     if return_info:

@@ -4,6 +4,7 @@ main(argv), and one run as a subprocess. Files are written only under tmp_path."
 import io
 import json
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -66,7 +67,8 @@ def test_default_run_on_nefertiti(tmp_path):
     assert rep["vertices"] == 299 and rep["faces"] == 562 and rep["boundary_vertices"] == 34
     assert rep["options"] == {"method": "harmonic", "weights": "cotan", "clamp": None,
                               "boundary": "square", "spacing": "uniform", "shift": 0,
-                              "on_flip": "ignore", "texture": "astronaut"}
+                              "on_flip": "raise", "texture": "astronaut", "align": True,
+                              "landmarks": None}
     assert rep["distortion"]["faces"] == 562 and rep["distortion"]["flipped"] == 0
     assert set(rep["seconds"]) >= {"read", "parameterize", "distortion", "write", "plot"}
     # progress: one line per step, with timings
@@ -101,8 +103,10 @@ def test_boundary_circle(tmp_path, small_mesh):
 @pytest.mark.parametrize("spacing", ["uniform", "arclength"])
 @pytest.mark.parametrize("shift", [0, 3, -2])
 def test_spacing_and_shift(tmp_path, small_mesh, spacing, shift):
-    code, _ = run([small_mesh, "-o", tmp_path, "--spacing", spacing, "--shift", shift, "-q"])
-    assert code == 0
+    # (a shifted corner leaves a grid corner on a side: its triangle collapses)
+    code, err = run([small_mesh, "-o", tmp_path, "--spacing", spacing, "--shift", shift, "-q",
+                     "--on-flip", "ignore"])
+    assert code == 0, err
     V, F, UV = nt.read_mesh(tmp_path / "bump.obj", return_uv=True)
     B = nt.boundary_loop(F)
     np.testing.assert_allclose(UV[B], nt.map_to_square(V, B, spacing=spacing, shift=shift), atol=1e-12)
@@ -162,9 +166,12 @@ def test_fixed_weights_methods_reject_weights(tmp_path, small_mesh):
 
 
 def test_on_flip(tmp_path):
-    """The mannequin's cotangent map flips 4 triangles: ignore reports, fallback fixes, raise fails."""
-    code, err = run(["mannequin", "-o", tmp_path / "ignore", "-q"])
+    """The mannequin's cotangent map flips 4 triangles: ignore keeps it and warns,
+    fallback fixes, raise (the default, as in nt.parameterize) fails."""
+    code, err = run(["mannequin", "-o", tmp_path / "ignore", "-q", "--on-flip", "ignore"])
     assert code == 0
+    assert err == ("nt-param: warning: 4 of 839 triangles are flipped by method='harmonic' with "
+                   "weights='cotangent'\n")
     rep = report(tmp_path / "ignore", "mannequin")
     assert rep["distortion"]["flipped"] == 4 and rep["parameterize"]["flips"] == 4
     assert rep["options"]["on_flip"] == "ignore" and not rep["parameterize"]["fallback"]
@@ -176,10 +183,11 @@ def test_on_flip(tmp_path):
     assert rep["distortion"]["flipped"] == 0 and rep["parameterize"]["fallback"]
     assert rep["parameterize"]["weights"] == "mean_value"
 
-    code, err = run(["mannequin", "-o", tmp_path / "raise", "--on-flip", "raise", "-q"])
-    assert code == 1
-    assert err == ("nt-param: error: 4 of 839 triangles are flipped (--on-flip raise); use --on-flip "
-                   "fallback or --weights cotan-clamped for a bijective map\n")
+    for flag in ([], ["--on-flip", "raise"]):
+        code, err = run(["mannequin", "-o", tmp_path / "raise", *flag, "-q"])
+        assert code == 1 and not (tmp_path / "raise").exists()
+        assert err == ("nt-param: error: 4 of 839 triangles are flipped (--on-flip raise); use "
+                       "--on-flip fallback or --weights cotan-clamped for a bijective map\n")
 
 
 @pytest.mark.parametrize("texture", ["astronaut", "checkerboard", "file"])
@@ -422,7 +430,7 @@ def test_warnings_are_one_line_each(tmp_path, small_mesh):
     F = np.vstack([F, [b, a, len(V) - 1]])
     path = tmp_path / "degenerate.off"
     nt.write_mesh(path, V, F)
-    code, err = run([path, "-o", tmp_path / "out", "-q"])
+    code, err = run([path, "-o", tmp_path / "out", "-q", "--on-flip", "ignore"])
     assert code == 0, err
     lines = err.splitlines()
     assert lines[0] == ("nt-param: warning: 1 of 51 faces have zero area; they contribute no cotangent "
@@ -493,3 +501,111 @@ def test_only_the_outputs_of_this_run_are_checked_against_the_inputs(tmp_path):
     assert code == 0, err
     code, err = run(["nefertiti", "-o", out, "-q", "--texture", render, "--render"])
     assert code == 2 and "would replace the input" in err
+
+
+@pytest.mark.parametrize("spelling", ["mean-value", "mean_value"])
+def test_the_api_spelling_of_a_choice_is_accepted(tmp_path, small_mesh, spelling):
+    """parameterize says mean_value, the command line mean-value: both work."""
+    code, err = run([small_mesh, "-o", tmp_path / "m", "--method", spelling, "-q"])
+    assert code == 0, err
+    assert report(tmp_path / "m", "bump")["options"]["method"] == "mean-value"
+    code, err = run([small_mesh, "-o", tmp_path / "w", "--weights", spelling, "-q"])
+    assert code == 0, err
+    assert report(tmp_path / "w", "bump")["parameterize"]["weights"] == "mean_value"
+    V, F = nt.read_mesh(small_mesh)
+    np.testing.assert_array_equal(nt.parameterize(V, F, method="mean-value"),
+                                  nt.parameterize(V, F, method="mean_value"))
+
+
+def _texture_at(image, rc):
+    """Bilinear samples of image (h, w, 3) at (row, col) points (k, 2)."""
+    from scipy import ndimage
+
+    return np.stack([ndimage.map_coordinates(image[..., c], rc.T, order=1) for c in range(3)], 1)
+
+
+def _mismatch(warped, photo, A, t):
+    """Mean colour difference between warped at T(p) = A p + t and photo at p,
+    over the points p of a grid whose image T(p) falls inside warped."""
+    r, c = np.meshgrid(np.arange(10.0, 190, 4), np.arange(10.0, 190, 4))
+    p = np.column_stack([r.ravel(), c.ravel()])
+    q = p @ A.T + t
+    inside = np.all((q >= 1) & (q <= np.array(warped.shape[:2]) - 2), axis=1)
+    return float(np.abs(_texture_at(warped, q[inside]) - _texture_at(photo, p[inside])).mean())
+
+
+def test_the_texture_is_aligned_by_the_landmarks_by_default(tmp_path):
+    """The eyes and mouth of the picture land on the mesh's landmark vertices:
+    the written texture, read at the landmarks' texture coordinates, has the
+    colours of the photo at its own landmarks; --no-align keeps the photo."""
+    code, err = run(["nefertiti", "-o", tmp_path / "a", "--shift", "5"])
+    assert code == 0, err
+    assert "aligning the texture (landmarks of nefertiti and astronaut)" in err
+    _, _, UV = nt.read_mesh(tmp_path / "a" / "nefertiti.obj", return_uv=True)
+    written = png(tmp_path / "a" / "nefertiti.png") / 255.0
+    photo = nt.load_texture("astronaut")
+    marks, src = nt.mesh_landmarks("nefertiti"), nt.texture_landmarks("astronaut")
+    dst = nt.uv_to_pixel(UV[marks], written.shape)
+    assert np.abs(dst - src).max() > 20  # the raw map puts them elsewhere
+    rep = report(tmp_path / "a", "nefertiti")
+    assert rep["alignment"]["aligned"] and rep["alignment"]["vertices"] == marks.tolist()
+    A, t = np.array(rep["alignment"]["A"]), np.array(rep["alignment"]["t"])
+    np.testing.assert_allclose(src @ A.T + t, dst, atol=1e-6)
+    assert _mismatch(written, photo, A, t) < 0.02 < 0.05 < _mismatch(photo, photo, A, t)
+
+    code, err = run(["nefertiti", "-o", tmp_path / "raw", "--shift", "5", "--no-align", "-q"])
+    assert code == 0, err
+    np.testing.assert_array_equal(png(tmp_path / "raw" / "nefertiti.png"),
+                                  np.round(photo * 255).astype(np.uint8))
+    assert report(tmp_path / "raw", "nefertiti")["alignment"] == {"aligned": False,
+                                                                  "reason": "--no-align"}
+
+
+def test_a_mesh_without_landmarks_keeps_the_raw_texture(tmp_path, small_mesh):
+    code, err = run([small_mesh, "-o", tmp_path])
+    assert code == 0, err
+    assert "texture not aligned: the mesh is not a dataset with landmarks (see --landmarks)" in err
+    assert not report(tmp_path, "bump")["alignment"]["aligned"]
+
+
+def test_landmarks_file(tmp_path, small_mesh):
+    """--landmarks FILE: the user's vertex ids and image points; the texture
+    is warped so that the image points land on those vertices."""
+    V, F = nt.read_mesh(small_mesh)
+    ids = [7, 10, 27, 22]  # four vertices: fitted by least squares, exact here
+    points = [[40.0, 50.0], [45.0, 160.0], [150.0, 60.0], [150.0, 150.0]]
+    spec = tmp_path / "marks.json"
+    spec.write_text(json.dumps({"vertices": ids, "image_points": points}))
+    code, err = run([small_mesh, "-o", tmp_path / "out", "--landmarks", spec, "-q"])
+    assert code == 0, err
+    rep = report(tmp_path / "out", "bump")
+    assert rep["options"]["landmarks"] == str(spec) and rep["alignment"]["aligned"]
+    _, _, UV = nt.read_mesh(tmp_path / "out" / "bump.obj", return_uv=True)
+    photo = nt.load_texture("astronaut")
+    dst = nt.uv_to_pixel(UV[ids], photo.shape)
+    A, t = nt.fit_affine(np.array(points), dst)
+    np.testing.assert_allclose(np.array(rep["alignment"]["A"]), A, atol=1e-12)
+    written = png(tmp_path / "out" / "bump.png") / 255.0
+    assert _mismatch(written, photo, A, t) < 0.02 < 0.05 < _mismatch(photo, photo, A, t)
+
+
+@pytest.mark.parametrize("content, message", [
+    ("not json", "is not JSON"),
+    ('{"vertices": [1, 2, 3]}', 'must be a JSON object with "vertices" and "image_points"'),
+    ('{"vertices": [1, 2, 3], "image_points": [[0, 0], [1, 1]]}', "got 3 vertices and 2 points"),
+    ('{"vertices": [1, 2.5, 3], "image_points": [[0, 0], [1, 1], [2, 0]]}', "must be a list of integers"),
+    ('{"vertices": [1, 2, 3], "image_points": [[0, 0], [1], [2, 0]]}', "pairs of finite numbers"),
+    ('{"vertices": [1, 2, 99], "image_points": [[0, 0], [1, 1], [2, 0]]}', r"vertex ids must be in \[0, 35\]"),
+    ('{"vertices": [0, 1, 2], "image_points": [[0, 0], [1, 1], [2, 2]]}', "cannot align the texture"),
+])
+def test_bad_landmarks_files(tmp_path, small_mesh, content, message):
+    spec = tmp_path / "marks.json"
+    spec.write_text(content)
+    code, err = run([small_mesh, "-o", tmp_path / "out", "--landmarks", spec, "-q"])
+    assert code == 1 and re.search(message, err), err
+    assert not (tmp_path / "out").exists()
+
+
+def test_landmarks_and_no_align_do_not_go_together(tmp_path, small_mesh):
+    code, err = run([small_mesh, "-o", tmp_path, "--landmarks", "x.json", "--no-align"])
+    assert code == 2 and "--landmarks and --no-align do not go together" in err

@@ -165,6 +165,8 @@ def test_surface_distance_is_symmetric_and_seeded():
         (lambda V, F, UV: geometry_image(V, F, UV + 5, 4), ValueError, "UV must lie in the unit square"),
         (lambda V, F, UV: geometry_image(V, F, UV * 0.1 + 0.45, 2), ValueError,
          "UV covers no sample of the 2 x 2 grid.*take a larger size"),
+        (lambda V, F, UV: geometry_image(V, F, UV * 1e-9 + 0.3, 64), ValueError,
+         "collapsed to a point: it spans 1e-09 of the unit square.*A larger size cannot help"),
         (lambda V, F, UV: mesh_from_geometry_image(np.zeros((4, 4, 2))), ValueError, r"G must have shape \(h, w, 3\)"),
         (lambda V, F, UV: mesh_from_geometry_image(np.zeros((1, 4, 3))), ValueError, "h, w >= 2"),
         (lambda V, F, UV: mesh_from_geometry_image(np.zeros((2, 2, 3), dtype=object)), TypeError, "G must hold real numbers"),

@@ -360,3 +360,69 @@ def test_free_boundary_flips_do_not_suggest_the_fallback(monkeypatch):
     with pytest.raises(nt.FlippedTrianglesError,
                        match=r"by method='lscm'; pass on_flip='warn' or 'ignore'$"):
         nt.parameterize(V, F, method="lscm")
+
+
+def _capped_tube(n=12, rings=120, length=80.0):
+    """A closed tube of radius 1 and the given length, capped by two fans,
+    with one triangle of a cap removed: a disk whose boundary is 3 edges
+    long, for a surface of area about 2 pi length."""
+    t = 2 * np.pi * np.arange(n) / n
+    V = np.column_stack([np.tile(np.cos(t), rings), np.tile(np.sin(t), rings),
+                         np.repeat(np.linspace(0, length, rings), n)])
+    V = np.vstack([V, [0, 0, -0.5], [0, 0, length + 0.5]])
+    i, j = np.meshgrid(np.arange(rings - 1), np.arange(n), indexing="ij")
+    a, b = (i * n + j).ravel(), (i * n + (j + 1) % n).ravel()
+    F = np.concatenate([np.column_stack([a, b, b + n]), np.column_stack([a, b + n, a + n])])
+    ring = np.arange(n)
+    bottom = np.column_stack([np.full(n, len(V) - 2), (ring + 1) % n, ring])
+    top = np.column_stack([np.full(n, len(V) - 1), (rings - 1) * n + ring,
+                           (rings - 1) * n + (ring + 1) % n])
+    return V, np.concatenate([F, bottom[1:], top])
+
+
+def test_a_boundary_far_too_small_is_named_as_the_cause_of_a_collapse():
+    """A fixed boundary of 3 edges for a long closed tube: the harmonic map
+    decays along the tube faster than double precision resolves, so its far
+    end collapses to a point with any weights. The message says that, and
+    the ways out, instead of suggesting weights or asking about convexity."""
+    V, F = _capped_tube()
+    assert nt.euler_characteristic(F) == 1 and len(nt.boundary_loops(F)) == 1
+    for method in ("tutte", "harmonic"):
+        with pytest.raises(nt.FlippedTrianglesError, match="far too small for the mesh") as err:
+            nt.parameterize(V, F, method=method)
+        text = str(err.value)
+        assert "areas below rounding" in text and "method='lscm' or 'arap'" in text
+        assert "atlas" in text and "on_flip='fallback'" not in text
+    with pytest.warns(nt.FlippedTrianglesWarning, match="still flipped after the mean-value "
+                      "fallback: .* far too small") as record:
+        UV, info = nt.parameterize(V, F, on_flip="fallback", return_info=True)
+    assert info["fallback"] and info["flips"] > 0
+    assert all("is this boundary convex" not in str(w.message) for w in record)
+    # what the message claims: many UV triangles are points in double precision
+    d = nt.distortion(V, F, UV)
+    assert d.degenerate.sum() > 50
+
+
+def test_an_ordinary_boundary_is_not_called_too_small():
+    """The mannequin's cotangent map flips 4 triangles for other reasons
+    (obtuse angles): the advice is the fallback, not a larger hole."""
+    V, F = nt.load_mesh("mannequin") if _have_meshes() else pytest.skip("no meshes")
+    with pytest.raises(nt.FlippedTrianglesError, match="pass on_flip='fallback'") as err:
+        nt.parameterize(V, F, boundary="square")
+    assert "far too small" not in str(err.value)
+
+
+def _have_meshes():
+    from conftest import _have_data
+
+    return _have_data()
+
+
+@pytest.mark.parametrize("spelling", ["mean-value", "mean_value"])
+def test_both_spellings_of_mean_value(spelling):
+    V, F = _jittered_grid(5)
+    UV, info = nt.parameterize(V, F, method=spelling, return_info=True)
+    assert info["weights"] == "mean_value" and info["method"] == "mean_value"
+    UV2, info2 = nt.parameterize(V, F, weights=spelling, return_info=True)
+    assert info2["weights"] == "mean_value"
+    np.testing.assert_allclose(UV, UV2, atol=1e-12)
