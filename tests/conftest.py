@@ -1,9 +1,15 @@
 """Shared fixtures: small analytic meshes and the tour's datasets.
 
 The datasets are found through NT_TOOLBOX_DATA (CI points it at
-../shared/data/meshes); without it and offline, the tests that need them skip.
+../shared/data/meshes). Without them (no NT_TOOLBOX_DATA, nothing in the cache,
+offline), every test that needs a mesh skips with one reason, counted once in
+the summary (:data:`NO_MESHES`), and the others run. The hooks below do it:
+a test that fails because a dataset could not be fetched becomes that skip,
+and so do the tours under nbval. With the meshes there, nothing is changed:
+every test runs, and a failure is a failure.
 """
 
+import functools
 import os
 
 import matplotlib
@@ -64,22 +70,95 @@ def grid():
     return grid_mesh(7, jitter=0.3)
 
 
+NO_MESHES = ("meshes not available: set NT_TOOLBOX_DATA to a folder holding them "
+             "(see README, 'Where the data comes from'), or connect to the network")
+
+
+@functools.lru_cache(maxsize=None)
 def _have_data():
-    if os.environ.get("NT_TOOLBOX_DATA"):
-        return True
+    """Whether the tour's mesh can be had: NT_TOOLBOX_DATA, the cache, or a
+    download (which fails within a second or two offline)."""
     import nt_toolbox as nt
 
     try:
         nt.mesh_path("nefertiti")
         return True
-    except RuntimeError:
+    except (RuntimeError, ValueError):
         return False
 
 
 @pytest.fixture(scope="session")
 def nefertiti():
     if not _have_data():
-        pytest.skip("nefertiti.off not available: set NT_TOOLBOX_DATA or connect to the network")
+        pytest.skip(NO_MESHES)
     import nt_toolbox as nt
 
     return nt.load_mesh("nefertiti")
+
+
+# --- Without the meshes: one skip reason -----------------------------------
+
+
+class _NoMeshes:
+    """Registered (as a plugin, so that it sees the doctests and the tours
+    too, not only tests/) when the meshes cannot be had.
+
+    A test that tries to fetch a mesh is recorded by a wrapper around
+    ``mesh_path`` (what ``load_mesh`` and the command line call; what it
+    returns and raises is unchanged); if it then fails, or errors in a
+    fixture, it is reported skipped. The tours load their mesh in a kernel
+    of their own and skip as a whole. Every skip for want of data, these
+    and the ``skipif`` of the test modules, gets one location and one
+    reason, so that ``-rs`` prints them on one line with their count.
+    """
+
+    def __init__(self):
+        import nt_toolbox as nt
+        import nt_toolbox.datasets as datasets
+
+        self.needed = False
+        original = datasets.mesh_path
+
+        @functools.wraps(original)
+        def mesh_path(name):
+            try:
+                return original(name)
+            except RuntimeError:  # not found, and the download failed
+                self.needed = True
+                raise
+
+        datasets.mesh_path = nt.mesh_path = mesh_path
+        self.where = (__file__, _NoMeshes.__init__.__code__.co_firstlineno)
+
+    def pytest_runtest_setup(self, item):
+        if str(item.path).endswith(".ipynb"):
+            pytest.skip(NO_MESHES)
+
+    @pytest.hookimpl(hookwrapper=True)
+    def pytest_runtest_makereport(self, item, call):
+        if call.when == "setup":
+            self.needed = False
+        report = (yield).get_result()
+        # (a fixture of a wider scope that failed so is raised again, uncalled)
+        self.needed |= call.excinfo is not None and _for_want_of_a_mesh(call.excinfo.value)
+        if report.failed and self.needed:
+            report.outcome = "skipped"
+        if report.skipped and (self.needed or "NT_TOOLBOX_DATA" in str(report.longrepr)):
+            report.longrepr = (*self.where, "Skipped: " + NO_MESHES)
+
+
+def _for_want_of_a_mesh(exc):
+    """Whether ``exc``, or an exception it was raised from, is ``mesh_path``'s
+    failure to find or fetch a mesh."""
+    seen = set()
+    while exc is not None and id(exc) not in seen:
+        seen.add(id(exc))
+        if isinstance(exc, RuntimeError) and str(exc).startswith("could not get dataset"):
+            return True
+        exc = exc.__cause__ or exc.__context__
+    return False
+
+
+def pytest_configure(config):
+    if not _have_data():
+        config.pluginmanager.register(_NoMeshes(), "nt_toolbox_no_meshes")

@@ -406,16 +406,10 @@ def test_a_boundary_far_too_small_is_named_as_the_cause_of_a_collapse():
 def test_an_ordinary_boundary_is_not_called_too_small():
     """The mannequin's cotangent map flips 4 triangles for other reasons
     (obtuse angles): the advice is the fallback, not a larger hole."""
-    V, F = nt.load_mesh("mannequin") if _have_meshes() else pytest.skip("no meshes")
+    V, F = nt.load_mesh("mannequin")
     with pytest.raises(nt.FlippedTrianglesError, match="pass on_flip='fallback'") as err:
         nt.parameterize(V, F, boundary="square")
     assert "far too small" not in str(err.value)
-
-
-def _have_meshes():
-    from conftest import _have_data
-
-    return _have_data()
 
 
 @pytest.mark.parametrize("spelling", ["mean-value", "mean_value"])
