@@ -1,13 +1,12 @@
 #!/usr/bin/env bash
-# Set up a virtual environment and run the tour headless: execute the notebook
-# top to bottom in a fresh kernel and write an HTML report with every figure.
-source "$(dirname "$0")/_venv.sh"
-mkdir -p reports
-for tour in mesh_parameterization parameterization_methods; do
-  # the slider's PNG before its widget view, which needs unpkg.com to render
-  "$VENV/bin/python" -m jupyter nbconvert --to html --execute \
-    --ExecutePreprocessor.timeout=600 --output-dir reports \
-    --NbConvertBase.display_data_priority="['text/html','text/markdown','image/svg+xml','text/latex','image/png','image/jpeg','text/plain']" \
-    "tours/$tour.ipynb"
-done
-echo "Reports written to reports/mesh_parameterization.html and reports/parameterization_methods.html"
+# Set up a virtual environment and run the tours headless: execute each
+# notebook top to bottom in a fresh kernel and write a self-contained HTML
+# report with every figure and formula (scripts/report.py).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+# The meshes first, before installing anything: one message and exit 1
+# when they are neither here nor downloadable (see scripts/check_data.py).
+python3 scripts/check_data.py
+source scripts/_venv.sh
+"$VENV/bin/python" scripts/report.py --output-dir reports \
+  tours/mesh_parameterization.ipynb tours/parameterization_methods.ipynb

@@ -120,6 +120,7 @@ print(f"Euler characteristic: {nt.euler_characteristic(F)}")
 # The mesh, seen from the front, with its boundary in red.
 
 # %%
+# alt: Nefertiti's triangle mesh in 3D, a face mask, with its boundary loop drawn in red around the edge
 fig = plt.figure(figsize=(5, 5))
 ax = fig.add_subplot(projection="3d")
 nt.plot_mesh(V, F, ax=ax)
@@ -224,6 +225,7 @@ Z = nt.map_to_circle(V, B)
 # coordinates.
 
 # %%
+# alt: The mesh flattened into the unit disk: the boundary vertices in red on the circle, B[0] larger at (1, 0), the interior triangles inside
 UV_circle = nt.harmonic_map(L, B, Z)
 
 fig, ax = plt.subplots(figsize=(5, 5))
@@ -248,6 +250,7 @@ plt.show()
 # points on the fourth side, from $(0, 1)$ down to $(0, 0)$.
 
 # %%
+# alt: The boundary points placed on the unit square: red dots along its four sides, the first one circled at the corner (0, 0)
 q = p // 4
 t = np.arange(q) / q
 t1 = np.arange(p - 3 * q) / (p - 3 * q)
@@ -275,6 +278,7 @@ plt.show()
 # coordinate.
 
 # %%
+# alt: The mesh flattened onto the unit square, the boundary vertices in red on its sides; the face comes out tilted
 solver = nt.HarmonicSolver(L, B)
 UV_square = solver.solve(Z)
 
@@ -309,16 +313,24 @@ print(f"delta = {delta}: eye line at {angles[delta]:+.1f} degrees")
 # the loop starts and which way it runs, which is why ours is stated.)
 
 # %%
+# alt: Two square maps side by side: on the left, no shift, the eyes-mouth triangle tilted; on the right, shifted by delta, the eye line nearly horizontal. A black square marks the vertex at the corner (0, 0)
 UV_shift = solver.solve(nt.map_to_square(V, B, shift=delta))
 
 fig, axes = plt.subplots(1, 2, figsize=(9, 4.5))
 for ax, uv, d in [(axes[0], UV_square, 0), (axes[1], UV_shift, delta)]:
     nt.plot_parameterization(uv, F, ax=ax, boundary=B)
-    ax.plot(*uv[np.append(marks, marks[0])].T, ".-", color="crimson", linewidth=2,
-            markersize=10, label="eyes, mouth")
-    ax.plot(*uv[B[d]], "ks", markersize=9, label=f"$B[{d}]$, at (0, 0)")
-    ax.plot([], [], "o", color="red", markersize=9, label="$B[0]$, start of the loop")
-    ax.legend(loc="upper center", bbox_to_anchor=(0.5, 0.0), ncol=2, frameon=False)
+    eyes, = ax.plot(*uv[np.append(marks, marks[0])].T, ".-", color="crimson", linewidth=2,
+                    markersize=10)
+    # a hollow square, so that B[0]'s red dot stays visible inside it when d = 0
+    corner, = ax.plot(*uv[B[d]], "s", color="black", markerfacecolor="none", markersize=13,
+                      markeredgewidth=2)
+    start, = ax.plot([], [], "o", color="red", markersize=9)
+    if d == 0:  # one vertex, one entry
+        handles, labels = [(start, corner)], ["$B[0]$: start of the loop, at (0, 0)"]
+    else:
+        handles, labels = [start, corner], ["$B[0]$, start of the loop", f"$B[{d}]$, at (0, 0)"]
+    ax.legend([eyes, *handles], ["eyes, mouth", *labels], loc="upper center",
+              bbox_to_anchor=(0.5, 0.0), ncol=1, frameon=False)
     ax.set_title(rf"$\delta = {d}$: eye line at {nt.eye_angle(uv, marks):+.1f}°")
 plt.show()
 
@@ -330,6 +342,7 @@ plt.show()
 # %%
 # NBVAL_IGNORE_OUTPUT
 # (what a widget shows depends on the front end)
+# alt: The textured mesh at the chosen shift, with the boundary shift slider below it
 texture = nt.load_texture("astronaut")
 explorer = nt.ShiftExplorer(V, F, B, solver, texture, landmarks=marks)
 try:
@@ -390,6 +403,7 @@ print(nt.distortion_table(dist))
 # percentile; the arrows of the colour bar say that a few faces go beyond).
 
 # %%
+# alt: Area distortion of the circle map, coloured on the surface and in the disk: blue where faces shrink (the nose most), red where they grow (towards the boundary)
 nt.plot_distortion(V, F, UV_circle, measure="area")
 plt.show()
 
@@ -427,6 +441,8 @@ for r in range(face_ring.max() + 1):
 # the circle and on the shifted square, with the same colour scale.
 
 # %%
+# alt: Conformal distortion of the circle map, coloured on the surface and in the disk
+# alt: Conformal distortion of the shifted square map, coloured on the surface and in the square
 for name, uv in [("circle", UV_circle), (shifted, UV_shift)]:
     out = nt.plot_distortion(V, F, uv, measure="conformal", vmax=7)
     out["mesh"].axes.set_title(f"{name}, on the surface", fontsize=10)
@@ -473,6 +489,7 @@ for name, shift in [("square", 0), (shifted, delta)]:
 # narrow, the squares' have a long tail.
 
 # %%
+# alt: Histograms of the conformal and of the area distortion over the faces, for the maps on the circle and on the square
 fig, axes = plt.subplots(1, 2, figsize=(11, 3.5))
 nt.plot_distortion_histogram(dist, measure="conformal", ax=axes[0])
 nt.plot_distortion_histogram(dist, measure="area", ax=axes[1])
@@ -484,6 +501,7 @@ plt.show()
 # area. On the square map, look at the cheeks and the chin, near the corners.
 
 # %%
+# alt: A checkerboard texture mapped on the mesh through the circle, square and shifted square maps
 fig, axes = plt.subplots(1, 3, figsize=(12, 4.5))
 for ax, (name, uv) in zip(axes, [("circle", UV_circle), ("square", UV_square),
                                  (shifted, UV_shift)]):
@@ -544,6 +562,7 @@ print(nt.distortion_table(compare))
 # corner of the image and $(1, 1)$ its top-right corner.
 
 # %%
+# alt: The astronaut photo mapped on the mesh as it is, not aligned: its eyes and mouth miss the mesh's
 fig, ax = plt.subplots(figsize=(4.5, 4.5))
 nt.plot_textured_mesh(V, F, UV_shift, texture, ax=ax)
 ax.set_title("texture not aligned")
@@ -554,6 +573,7 @@ plt.show()
 # (row, column), measured on the image:
 
 # %%
+# alt: The astronaut photo with yellow markers on the left eye, the right eye and the mouth
 src = nt.texture_landmarks("astronaut")
 print(np.round(src, 1))
 
@@ -571,6 +591,7 @@ plt.show()
 # of the landmark vertices, converted to pixels of an image covering $[0, 1]^2$:
 
 # %%
+# alt: The square map with a red triangle joining the two eyes and the mouth of the mesh
 dst = nt.uv_to_pixel(UV_shift[marks], texture.shape)
 print(np.round(dst, 1))
 
@@ -600,6 +621,7 @@ print("A =", np.round(A, 3).tolist(), " t =", np.round(t, 1).tolist())
 # now sits on the eyes and the mouth of the image.
 
 # %%
+# alt: The warped photo under the square map's white triangles: the red triangle of the mesh's landmarks sits on the photo's eyes and mouth
 fig, ax = plt.subplots(figsize=(5, 5))
 nt.plot_parameterization(UV_shift, F, ax=ax, texture=texture_aligned, color="white",
                          linewidth=0.5)
@@ -616,11 +638,13 @@ plt.show()
 # surface normal.
 
 # %%
+# alt: The textured mesh, front view and a three-quarter view from her left: the astronaut's eyes and smile lie on Nefertiti's eyes and mouth
 fig, axes = plt.subplots(1, 2, figsize=(9, 4.5))
 nt.plot_textured_mesh(V, F, UV_shift, texture_aligned, ax=axes[0])
 axes[0].set_title("front")
-nt.plot_textured_mesh(V, F, UV_shift, texture_aligned, ax=axes[1], elev=60, azim=0, roll=90)
-axes[1].set_title("seen from her left side (elev=60, azim=0, roll=90)")
+# the front view turned by 60 degrees about the vertical axis of the picture
+nt.plot_textured_mesh(V, F, UV_shift, texture_aligned, ax=axes[1], elev=30, azim=0, roll=90)
+axes[1].set_title("three-quarter view from her left")
 plt.show()
 
 # %% [markdown]
@@ -641,6 +665,7 @@ plt.show()
 # two triangles, giving a regular mesh of $s^2$ vertices and $2(s-1)^2$ faces.
 
 # %%
+# alt: The 64 x 64 geometry image: its x, y and z channels in false colour, and the three as red, green and blue
 size = 64
 G = nt.geometry_image(V, F, UV_shift, size)
 lo, hi = G.reshape(-1, 3).min(0), G.reshape(-1, 3).max(0)
@@ -663,6 +688,7 @@ plt.show()
 # denser where it expands it.
 
 # %%
+# alt: The input mesh beside the meshes rebuilt from 16 x 16 and 32 x 32 geometry images: three 3D views
 fig = plt.figure(figsize=(12, 4.4))
 ax = fig.add_subplot(1, 3, 1, projection="3d")
 nt.plot_mesh(V, F, ax=ax)
@@ -688,6 +714,7 @@ plt.show()
 # most, such as the nose, set its constant.
 
 # %%
+# alt: Log-log plot of the Hausdorff and RMS reconstruction errors against the geometry image size: beside a reference line of slope -2
 err = nt.geometry_image_error(V, F, UV_shift, [8, 16, 32, 64, 128], samples=5000)
 rel_h = err["hausdorff"] / err["diagonal"]
 rel_rms = err["rms"] / err["diagonal"]

@@ -217,6 +217,7 @@ maps, seconds = run_all(V, F)
 # boundary, which follows the outline of the face.
 
 # %%
+# alt: Six parameter domains, one per method, the boundary vertices in red and the eyes and the mouth as black triangles
 landmarks = nt.mesh_landmarks("nefertiti")  # left eye, right eye, mouth (vertex indices)
 fig, axes = plt.subplots(2, 3, figsize=(10.5, 7))
 for ax, (name, UV) in zip(axes.flat, maps.items()):
@@ -238,6 +239,7 @@ plt.show()
 # tour.
 
 # %%
+# alt: A checkerboard mapped on the mesh through each of the six maps
 def checkerboards(V, F, maps):
     fig, axes = plt.subplots(2, 3, figsize=(9, 6.5))
     for ax, (name, UV) in zip(axes.flat, maps.items()):
@@ -386,6 +388,7 @@ except nt.FlippedTrianglesError as err:
 # fallback.
 
 # %%
+# alt: An exact cotangent map onto the circle with 2 flipped triangles circled in red, the dashed box enlarged to show a flipped sliver, and the mean-value fallback with none flipped
 UV_cot = nt.parameterize(Vg, Fg, on_flip="ignore")
 UV_safe, info = nt.parameterize(Vg, Fg, on_flip="fallback", return_info=True)
 print({key: info[key] for key in ("weights", "fallback", "flips_before_fallback", "flips")})
@@ -443,6 +446,7 @@ plt.show()
 # report such a triangle as a flip and raise; it raises on neither map here.
 
 # %%
+# alt: The face mapped onto a hexagon and onto a square whose corners, black squares, are the boundary vertices nearest the corners of the face's bounding box
 hexagon_corners = np.linspace(0, len(B), 6, endpoint=False).astype(int)
 UV_hex = nt.parameterize(V, F, method="mean_value", boundary="polygon", corners=hexagon_corners)
 
