@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from ._validate import as_faces, as_vertices
-from .mesh_io import _as_path, atomic_write_files
+from .mesh_io import _as_path, _format_rows, atomic_write_files
 
 __all__ = ["write_textured_obj", "encode_png"]
 
@@ -76,10 +76,6 @@ def _png(A):
     buf = io.BytesIO()
     Image.fromarray(A[..., 0] if mode == "L" else A, mode=mode).save(buf, format="PNG")
     return buf.getvalue()
-
-
-def _rows(A, fmt):
-    return "\n".join(fmt % tuple(row) for row in A) + "\n"
 
 
 def write_textured_obj(path, V, F, UV, texture, *, material="material0"):
@@ -199,10 +195,10 @@ def _textured_obj_items(path, V, F, UV, texture, material="material0"):
     obj = "".join([
         "# written by nt_toolbox\n",
         f"mtllib {mtl_path.name}\n",
-        _rows(V, "v %.17g %.17g %.17g"),
-        _rows(UV, "vt %.17g %.17g"),
+        _format_rows(V, "v {!r} {!r} {!r}"),  # shortest round-trip floats
+        _format_rows(UV, "vt {!r} {!r}"),
         f"usemtl {material}\n",
-        _rows(G, "f %d/%d %d/%d %d/%d"),
+        _format_rows(G, "f {}/{} {}/{} {}/{}"),
     ])
     # the texture first and the OBJ last, all three renamed once all three
     # are written

@@ -434,7 +434,14 @@ def read_mesh(path, *, return_uv=False):
 
 
 def _format_rows(A, fmt):
-    return "\n".join(fmt % tuple(row) for row in A) + "\n" if len(A) else ""
+    """The rows of ``A`` (k, c), one line each, by ``fmt`` with one ``{}``
+    field per column. A float is written in the shortest form that reads
+    back as the same float64 (Python's repr: ``0.3346``, not
+    ``0.33460000000000001``), an integer as it is."""
+    if not len(A):
+        return ""
+    # (tolist gives Python numbers in one call; map runs the format in C)
+    return "\n".join(map(fmt.format, *np.asarray(A).T.tolist())) + "\n"
 
 
 def write_mesh(path, V, F, *, UV=None):
@@ -476,15 +483,15 @@ def write_mesh(path, V, F, *, UV=None):
         if ext == ".off":
             raise ValueError("UV can only be written to an OBJ file; OFF has no texture coordinates")
     if ext == ".off":
-        text = f"OFF\n{len(V)} {len(F)} 0\n" + _format_rows(V, "%.17g %.17g %.17g") + _format_rows(F, "3 %d %d %d")
+        text = f"OFF\n{len(V)} {len(F)} 0\n" + _format_rows(V, "{!r} {!r} {!r}") + _format_rows(F, "3 {} {} {}")
     else:
-        parts = ["# written by nt_toolbox\n", _format_rows(V, "v %.17g %.17g %.17g")]
+        parts = ["# written by nt_toolbox\n", _format_rows(V, "v {!r} {!r} {!r}")]
         if UV is None:
-            parts.append(_format_rows(F + 1, "f %d %d %d"))
+            parts.append(_format_rows(F + 1, "f {} {} {}"))
         else:
-            parts.append(_format_rows(UV, "vt %.17g %.17g"))
+            parts.append(_format_rows(UV, "vt {!r} {!r}"))
             G = np.repeat(F + 1, 2, axis=1)
-            parts.append(_format_rows(G, "f %d/%d %d/%d %d/%d"))
+            parts.append(_format_rows(G, "f {}/{} {}/{} {}/{}"))
         text = "".join(parts)
     atomic_write_text(p, text)
 

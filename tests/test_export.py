@@ -209,3 +209,17 @@ def test_a_bytes_path_that_is_not_utf8_and_the_material_type(tmp_path):
     assert b"mtllib t\xe9te.mtl" in Path(paths["obj"]).read_bytes()
     with pytest.raises(TypeError, match="material must be a string; got int"):
         nt.write_textured_obj(tmp_path / "m.obj", V, F, V[:, :2], np.ones((2, 2)), material=3)
+
+
+def test_textured_obj_floats_are_shortest_round_trip(tmp_path):
+    """v and vt lines hold the shortest decimal that reads back to the same
+    float64: 0.3346, not 0.33460000000000001."""
+    V = np.array([[0.3346, 0.1, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])
+    UV = np.array([[0.3346, 0.7], [1.0, 0.0], [0.0, 1.0 / 3.0]])
+    nt.write_textured_obj(tmp_path / "t.obj", V, np.array([[0, 1, 2]]), UV, np.zeros((2, 2, 3)))
+    lines = (tmp_path / "t.obj").read_text().splitlines()
+    assert "v 0.3346 0.1 0.0" in lines and "vt 0.3346 0.7" in lines
+    assert f"vt 0.0 {1.0 / 3.0!r}" in lines and "f 1/1 2/2 3/3" in lines
+    V2, F2, UV2 = nt.read_mesh(tmp_path / "t.obj", return_uv=True)
+    np.testing.assert_array_equal(V2, V)
+    np.testing.assert_array_equal(UV2, UV)

@@ -688,3 +688,28 @@ def test_paths_may_be_bytes_and_bad_paths_are_named(tmp_path):
     for call in (lambda: nt.read_mesh(None), lambda: nt.write_mesh(3, V, F)):
         with pytest.raises(TypeError, match="path must be a str or os.PathLike; got"):
             call()
+
+
+@pytest.mark.parametrize("suffix", [".off", ".obj"])
+def test_floats_are_written_in_their_shortest_round_trip_form(tmp_path, suffix):
+    """0.3346 is written 0.3346 (not 0.33460000000000001), and any float64
+    reads back bit for bit."""
+    rng = np.random.default_rng(3)
+    V = np.vstack([[0.3346, 1e-300, -2.5], rng.normal(size=(20, 3)) * 10.0 ** rng.integers(-20, 20, (20, 1))])
+    F = np.array([[0, 1, 2], [1, 3, 2]])
+    UV = rng.random((len(V), 2))
+    path = tmp_path / f"m{suffix}"
+    nt.write_mesh(path, V, F, **({"UV": UV} if suffix == ".obj" else {}))
+    text = path.read_text()
+    assert "0.3346 1e-300 -2.5" in text and "0.33460000000000001" not in text
+    # every number of a position or texture line is Python's shortest repr
+    rows = [line.split() for line in text.splitlines()]
+    numbers = [tok for row in rows if row and row[0] in ("v", "vt") or len(row) == 3 and "." in row[0]
+               for tok in row if tok not in ("v", "vt")]
+    assert len(numbers) == V.size + (UV.size if suffix == ".obj" else 0)
+    assert all(repr(float(tok)) == tok for tok in numbers)
+    back = nt.read_mesh(path, return_uv=True) if suffix == ".obj" else nt.read_mesh(path)
+    np.testing.assert_array_equal(back[0], V)
+    np.testing.assert_array_equal(back[1], F)
+    if suffix == ".obj":
+        np.testing.assert_array_equal(back[2], UV)
