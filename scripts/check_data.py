@@ -13,8 +13,9 @@ import json
 import os
 import re
 import sys
+import threading
+import time
 import urllib.request
-from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -27,6 +28,7 @@ def tour_meshes():
     return sorted(found)
 
 TIMEOUT = 4.0  # seconds, for each URL (all tried at once)
+DEADLINE = 6.0  # seconds, for all of them
 
 
 def cache_dir():
@@ -50,6 +52,24 @@ def reachable(url):
         return False
 
 
+def reachable_all(urls):
+    """``reachable`` for each URL, all at once, within ``DEADLINE`` seconds in
+    all: a name lookup that hangs (no DNS server answering) escapes urllib's
+    timeout, so each check runs in a daemon thread that is not waited for."""
+    answers = [False] * len(urls)
+
+    def check(k):
+        answers[k] = reachable(urls[k])
+
+    threads = [threading.Thread(target=check, args=(k,), daemon=True) for k in range(len(urls))]
+    for t in threads:
+        t.start()
+    end = time.monotonic() + DEADLINE
+    for t in threads:
+        t.join(max(0.0, end - time.monotonic()))
+    return [a and not t.is_alive() for a, t in zip(answers, threads)]
+
+
 def main():
     meshes = json.loads((ROOT / "data" / "registry.json").read_text(encoding="utf-8"))["meshes"]
     entries = [meshes[name] for name in tour_meshes()]
@@ -58,8 +78,7 @@ def main():
     missing = [e for e in entries if not any((f / e["file"]).is_file() for f in folders)]
     if not missing:
         return 0
-    with ThreadPoolExecutor(len(missing)) as pool:
-        answers = list(pool.map(reachable, [e["url"] for e in missing]))
+    answers = reachable_all([e["url"] for e in missing])
     if all(answers):
         return 0  # nt.load_mesh downloads them into the cache
     names = ", ".join(e["file"] for e, ok in zip(missing, answers) if not ok)

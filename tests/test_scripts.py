@@ -126,3 +126,17 @@ def test_a_report_is_self_contained(tmp_path):
     assert parser.remote == []
     assert "mathjax" not in page.lower() and "<math" in page and "\\sum" not in page
     assert parser.images == ["a straight line from (0, 0) to (1, 1)"]
+
+
+def test_a_hanging_lookup_does_not_hold_the_check(monkeypatch):
+    """A name lookup that hangs escapes urllib's timeout: the URLs are
+    checked in threads that are not waited for past the deadline."""
+    import check_data
+
+    monkeypatch.setattr(check_data, "DEADLINE", 0.5)
+    monkeypatch.setattr(check_data, "reachable", lambda url: time.sleep(5) or True)
+    start = time.perf_counter()
+    assert check_data.reachable_all(["https://a.invalid/x", "https://b.invalid/y"]) == [False, False]
+    assert time.perf_counter() - start < 2
+    monkeypatch.setattr(check_data, "reachable", lambda url: url.endswith("x"))
+    assert check_data.reachable_all(["https://a.invalid/x", "https://b.invalid/y"]) == [True, False]
