@@ -156,6 +156,10 @@ def _parameterize(V, F, B, args):
         # parameterize's count (collapsed triangles included), without its
         # Python advice; then the options that can help here
         what = str(exc).split("; pass on_flip=", 1)[0].split(" by method=", 1)[0]
+        if "far too small for the mesh" in str(exc):  # a collapse: no option helps but these
+            detail = str(exc).split(": ", 1)[1].replace("method='lscm' or 'arap'",
+                                                        "--method lscm or arap")
+            raise CLIError(f"{what} (--on-flip raise): {detail}") from None
         positive = args.method in ("tutte", "mean-value") or args.weights in (
             "cotan-clamped", "uniform", "mean-value")  # (the fallback cannot help these)
         if not METHODS[args.method][2]:

@@ -51,3 +51,21 @@ def punctured_torus(n=8, m=6):
     c, d = (((i + 1) % n) * m + (j + 1) % m).ravel(), (i * m + (j + 1) % m).ravel()
     F = np.concatenate([np.column_stack([a, b, c]), np.column_stack([a, c, d])])
     return V, F[1:]  # one face removed: one boundary loop, Euler characteristic -1
+
+
+def capped_tube(n=12, rings=120, length=80.0):
+    """A closed tube of radius 1 and the given length, capped by two fans,
+    with one triangle of a cap removed: a disk whose boundary is 3 edges
+    long, for a surface of area about 2 pi length."""
+    t = 2 * np.pi * np.arange(n) / n
+    V = np.column_stack([np.tile(np.cos(t), rings), np.tile(np.sin(t), rings),
+                         np.repeat(np.linspace(0, length, rings), n)])
+    V = np.vstack([V, [0, 0, -0.5], [0, 0, length + 0.5]])
+    i, j = np.meshgrid(np.arange(rings - 1), np.arange(n), indexing="ij")
+    a, b = (i * n + j).ravel(), (i * n + (j + 1) % n).ravel()
+    F = np.concatenate([np.column_stack([a, b, b + n]), np.column_stack([a, b + n, a + n])])
+    ring = np.arange(n)
+    bottom = np.column_stack([np.full(n, len(V) - 2), (ring + 1) % n, ring])
+    top = np.column_stack([np.full(n, len(V) - 1), (rings - 1) * n + ring,
+                           (rings - 1) * n + (ring + 1) % n])
+    return V, np.concatenate([F, bottom[1:], top])

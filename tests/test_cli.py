@@ -609,3 +609,16 @@ def test_bad_landmarks_files(tmp_path, small_mesh, content, message):
 def test_landmarks_and_no_align_do_not_go_together(tmp_path, small_mesh):
     code, err = run([small_mesh, "-o", tmp_path, "--landmarks", "x.json", "--no-align"])
     assert code == 2 and "--landmarks and --no-align do not go together" in err
+
+
+def test_a_collapse_is_explained_with_the_options_that_help(tmp_path):
+    """A closed tube with one triangle removed: every fixed boundary is far
+    too small; the error says so and names --method lscm or arap."""
+    from _meshes import capped_tube
+
+    nt.write_mesh(tmp_path / "tube.off", *capped_tube())
+    code, err = run([tmp_path / "tube.off", "-o", tmp_path / "out", "--method", "tutte",
+                     "--boundary", "circle", "-q"])
+    assert code == 1 and len(err.splitlines()) == 1
+    assert "(--on-flip raise): " in err and "far too small for the mesh" in err
+    assert "--method lscm or arap" in err and "--on-flip fallback" not in err

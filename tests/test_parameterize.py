@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 import nt_toolbox as nt
+from _meshes import capped_tube
 
 DISKS = [
     name
@@ -362,30 +363,12 @@ def test_free_boundary_flips_do_not_suggest_the_fallback(monkeypatch):
         nt.parameterize(V, F, method="lscm")
 
 
-def _capped_tube(n=12, rings=120, length=80.0):
-    """A closed tube of radius 1 and the given length, capped by two fans,
-    with one triangle of a cap removed: a disk whose boundary is 3 edges
-    long, for a surface of area about 2 pi length."""
-    t = 2 * np.pi * np.arange(n) / n
-    V = np.column_stack([np.tile(np.cos(t), rings), np.tile(np.sin(t), rings),
-                         np.repeat(np.linspace(0, length, rings), n)])
-    V = np.vstack([V, [0, 0, -0.5], [0, 0, length + 0.5]])
-    i, j = np.meshgrid(np.arange(rings - 1), np.arange(n), indexing="ij")
-    a, b = (i * n + j).ravel(), (i * n + (j + 1) % n).ravel()
-    F = np.concatenate([np.column_stack([a, b, b + n]), np.column_stack([a, b + n, a + n])])
-    ring = np.arange(n)
-    bottom = np.column_stack([np.full(n, len(V) - 2), (ring + 1) % n, ring])
-    top = np.column_stack([np.full(n, len(V) - 1), (rings - 1) * n + ring,
-                           (rings - 1) * n + (ring + 1) % n])
-    return V, np.concatenate([F, bottom[1:], top])
-
-
 def test_a_boundary_far_too_small_is_named_as_the_cause_of_a_collapse():
     """A fixed boundary of 3 edges for a long closed tube: the harmonic map
     decays along the tube faster than double precision resolves, so its far
     end collapses to a point with any weights. The message says that, and
     the ways out, instead of suggesting weights or asking about convexity."""
-    V, F = _capped_tube()
+    V, F = capped_tube()
     assert nt.euler_characteristic(F) == 1 and len(nt.boundary_loops(F)) == 1
     for method in ("tutte", "harmonic"):
         with pytest.raises(nt.FlippedTrianglesError, match="far too small for the mesh") as err:
