@@ -107,7 +107,7 @@ class _NoMeshes:
     ``mesh_path`` (what ``load_mesh`` and the command line call; what it
     returns and raises is unchanged); if it then fails, or errors in a
     fixture, it is reported skipped. The tours load their mesh in a kernel
-    of their own and skip as a whole. Every skip for want of data, these
+    of their own and skip as a whole, under nbval and in the browser test. Every skip for want of data, these
     and the ``skipif`` of the test modules, gets one location and one
     reason, so that ``-rs`` prints them on one line with their count.
     """
@@ -131,7 +131,8 @@ class _NoMeshes:
         self.where = (__file__, _NoMeshes.__init__.__code__.co_firstlineno)
 
     def pytest_runtest_setup(self, item):
-        if str(item.path).endswith(".ipynb"):
+        # the tours, under nbval or in JupyterLab (the browser test)
+        if str(item.path).endswith(".ipynb") or item.get_closest_marker("browser"):
             pytest.skip(NO_MESHES)
 
     @pytest.hookimpl(hookwrapper=True)
