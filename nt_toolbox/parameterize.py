@@ -54,17 +54,18 @@ class FlippedTrianglesWarning(UserWarning):
 def _folds(V, F, UV, method):
     """Faces where the map is not locally injective, and faces of zero 3D area.
 
-    Returns ``(flipped, collapsed, degenerate_3d)``, boolean (m,) masks from
-    ``distortion(V, F, UV)``: ``flipped`` (``det J < 0``) and ``degenerate``
-    (the UV triangle has zero area, ``det J = 0`` up to rounding) of the
-    faces whose 3D area is not zero. Call with ``DegenerateFaceWarning``
-    silenced: :func:`parameterize` warns once itself.
+    Returns ``(flipped, collapsed, degenerate_3d, area)``: boolean (m,)
+    masks from ``distortion(V, F, UV)``, ``flipped`` (``det J < 0``) and
+    ``degenerate`` (the UV triangle has zero area, ``det J = 0`` up to
+    rounding) of the faces whose 3D area is not zero, and the surface area
+    of ``(V, F)``. Call with ``DegenerateFaceWarning`` silenced:
+    :func:`parameterize` warns once itself.
     """
     try:
         d = distortion(V, F, UV)
     except ValueError as err:  # every UV triangle collapsed: not a parameterization
         raise ValueError(f"method={method!r} gave a degenerate map: {err}") from None
-    return d.flipped, d.degenerate, d.degenerate_3d
+    return d.flipped, d.degenerate, d.degenerate_3d, float(np.nansum(d.area_3d))
 
 
 def _orientation_hint(flipped, degenerate_3d):
@@ -85,15 +86,14 @@ def _orientation_hint(flipped, degenerate_3d):
 _SMALL_BOUNDARY = 1e-2
 
 
-def _boundary_ratio(V, F, B):
+def _boundary_ratio(V, B, area):
     """The isoperimetric ratio ``L**2 / (4 pi A)`` of the boundary loop ``B``:
-    its 3D length ``L`` against the surface area ``A`` of ``(V, F)``."""
+    its 3D length ``L`` against the surface area ``A`` (``area``)."""
     L = np.linalg.norm(V[np.roll(B, -1)] - V[B], axis=1).sum()
-    A = 0.5 * np.linalg.norm(np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]]), axis=1).sum()
-    return L * L / (4.0 * np.pi * A) if A > 0 else np.inf
+    return L * L / (4.0 * np.pi * area) if area > 0 else np.inf
 
 
-def _collapse_message(V, F, B, collapsed):
+def _collapse_message(V, B, collapsed, area):
     """What a collapse is, and the way out, when the boundary is far too small.
 
     Returns "" unless triangles collapsed to zero UV area (below rounding)
@@ -102,7 +102,7 @@ def _collapse_message(V, F, B, collapsed):
     """
     if not collapsed.any():
         return ""
-    ratio = _boundary_ratio(V, F, B)
+    ratio = _boundary_ratio(V, B, area)
     if ratio >= _SMALL_BOUNDARY:
         return ""
     return (
@@ -126,8 +126,8 @@ def _flip_report(flipped, collapsed, method, weights, n_faces):
     return what
 
 
-def _apply_flip_policy(V, F, UV, B, Z, flipped, collapsed, degenerate_3d, *, on_flip,
-                      method, info):
+def _apply_flip_policy(V, F, UV, B, Z, flipped, collapsed, degenerate_3d, area, *,
+                       on_flip, method, info):
     """What :func:`parameterize` does with a map that flips triangles.
 
     Parameters
@@ -143,6 +143,8 @@ def _apply_flip_policy(V, F, UV, B, Z, flipped, collapsed, degenerate_3d, *, on_
     flipped, collapsed, degenerate_3d : (m,) bool arrays
         From ``distortion(V, F, UV)``: ``flipped``, ``degenerate`` and
         ``degenerate_3d``.
+    area : float
+        The surface area of ``(V, F)``.
     on_flip : {'raise', 'warn', 'fallback', 'ignore'}
     method : str
     info : dict
@@ -176,7 +178,7 @@ def _apply_flip_policy(V, F, UV, B, Z, flipped, collapsed, degenerate_3d, *, on_
     # (fixed boundaries only: no other weights help then)
     hint = _orientation_hint(flipped, degenerate_3d) if Z is not None else ""
     if Z is not None:  # (a free boundary cannot be too small)
-        hint = hint or _collapse_message(V, F, B, collapsed)
+        hint = hint or _collapse_message(V, B, collapsed, area)
     # the fallback's weights already used: solving again would give the same map
     same = info["weights"] == "mean_value"
     level = _user_stacklevel()
@@ -197,12 +199,12 @@ def _apply_flip_policy(V, F, UV, B, Z, flipped, collapsed, degenerate_3d, *, on_
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", DegenerateFaceWarning)
         UV = harmonic_map(laplacian(mean_value_weights(V, F)), B, Z, V=V)
-        flipped, collapsed, _ = _folds(V, F, UV, method)
+        flipped, collapsed, _, _ = _folds(V, F, UV, method)
     flips = int(flipped.sum() + collapsed.sum())
     info["weights"] = "mean_value"
     info["fallback"] = True
     if flips:
-        hint = hint or _collapse_message(V, F, B, collapsed)
+        hint = hint or _collapse_message(V, B, collapsed, area)
         # (a triangle is always convex: then only a collapse explains the flips)
         if not hint and len(B) > 3:
             hint = (" (mean-value maps are bijective onto a strictly convex boundary, "
@@ -445,7 +447,7 @@ def parameterize(V, F, *, method="harmonic", boundary=None, weights=None, on_fli
                     f"connected); got {pieces} connected pieces (see check_mesh)"
                 ) from None
             raise
-        flipped, collapsed, degenerate_3d = _folds(V, F, UV, method)
+        flipped, collapsed, degenerate_3d, area = _folds(V, F, UV, method)
     if degenerate_3d.any():
         kind = _ANGLE_BASED.get(info["weights"])
         warnings.warn(
@@ -459,8 +461,8 @@ def parameterize(V, F, *, method="harmonic", boundary=None, weights=None, on_fli
     info["flips_before_fallback"] = flips
     if flips:
         UV, flips = _apply_flip_policy(V, F, UV, loops[0], Z, flipped, collapsed,
-                                      degenerate_3d, on_flip=on_flip, method=method,
-                                      info=info)
+                                       degenerate_3d, area, on_flip=on_flip, method=method,
+                                       info=info)
     info["flips"] = flips
     info["seconds"] = time.perf_counter() - start
     if return_info:

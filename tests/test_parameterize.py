@@ -403,3 +403,19 @@ def test_both_spellings_of_mean_value(spelling):
     UV2, info2 = nt.parameterize(V, F, weights=spelling, return_info=True)
     assert info2["weights"] == "mean_value"
     np.testing.assert_allclose(UV, UV2, atol=1e-12)
+
+
+def test_the_boundary_ratio_is_isoperimetric():
+    """L^2 / (4 pi A): 1 for a circle, p tan(pi/p) / pi for a regular p-gon
+    (a flat fan), tiny for the tube's 3-edge hole."""
+    from nt_toolbox.parameterize import _boundary_ratio
+
+    p = 64
+    t = 2 * np.pi * np.arange(p) / p
+    V = np.vstack([[0.0, 0, 0], np.column_stack([np.cos(t), np.sin(t), np.zeros(p)])])
+    B = np.arange(1, p + 1)
+    area = p / 2 * np.sin(2 * np.pi / p)
+    assert _boundary_ratio(V, B, area) == pytest.approx(p * np.tan(np.pi / p) / np.pi, rel=1e-12)
+    V, F = capped_tube()
+    ratio = _boundary_ratio(V, nt.boundary_loop(F), float(np.nansum(nt.distortion(V, F, V[:, :2]).area_3d)))
+    assert ratio < 2e-3
