@@ -9,7 +9,11 @@ the files written in OUTDIR are:
 
 ``NAME.obj``, ``NAME.mtl``, ``NAME.png``
     The mesh with its texture coordinates, material and texture image
-    (:func:`nt_toolbox.write_textured_obj`).
+    (:func:`nt_toolbox.write_textured_obj`). The image is aligned by the
+    landmarks (eyes, mouth) when the mesh and the texture have them, or
+    when ``--landmarks FILE`` gives them: warped by
+    :func:`nt_toolbox.image_similitude` so that the picture's landmarks
+    fall on the mesh's, as the tour does; ``--no-align`` keeps it as it is.
 ``NAME_uv.png``
     The parameter domain: the texture with the mesh drawn over it.
 ``NAME_distortion.json``
@@ -19,6 +23,10 @@ the files written in OUTDIR are:
     picture of them (x, y, z scaled to red, green, blue).
 ``NAME_render.png``
     With ``--render``: the textured mesh seen from the tour's view.
+
+A map that flips triangles fails, as :func:`nt_toolbox.parameterize` does,
+with advice; ``--on-flip fallback`` re-solves with mean-value weights and
+``--on-flip ignore`` keeps the map with a warning.
 
 The files are written at the end, all together: a run that fails leaves
 a previous run's files as they were. The command returns 0 on success, 1
