@@ -78,13 +78,22 @@ NO_MESHES = ("meshes not available: set NT_TOOLBOX_DATA to a folder holding them
 def _have_data():
     """Whether the tour's mesh can be had: NT_TOOLBOX_DATA, the cache, or a
     download (which fails within a second or two offline)."""
+    import logging
+
+    import pooch
+
     import nt_toolbox as nt
 
+    logger = pooch.get_logger()  # ("Downloading data from ..." before the first test)
+    level = logger.level
+    logger.setLevel(max(level, logging.WARNING))
     try:
         nt.mesh_path("nefertiti")
         return True
     except (RuntimeError, ValueError):
         return False
+    finally:
+        logger.setLevel(level)
 
 
 @pytest.fixture(scope="session")
