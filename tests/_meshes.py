@@ -69,3 +69,27 @@ def capped_tube(n=12, rings=120, length=80.0):
     top = np.column_stack([np.full(n, len(V) - 1), (rings - 1) * n + ring,
                            (rings - 1) * n + (ring + 1) % n])
     return V, np.concatenate([F, bottom[1:], top])
+
+
+def tori(genus=2, resolution=0.08):
+    """A closed surface of the given genus: the union of ``genus`` tori in a
+    row (major radius 1, minor 0.35, centres 2 apart so that neighbours
+    overlap), meshed by marching cubes of its signed distance.
+
+    Returns V (n, 3), F (m, 3), oriented with outward normals.
+    """
+    from skimage.measure import marching_cubes
+
+    h = resolution
+    x = np.arange(-1.6, 2 * (genus - 1) + 1.6 + h, h)
+    y = np.arange(-1.6, 1.6 + h, h)
+    z = np.arange(-0.6, 0.6 + h, h)
+    X, Y, Z = np.meshgrid(x, y, z, indexing="ij")
+    d = np.full(X.shape, np.inf)
+    for k in range(genus):
+        ring = np.hypot(X - 2.0 * k, Y) - 1.0
+        d = np.minimum(d, np.hypot(ring, Z) - 0.35)
+    V, F, _, _ = marching_cubes(d, 0.0, spacing=(h, h, h))
+    V = V + [x[0], y[0], z[0]]
+    # marching_cubes orients its faces towards increasing d (inwards here)
+    return V.astype(np.float64), F[:, ::-1].astype(np.int64)

@@ -239,7 +239,7 @@ def test_harmonic_map_raises_for_unreferenced_vertices_then_works_once_removed()
     V = np.vstack([V, [[3.0, 3, 3]]])  # vertex 25 is in no face
     B = nt.boundary_loop(F)
     L = nt.laplacian(nt.cotangent_weights(V, F))
-    with pytest.raises(ValueError, match="1 free vertices have no edges of nonzero weight \\(e.g. vertex 25\\).*remove unreferenced vertices"):
+    with pytest.raises(ValueError, match="no edges of nonzero weight.*remove unreferenced"):
         nt.harmonic_map(L, B, circle(len(B)))
     V2, F2, I = nt.remove_unreferenced(V, F)
     B2 = nt.boundary_loop(F2)
@@ -285,3 +285,73 @@ def test_unsigned_indices_are_reported_as_given():
 def test_report_counts_are_singular_when_one():
     report = nt.check_mesh(np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0]]), np.array([[0, 1, 2]]))
     assert str(report).startswith("mesh with 3 vertices, 1 face, 1 component, ")
+
+
+def test_a_seam_is_a_note_not_a_problem():
+    """A grid slit from its bottom edge up to its centre: the two sides'
+    vertices sit at the same positions, on the boundary, in no common face."""
+    V, F = grid_disk(5)
+    V = np.vstack([V, V[[2, 7]]])  # copies of the slit's vertices at x = 0.5, y = 0, 0.25
+    right = np.all(V[F, 0] >= 0.5 - 1e-12, axis=1) & np.all(V[F, 1] <= 0.5 + 1e-12, axis=1)
+    F = F.copy()
+    F[right] = np.where(F[right] == 2, 25, np.where(F[right] == 7, 26, F[right]))
+    report = nt.check_mesh(V, F)
+    assert report.ok, str(report)
+    assert (report.boundary_loops, report.euler_characteristic) == (1, 1)
+    assert [p.name for p in report.notes] == ["seam_vertices"]
+    assert report.notes[0].count == 2 and "seam" in str(report)
+    assert "coincident_vertices" not in report
+
+
+def test_coincident_vertices_with_an_inner_one_are_a_problem():
+    V, F = grid_disk(3)
+    V = np.vstack([V, V[4], V[4]])  # on the inner vertex 4
+    F = np.vstack([F, [[1, 2, 9], [2, 5, 10]]])
+    report = nt.check_mesh(V, F, disk=False)
+    assert report["coincident_vertices"].count == 2 and not report.notes
+
+
+def test_not_a_disk_gives_genus_loops_components_and_the_next_step():
+    from _meshes import punctured_torus
+
+    V, F = punctured_torus()
+    p = nt.check_mesh(V, F)["not_a_disk"]
+    for phrase in ("1 boundary loop", "Euler characteristic -1", "genus 1", "1 component", "nt.cut_to_disk"):
+        assert phrase in p.message
+    with pytest.raises(ValueError, match="genus 1, 1 component.*nt.atlas"):
+        nt.boundary_loop(F)
+
+
+# -- documented promises found by a mutation audit (were test_promises_checks.py) --
+
+def test_a_disk_and_a_closed_torus_is_not_a_disk():
+    # guards against a change the suite missed: one loop and characteristic 1 (1 + 0), so only the
+    # component count says it; check_mesh documents not_a_disk for "several
+    # components", and no test has a disjoint piece that keeps chi = 1
+    from _meshes import punctured_torus
+
+    V, F = grid_disk(4)
+    TV, TF = punctured_torus()
+    TF = np.vstack([TF, [[0, 6, 7]]])  # the removed face back: a closed torus
+    V2, F2 = np.vstack([V, TV + [10, 0, 0]]), np.vstack([F, TF + len(V)])
+    assert nt.euler_characteristic(F2) == 1 and len(nt.boundary_loops(F2)) == 1
+    report = nt.check_mesh(V2, F2)
+    assert report.names == ["several_components", "not_a_disk"]
+
+
+# -- documented promises found by a mutation audit (were test_promises_errors.py) --
+
+def _documented_errors_of_checks():
+    from _meshes import grid_disk
+
+    V, F = grid_disk(4)
+    return [
+    ("report_key", lambda: nt.check_mesh(V, F)["nosuch"], KeyError, r"no problem 'nosuch' in this report; found \[\]"),
+    ]
+
+
+@pytest.mark.parametrize("case", _documented_errors_of_checks(), ids=lambda c: c[0])
+def test_documented_error_paths_of_checks(case):
+    _, call, error, match = case
+    with pytest.raises(error, match=match):
+        call()

@@ -140,7 +140,7 @@ def test_unknown_dataset(name, error):
 
 
 def test_unknown_dataset_lists_the_known_ones():
-    with pytest.raises(ValueError, match="expected one of \\['mannequin', 'mushroom', 'nefertiti'"):
+    with pytest.raises(ValueError, match="expected one of \\['bunny-closed', 'mannequin'"):
         nt.mesh_path("bunny")
 
 

@@ -223,3 +223,15 @@ def test_textured_obj_floats_are_shortest_round_trip(tmp_path):
     V2, F2, UV2 = nt.read_mesh(tmp_path / "t.obj", return_uv=True)
     np.testing.assert_array_equal(V2, V)
     np.testing.assert_array_equal(UV2, UV)
+
+
+# -- documented promises found by a mutation audit (were test_promises_misc.py) --
+
+def test_write_textured_obj_uses_the_material_name(tmp_path):
+    # guards against a change the suite missed: only the default name is ever written
+    V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0]])
+    F = np.array([[0, 1, 2]])
+    paths = nt.write_textured_obj(tmp_path / "m.obj", V, F, V[:, :2], np.zeros((2, 2)), material="skin_1")
+    assert "usemtl skin_1\n" in paths["obj"].read_text()
+    assert "newmtl skin_1\n" in paths["mtl"].read_text()
+    assert "material0" not in paths["obj"].read_text() + paths["mtl"].read_text()

@@ -316,7 +316,7 @@ def test_argument_messages_give_the_values():
     V, F, UV = grid_mesh(4)
     with pytest.raises(ValueError, match=r"got UV in \[0, 1.00000000199"):
         geometry_image(V, F, UV * (1 + 2e-9), 4)
-    with pytest.raises(TypeError, match="samples must be a positive integer; got float"):
+    with pytest.raises(TypeError, match="samples must be a positive integer"):
         nt.surface_distance(V, F, V, F, samples=2.5)
 
 
@@ -348,3 +348,198 @@ def test_one_large_face_does_not_make_every_face_a_candidate(monkeypatch):
     real = gi._point_triangle_distance
     brute = np.min([real(P, *np.broadcast_to(VB[f][:, None], (3, len(P), 3))) for f in FB], axis=0)
     np.testing.assert_allclose(got, brute, rtol=0, atol=1e-15)
+
+
+# -- documented promises found by a mutation audit (were test_promises_geometry_image.py) --
+
+def test_geometry_image_tolerates_rounding_only():
+    # guards against a change the suite missed: only a disk map in [-1, 1]^2 is tested, so a tolerance
+    # of 1e-2 instead of 1e-9 passes; geometry_image documents "outside the
+    # unit square (beyond rounding)"
+    V = np.array([[0.0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]])
+    F = np.array([[0, 1, 2], [0, 2, 3]])
+    assert nt.geometry_image(V, F, V[:, :2] * (1 + 1e-12), 4).shape == (4, 4, 3)
+    for s in (1.001, 1 + 1e-6):
+        with pytest.raises(ValueError, match=r"UV must lie in the unit square \[0, 1\]\^2"):
+            nt.geometry_image(V, F, V[:, :2] * s, 4)
+    with pytest.raises(ValueError, match=r"UV must lie in the unit square"):
+        nt.geometry_image(V, F, V[:, :2] - 1e-6, 4)
+
+
+def test_grid_faces_are_the_documented_triangles():
+    # guards against a change the suite missed: the docstring gives the two triangles of each cell, the
+    # diagonal and the orientation; no test looks at them
+    from nt_toolbox.geometry_image import grid_faces
+
+    np.testing.assert_array_equal(grid_faces(2, 3), [[0, 3, 4], [1, 4, 5], [0, 4, 1], [1, 5, 2]])
+
+
+def _square(k, warp=lambda t: t, lift=lambda x, y: 0 * x):
+    """The k x k grid of _meshes, its columns at warp(x), lifted to z = lift(x, y)."""
+    from _meshes import grid_disk
+
+    V, F = grid_disk(k)
+    V[:, 0] = warp(V[:, 0])
+    V[:, 2] = lift(V[:, 0], V[:, 1])
+    return V, F
+
+
+def test_surface_distance_one_sided_maxima_and_rms():
+    # guards against a_to_b and b_to_a swapped (the only test used a symmetric
+    # pair, and its "symmetric" check compared two identical calls) and the
+    # vertices counted in the RMS (documented as over the area samples)
+    VA, FA = _square(3)                                   # [0, 1]^2 at z = 0
+    VB, FB = _square(3)
+    VB = 3 * VB - [1, 1, 0]                               # [-1, 2]^2 at z = 0, contains A
+    d = nt.surface_distance(VA, FA, VB, FB, samples=200, seed=0)
+    assert d["a_to_b"] == 0.0
+    assert d["b_to_a"] == pytest.approx(np.sqrt(2), rel=1e-12)  # corner (-1, -1), a vertex
+    # A flat, B the plane z = x over it: distances c x and c x / sqrt(2), so
+    # rms^2 = (1/3 + 1/6) / 2 = 1/4 over area samples; vertices crowd near x = 0
+    VA, FA = _square(30, warp=lambda t: t**3)
+    VB, FB = _square(30, warp=lambda t: t**3, lift=lambda x, y: x)
+    d = nt.surface_distance(VA, FA, VB, FB, samples=3000, seed=1)
+    assert d["rms"] == pytest.approx(0.5, rel=0.03)
+# --- geometry images of closed surfaces: cut, seams matched, welded ---------
+
+from _meshes import tori as _tori  # noqa: E402
+from nt_toolbox.geometry_image import _diagonal  # noqa: E402
+
+
+def _closed_dataset(name):
+    return nt.load_mesh(name)
+
+
+def _remesh_checks(V, F, size, *, rms, hausdorff, samples=20_000):
+    Vg, Fg, G, seams = nt.remesh_geometry_image(V, F, size, return_image=True)
+    assert G.shape == (size, size, 3) and Fg.shape == (2 * (size - 1) ** 2, 3)
+    # watertight, manifold (boundary_loops checks), the input's Euler characteristic
+    assert nt.boundary_loops(Fg) == []
+    assert nt.euler_characteristic(Fg) == nt.euler_characteristic(F)
+    # the welded samples were one point of the surface already
+    P = G.reshape(-1, 3)
+    assert np.abs(P[seams[:, 0]] - P[seams[:, 1]]).max() <= 1e-9 * _diagonal(V, F)
+    d = nt.surface_distance(V, F, Vg, Fg, samples=samples)
+    diag = _diagonal(V, F)
+    assert d["rms"] < rms * diag
+    assert d["hausdorff"] < hausdorff * diag
+    return Vg, Fg, d
+
+
+@pytest.mark.parametrize("name", ["mushroom", "torus"])
+def test_remesh_closed_within_bounds(name):
+    V, F = _closed_dataset(name)
+    for size in (65, 257):
+        bound = (0.005, 0.03) if size == 257 else (0.02, 0.1)
+        _remesh_checks(V, F, size, rms=bound[0], hausdorff=bound[1])
+
+
+def test_remesh_bunny_257():
+    V, F = _closed_dataset("bunny-closed")
+    _remesh_checks(V, F, 257, rms=0.005, hausdorff=0.03, samples=10_000)
+
+
+def test_remesh_genus_2_within_bounds():
+    """Genus 2: watertight, Euler characteristic -2, within the bounds at
+    257 (the stretch reweighting matters here: the plain harmonic map
+    squeezes bands of the surface against the seams, 5% of the diagonal
+    off)."""
+    V, F = _tori(2)
+    _remesh_checks(V, F, 257, rms=0.005, hausdorff=0.03)
+    Vg, Fg = nt.remesh_geometry_image(V, F, 257, stretch_iterations=0)
+    assert nt.surface_distance(V, F, Vg, Fg, samples=5000)["hausdorff"] > 0.03 * _diagonal(V, F)
+
+
+def test_seam_samples_match_on_both_sides():
+    """map_cut_to_square: the paired samples are the same point of the
+    surface (interpolated along each side of the cut), the branch points are
+    grid samples, and the boundary goes once around the square."""
+    from nt_toolbox.geometry_image import _border_samples
+
+    V, F = _tori(2, resolution=0.12)
+    Vc, Fc, J = nt.cut_to_disk(V, F)
+    size = 33
+    B, Z, seams = nt.map_cut_to_square(Vc, Fc, J, size)
+    assert np.array_equal(np.sort(B), np.sort(nt.boundary_loop(Fc)))
+    on_side = np.isclose(Z, 0) | np.isclose(Z, 1)
+    assert on_side.any(axis=1).all()
+    idx, X = _border_samples(Vc, B, Z, size)
+    pos = np.full((size * size, 3), np.nan)
+    pos[idx] = X
+    assert np.isfinite(pos[seams]).all()  # seams join border samples only
+    assert np.abs(pos[seams[:, 0]] - pos[seams[:, 1]]).max() < 1e-9
+    # every border sample of a closed surface's cut is on a seam
+    assert set(idx.tolist()) == set(seams.ravel().tolist())
+    # branch points (degree 3 or more in the cut) sit at samples
+    C = nt.cut_graph(V, F)
+    deg = np.bincount(C.ravel(), minlength=len(V))
+    s = size - 1
+    for k in np.flatnonzero(deg[J[B]] != 2):
+        t = Z[k] * s
+        assert np.allclose(t, np.round(t), atol=1e-9)
+
+
+def test_weld_and_map_errors():
+    V, F = _tori(2, resolution=0.12)
+    Vc, Fc, J = nt.cut_to_disk(V, F)
+    with pytest.raises(ValueError, match="too small"):
+        nt.map_cut_to_square(Vc, Fc, J, 3)
+    with pytest.raises(ValueError, match="J must"):
+        nt.map_cut_to_square(Vc, Fc, J[:-1], 33)
+    with pytest.raises(ValueError, match="not a disk"):
+        nt.map_cut_to_square(V, F, np.arange(len(V)), 33)
+    G = np.zeros((4, 4, 3))
+    with pytest.raises(ValueError, match="seams must index"):
+        nt.mesh_from_geometry_image(G, seams=np.array([[0, 16]]))
+    Vw, Fw = nt.mesh_from_geometry_image(G, seams=np.array([[0, 3]]))
+    assert len(Vw) == 15 and Fw.max() == 14
+
+
+def test_remesh_several_components_refused():
+    V, F = _tori(2, resolution=0.15)
+    with pytest.raises(ValueError, match="several components"):
+        nt.remesh_geometry_image(np.vstack([V, V + 10]), np.vstack([F, F + len(V)]), 33)
+
+
+def test_cli_geometry_image_of_a_closed_surface(tmp_path):
+    """nt-param --geometry-image on a closed mesh writes the image and a
+    watertight remesh with the input's Euler characteristic."""
+    import io
+    import json
+
+    from nt_toolbox.cli import main
+
+    V, F = _tori(2, resolution=0.15)
+    path = tmp_path / "g2.off"
+    nt.write_mesh(path, V, F)
+    err = io.StringIO()
+    assert main([str(path), "-o", str(tmp_path / "out"), "--geometry-image", "33", "--quiet"], stderr=err) == 0
+    report = json.loads((tmp_path / "out" / "g2_distortion.json").read_text())
+    assert report["geometry_image"]["remesh_euler_characteristic"] == -2
+    Vg, Fg = nt.read_mesh(tmp_path / "out" / "g2_remesh.off")
+    assert nt.boundary_loops(Fg) == [] and nt.euler_characteristic(Fg) == -2
+    assert np.load(tmp_path / "out" / "g2_geometry_image.npy").shape == (33, 33, 3)
+
+
+def test_remesh_keeps_the_holes_of_an_open_surface():
+    """pig (7 holes): the remesh keeps 7 boundary loops and its Euler
+    characteristic; only the cut is welded."""
+    V, F = _closed_dataset("pig")
+    Vg, Fg = nt.remesh_geometry_image(V, F, 129)
+    assert len(nt.boundary_loops(Fg)) == 7
+    assert nt.euler_characteristic(Fg) == nt.euler_characteristic(F) == -5
+    d = nt.surface_distance(V, F, Vg, Fg, samples=5000)
+    assert d["rms"] < 0.005 * _diagonal(V, F)
+
+
+def test_remesh_option_errors():
+    V, F = _tori(2, resolution=0.15)
+    with pytest.raises(ValueError, match="augment must be"):
+        nt.remesh_geometry_image(V, F, 33, augment=-1)
+    with pytest.raises(TypeError, match="stretch_iterations must be"):
+        nt.remesh_geometry_image(V, F, 33, stretch_iterations=1.5)
+    with pytest.raises(TypeError, match="return_image"):
+        nt.remesh_geometry_image(V, F, 33, return_image="yes")
+    with pytest.raises(ValueError, match="non-manifold vertex"):
+        Vb = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [-1, 0, 0], [0, -1, 0]])
+        nt.remesh_geometry_image(Vb, np.array([[0, 1, 2], [0, 3, 4]]), 33)

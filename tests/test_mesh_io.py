@@ -713,3 +713,11 @@ def test_floats_are_written_in_their_shortest_round_trip_form(tmp_path, suffix):
     np.testing.assert_array_equal(back[1], F)
     if suffix == ".obj":
         np.testing.assert_array_equal(back[2], UV)
+
+
+# -- documented promises found by a mutation audit (were test_promises_misc.py) --
+
+def test_read_mesh_path_of_wrong_type_names_path():
+    # tests/test_mesh_io.py::test_path_of_wrong_type has no match=
+    with pytest.raises(TypeError, match=r"path must be a str or os.PathLike; got int"):
+        nt.read_mesh(42)

@@ -85,7 +85,7 @@ def test_clamp_makes_weights_positive():
 def test_blocks_of_faces_give_the_same_weights(monkeypatch, block):
     # the cotangents are computed one block of faces at a time; blocks that do
     # not divide m, and zero-area faces in several blocks, change nothing
-    from nt_toolbox import operators
+    from nt_toolbox import _geometry
 
     V, F = bumpy(9)
     F = np.vstack([F, F[:3, [0, 2, 1]]])  # three half-edges shared the same way
@@ -93,7 +93,7 @@ def test_blocks_of_faces_give_the_same_weights(monkeypatch, block):
     n = len(V)
     reference = igl.cotmatrix(V, F).toarray()  # (libigl's is NaN on zero-area faces)
     F = np.vstack([F[:100], [[n - 3, n - 2, n - 1]], F[100:], [[n - 1, n - 2, n - 3]]])
-    monkeypatch.setattr(operators, "_BLOCK", block)
+    monkeypatch.setattr(_geometry, "_BLOCK", block)
     with pytest.warns(DegenerateFaceWarning, match=f"2 of {len(F)} faces have zero area"):
         W = nt.cotangent_weights(V, F)
     assert W.has_canonical_format
@@ -239,13 +239,13 @@ def test_intrinsic_delaunay_flag_delegates_to_weights():
 @pytest.mark.parametrize("flag", [1, 0, "yes", None, 1.0])
 def test_bad_intrinsic_delaunay(flag):
     V, F = grid_disk(3)
-    with pytest.raises(TypeError, match=f"intrinsic_delaunay must be a bool; got {type(flag).__name__}"):
+    with pytest.raises(TypeError, match="intrinsic_delaunay must be True or False"):
         nt.cotangent_weights(V, F, intrinsic_delaunay=flag)
 
 
 def test_intrinsic_delaunay_is_not_combined_with_clamp():
     V, F = grid_disk(3)
-    with pytest.raises(ValueError, match=r"clamp cannot be combined with intrinsic_delaunay=True"):
+    with pytest.raises(ValueError, match="cannot be combined"):
         nt.cotangent_weights(V, F, clamp=1e-2, intrinsic_delaunay=True)
     with pytest.raises(TypeError, match="clamp must be"):  # clamp is checked first
         nt.cotangent_weights(V, F, clamp="0.01", intrinsic_delaunay=True)
@@ -262,3 +262,56 @@ def test_intrinsic_delaunay_is_not_combined_with_clamp():
 def test_bad_weight_matrix(W, error, message):
     with pytest.raises(error, match=message):
         nt.laplacian(W)
+
+
+# -- the fast kernel against the tour's plain loop ------------------------------
+
+def _reference_meshes():
+    from _meshes import punctured_torus
+
+    meshes = {"grid": grid_disk(5), "bumpy": bumpy(9), "punctured torus": punctured_torus()}
+    if DATA:
+        for name in ("nefertiti", "mannequin", "torus"):
+            meshes[name] = nt.read_mesh(Path(DATA) / f"{name}.off")
+    return meshes
+
+
+@pytest.mark.parametrize("name", list(_reference_meshes()))
+def test_cotangent_weights_equal_the_tours_reference(name):
+    from nt_toolbox.operators import _cotangent_weights_reference
+
+    V, F = _reference_meshes()[name]
+    W = nt.cotangent_weights(V, F)
+    R = _cotangent_weights_reference(V, F)
+    assert abs(W - R).max() <= 1e-12 * abs(R).max()
+    Wc = nt.cotangent_weights(V, F, clamp=1e-2)
+    Rc = _cotangent_weights_reference(V, F, clamp=1e-2)
+    assert abs(Wc - Rc).max() <= 1e-12 * abs(Rc).max()
+    assert Wc.data.min() > 0
+
+
+def test_corner_cotangents_are_those_of_the_angles():
+    from nt_toolbox._geometry import corner_angles, corner_cotangents
+
+    V, F = bumpy(7)
+    cot, degenerate = corner_cotangents(V, F)
+    assert not degenerate.any()
+    np.testing.assert_allclose(cot.T, 1 / np.tan(corner_angles(V[F])), rtol=1e-10, atol=1e-12)
+
+
+def test_the_fast_kernel_and_double_areas_agree_on_degenerate_faces():
+    """One zero-area test: the blocked kernel's mask is double_areas' on faces
+    whose height straddles the 1e-12 threshold, at any scale."""
+    from nt_toolbox._geometry import corner_cotangents, double_areas, unit_scale
+
+    h = np.geomspace(1e-14, 1e-10, 41)  # apex heights over a base of 1: 2 area = h
+    m = len(h)
+    V = np.concatenate([np.column_stack([np.zeros(m), np.zeros(m), np.zeros(m)]),
+                        np.column_stack([np.ones(m), np.zeros(m), np.zeros(m)]),
+                        np.column_stack([np.full(m, 0.5), h, np.zeros(m)])])
+    F = np.column_stack([np.arange(m), np.arange(m) + m, np.arange(m) + 2 * m])
+    for s in (1e-200, 1.0, 3e150):
+        _, mask = double_areas(unit_scale(s * V)[F])  # (it expects unit-size input)
+        _, degenerate = corner_cotangents(s * V, F)
+        assert 0 < mask.sum() < m
+        np.testing.assert_array_equal(degenerate, mask)

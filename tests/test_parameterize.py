@@ -10,7 +10,8 @@ from _meshes import capped_tube
 DISKS = [
     name
     for name in nt.dataset_names()["meshes"]
-    if name not in {"mushroom", "pig"}  # closed, and several boundary loops
+    # closed (mushroom, torus, bunny-closed) or with several boundary loops (pig)
+    if name not in {"mushroom", "pig", "torus", "bunny-closed"}
 ]
 
 
@@ -419,3 +420,27 @@ def test_the_boundary_ratio_is_isoperimetric():
     V, F = capped_tube()
     ratio = _boundary_ratio(V, nt.boundary_loop(F), float(np.nansum(nt.distortion(V, F, V[:, :2]).area_3d)))
     assert ratio < 2e-3
+
+
+# -- documented promises found by a mutation audit (were test_promises_errors.py) --
+
+def _documented_errors_of_parameterize():
+    import scipy.sparse as sp
+
+    from _meshes import grid_disk
+
+    V, F = grid_disk(4)
+    B = nt.boundary_loop(F)
+    return [
+    ("weights_shape", lambda: nt.parameterize(V, F, weights=sp.csr_array((3, 3))),
+     ValueError, r"weights must have shape \(16, 16\); got \(3, 3\)"),
+    ("array_boundary_options", lambda: nt.parameterize(V, F, boundary=nt.map_to_circle(V, B), spacing="arclength"),
+     ValueError, r"\['spacing'\] do not apply when boundary is an array of positions"),
+    ]
+
+
+@pytest.mark.parametrize("case", _documented_errors_of_parameterize(), ids=lambda c: c[0])
+def test_documented_error_paths_of_parameterize(case):
+    _, call, error, match = case
+    with pytest.raises(error, match=match):
+        call()
