@@ -1,8 +1,9 @@
 """Are the tour's meshes at hand? Checked before anything is installed.
 
-``python3 scripts/check_data.py``: exit 0 when every mesh of the tours is in the
-folder named by NT_TOOLBOX_DATA or in the cache (the places ``nt.load_mesh``
-looks), or, failing that, when their pinned URLs answer; otherwise print one
+``python3 scripts/check_data.py [TOUR...]``: exit 0 when every mesh of the tours
+(default: all of tours/) is in the folder named by NT_TOOLBOX_DATA or in the
+cache (the places ``nt.load_mesh`` looks), or, failing that, when their pinned
+URLs answer; otherwise print one
 message that says what to do, and exit 1. The standard library only, so that
 it runs before the virtual environment exists; the URLs are tried at once,
 each with a timeout of a few seconds, so that offline it ends in well under
@@ -20,10 +21,13 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 
-def tour_meshes():
-    """The datasets the tours load: ``load_mesh("NAME")`` in tours/*.py."""
+def tour_meshes(tours=()):
+    """The datasets the tours load: ``load_mesh("NAME")`` in their jupytext
+    pairs ``tours/NAME.py`` (default: every tour)."""
+    paths = [ROOT / "tours" / f"{Path(t).stem}.py" for t in tours] or sorted(
+        (ROOT / "tours").glob("*.py"))
     found = set()
-    for path in sorted((ROOT / "tours").glob("*.py")):
+    for path in paths:
         found |= set(re.findall(r"load_mesh\(\s*[\"']([\w-]+)[\"']", path.read_text(encoding="utf-8")))
     return sorted(found)
 
@@ -72,7 +76,7 @@ def reachable_all(urls):
 
 def main():
     meshes = json.loads((ROOT / "data" / "registry.json").read_text(encoding="utf-8"))["meshes"]
-    entries = [meshes[name] for name in tour_meshes()]
+    entries = [meshes[name] for name in tour_meshes(sys.argv[1:])]
     data = os.environ.get("NT_TOOLBOX_DATA")
     folders = ([Path(data)] if data else []) + [cache_dir()]
     missing = [e for e in entries if not any((f / e["file"]).is_file() for f in folders)]

@@ -98,6 +98,7 @@ print(f"{len(Vc) - len(V)} vertices duplicated; same faces: {np.array_equal(J[Fc
 # is the two loops (a meridian and the inner equator), each run along twice.
 
 # %%
+# alt: The cut graphs drawn in red on a torus, two loops around and through the hole, and a red cut path on the closed mushroom
 def plot_cut(V, F, Vc, Fc, J, ax, **view):
     nt.plot_mesh(V, F, ax=ax, edgecolor="none", **view)
     for B in nt.boundary_loops(Fc):
@@ -124,6 +125,7 @@ print("mushroom:", describe(Fm), "->", describe(Fmc))
 # distance to two overlapping tori.
 
 # %%
+# alt: The pig's seven holes joined by red cut paths, and the four red loops that cut a genus-2 surface (two tori joined) into a disk
 from skimage.measure import marching_cubes
 
 Vp, Fp = nt.load_mesh("pig")
@@ -160,6 +162,7 @@ plt.show()
 # cut towards the parts that the harmonic map shrinks most (Gu et al., section 3.2).
 
 # %%
+# alt: The torus's 129 x 129 geometry image, x, y, z as red, green, blue, and the torus rebuilt from it, welded along the seams
 size = 129
 Vg, Fg, G, seams = nt.remesh_geometry_image(V, F, size, return_image=True)
 d = nt.surface_distance(V, F, Vg, Fg)
@@ -184,6 +187,7 @@ plt.show()
 # cut, where the four loops meet.
 
 # %%
+# alt: The genus-2 surface's 257 x 257 geometry image in false colour, and the surface rebuilt from it
 size = 257
 Vg2, Fg2, G2, _ = nt.remesh_geometry_image(V2, F2, size, return_image=True)
 d2 = nt.surface_distance(V2, F2, Vg2, Fg2)
@@ -205,6 +209,7 @@ plt.show()
 # checkerboard through it shows the two sides of the seams matching square for square.
 
 # %%
+# alt: A checkerboard on the torus through its cut map, and the cut torus's triangles on the unit square, crowded near two corners
 B, Zb, _ = nt.map_cut_to_square(Vc, Fc, J, 129)
 UV = nt.harmonic_map(nt.laplacian(nt.cotangent_weights(Vc, Fc, clamp=1e-2)), B, Zb)
 fig, ax = plt.subplots(1, 2, figsize=(10, 5))
