@@ -83,7 +83,7 @@ def collection(tmp_path_factory):
 # (input, status, output) of the collection, in input order
 EXPECTED = [
     ("a/closed/mushroom.off", "ok", "closed/mushroom"),  # not a disk: an atlas
-    ("a/mannequin.off", "ok", "mannequin"),
+    ("a/mannequin.off", "error", "mannequin"),  # 4 flipped triangles: --on-flip raise
     ("a/nefertiti.off", "ok", "nefertiti"),
     ("a/truncated.off", "error", "truncated"),
     ("b/nefertiti.off", "ok", "nefertiti-2"),
@@ -128,13 +128,13 @@ def check_batch(tmp_path, collection, out, rows):
 def test_a_batch_on_the_local_pool(tmp_path, collection):
     out = tmp_path / "out"
     code, err = run([collection / "a", collection / "b", "-o", out, "--jobs", "2"])
-    assert code == 1  # every input done, one failed (the truncated file)
+    assert code == 1  # every input done, two failed (flips, a truncated file)
     check_batch(tmp_path, collection, out, summary(out))
     lines = err.splitlines()
-    assert sum(line.startswith("nt-param: error: ") for line in lines) == 1
+    assert sum(line.startswith("nt-param: error: ") for line in lines) == 2
     assert sum(bool(re.match(r"nt-param: \[\d/5\] .*: [\d.]+ s, \d+ faces, \d+ flipped$", line))
-               for line in lines) == 4  # not a TTY: a line per mesh
-    assert re.fullmatch(r"nt-param: 4 done, 0 up to date, 1 failed of 5 meshes in [\d.]+ s; "
+               for line in lines) == 3  # not a TTY: a line per mesh
+    assert re.fullmatch(r"nt-param: 3 done, 0 up to date, 2 failed of 5 meshes in [\d.]+ s; "
                         r"summary in .*summary.csv", lines[-1])
     assert not list(out.rglob("*.tmp"))
 
@@ -236,8 +236,10 @@ def _many(tmp_path, count):
     src = tmp_path / "in"
     src.mkdir()
     for i in range(count):
-        shutil.copy(Path(DATA) / ("nefertiti.off" if i % 2 else "mannequin.off"),
-                    src / f"m{i:02d}.off")
+        if i % 2:
+            shutil.copy(Path(DATA) / "nefertiti.off", src / f"m{i:02d}.off")
+        else:
+            write_grid(src / f"m{i:02d}.off")
     return src
 
 

@@ -5,11 +5,13 @@ import numpy as np
 import pytest
 
 import nt_toolbox as nt
+from _meshes import capped_tube
 
 DISKS = [
     name
     for name in nt.dataset_names()["meshes"]
-    if name not in {"mushroom", "bunny-closed", "torus", "pig"}  # closed, and several boundary loops
+    # closed (mushroom, torus, bunny-closed) or with several boundary loops (pig)
+    if name not in {"mushroom", "pig", "torus", "bunny-closed"}
 ]
 
 
@@ -360,6 +362,64 @@ def test_free_boundary_flips_do_not_suggest_the_fallback(monkeypatch):
     with pytest.raises(nt.FlippedTrianglesError,
                        match=r"by method='lscm'; pass on_flip='warn' or 'ignore'$"):
         nt.parameterize(V, F, method="lscm")
+
+
+def test_a_boundary_far_too_small_is_named_as_the_cause_of_a_collapse():
+    """A fixed boundary of 3 edges for a long closed tube: the harmonic map
+    decays along the tube faster than double precision resolves, so its far
+    end collapses to a point with any weights. The message says that, and
+    the ways out, instead of suggesting weights or asking about convexity."""
+    V, F = capped_tube()
+    assert nt.euler_characteristic(F) == 1 and len(nt.boundary_loops(F)) == 1
+    for method in ("tutte", "harmonic"):
+        with pytest.raises(nt.FlippedTrianglesError, match="far too small for the mesh") as err:
+            nt.parameterize(V, F, method=method)
+        text = str(err.value)
+        assert "areas below rounding" in text and "method='lscm' or 'arap'" in text
+        assert "atlas" in text and "on_flip='fallback'" not in text
+    with pytest.warns(nt.FlippedTrianglesWarning, match="still flipped after the mean-value "
+                      "fallback: .* far too small") as record:
+        UV, info = nt.parameterize(V, F, on_flip="fallback", return_info=True)
+    assert info["fallback"] and info["flips"] > 0
+    assert all("is this boundary convex" not in str(w.message) for w in record)
+    # what the message claims: many UV triangles are points in double precision
+    d = nt.distortion(V, F, UV)
+    assert d.degenerate.sum() > 50
+
+
+def test_an_ordinary_boundary_is_not_called_too_small():
+    """The mannequin's cotangent map flips 4 triangles for other reasons
+    (obtuse angles): the advice is the fallback, not a larger hole."""
+    V, F = nt.load_mesh("mannequin")
+    with pytest.raises(nt.FlippedTrianglesError, match="pass on_flip='fallback'") as err:
+        nt.parameterize(V, F, boundary="square")
+    assert "far too small" not in str(err.value)
+
+
+@pytest.mark.parametrize("spelling", ["mean-value", "mean_value"])
+def test_both_spellings_of_mean_value(spelling):
+    V, F = _jittered_grid(5)
+    UV, info = nt.parameterize(V, F, method=spelling, return_info=True)
+    assert info["weights"] == "mean_value" and info["method"] == "mean_value"
+    UV2, info2 = nt.parameterize(V, F, weights=spelling, return_info=True)
+    assert info2["weights"] == "mean_value"
+    np.testing.assert_allclose(UV, UV2, atol=1e-12)
+
+
+def test_the_boundary_ratio_is_isoperimetric():
+    """L^2 / (4 pi A): 1 for a circle, p tan(pi/p) / pi for a regular p-gon
+    (a flat fan), tiny for the tube's 3-edge hole."""
+    from nt_toolbox.parameterize import _boundary_ratio
+
+    p = 64
+    t = 2 * np.pi * np.arange(p) / p
+    V = np.vstack([[0.0, 0, 0], np.column_stack([np.cos(t), np.sin(t), np.zeros(p)])])
+    B = np.arange(1, p + 1)
+    area = p / 2 * np.sin(2 * np.pi / p)
+    assert _boundary_ratio(V, B, area) == pytest.approx(p * np.tan(np.pi / p) / np.pi, rel=1e-12)
+    V, F = capped_tube()
+    ratio = _boundary_ratio(V, nt.boundary_loop(F), float(np.nansum(nt.distortion(V, F, V[:, :2]).area_3d)))
+    assert ratio < 2e-3
 
 
 # -- documented promises found by a mutation audit (were test_promises_errors.py) --
