@@ -32,6 +32,7 @@ import argparse
 import contextlib
 import csv
 import dataclasses
+import functools
 import hashlib
 import io
 import json
@@ -448,23 +449,28 @@ def _peak_mb():
     return peak / (2**20 if sys.platform == "darwin" else 2**10)
 
 
-def _child(conn, cwd, base, digest, recycle_mb):
-    """A pool process: meshes one at a time, each record sent back, until
-    told to stop or until its peak memory passes ``recycle_mb`` (then it
-    ends after its mesh, and gives the memory back to the system).
+def _child(conn, cwd, work, threads, recycle_mb):
+    """A pool process: ``work(task)`` for one mesh at a time, each record
+    sent back, until told to stop or until its peak memory passes
+    ``recycle_mb`` (then it ends after its mesh, and gives the memory back
+    to the system).
 
-    It works in the caller's folder (the forkserver's may differ), so that
-    the paths, and the messages that name them, are those given. Ctrl-C on
-    a terminal reaches every process of the group; only the parent acts on
-    it, and stops the workers with SIGTERM, which unwinds the mesh being
-    done (temporary files removed, renames undone) as an interrupt would.
+    Its BLAS, OpenMP and MKL (PARDISO) run ``threads`` threads, so that
+    ``jobs`` processes of a large solve share the cores rather than each
+    taking them all. It works in the caller's folder (the forkserver's may
+    differ), so that the paths, and the messages that name them, are those
+    given. Ctrl-C on a terminal reaches every process of the group; only
+    the parent acts on it, and stops the workers with SIGTERM, which
+    unwinds the mesh being done (temporary files removed, renames undone)
+    as an interrupt would.
     """
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, _terminated)
     try:
+        _limit_threads(threads)
         os.chdir(cwd)
         while (task := conn.recv()) is not None:
-            record = _process(task, base, digest)
+            record = work(task)
             peak = _peak_mb()
             retire = peak is None or peak > recycle_mb
             conn.send((record, retire))
@@ -476,6 +482,22 @@ def _child(conn, cwd, base, digest, recycle_mb):
         conn.close()
 
 
+#: the variables that the thread pools of BLAS, OpenMP and MKL read when loaded
+THREAD_VARIABLES = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
+
+
+def _limit_threads(threads):
+    """At most ``threads`` threads in the BLAS, OpenMP and MKL of this
+    process: those loaded already (NumPy's and SciPy's, by the forkserver)
+    through threadpoolctl, those loaded later (MKL, when PARDISO first
+    solves) through the variables they read then."""
+    import threadpoolctl
+
+    for name in THREAD_VARIABLES:
+        os.environ[name] = str(threads)
+    threadpoolctl.threadpool_limits(limits=threads)
+
+
 def _terminated(signum, frame):
     signal.signal(signal.SIGTERM, signal.SIG_IGN)  # the clean-up must not be cut short
     raise KeyboardInterrupt
@@ -484,13 +506,13 @@ def _terminated(signum, frame):
 class _Worker:
     """A pool process and the mesh it is doing (``task``, None when idle)."""
 
-    def __init__(self, ctx, base, digest):
+    def __init__(self, ctx, work, threads, method):
         self.conn, theirs = ctx.Pipe()
         self.process = ctx.Process(target=_child, daemon=True,
-                                   args=(theirs, os.getcwd(), base, digest, RECYCLE_MB))
+                                   args=(theirs, os.getcwd(), work, threads, RECYCLE_MB))
         self.process.start()
         theirs.close()
-        self.task, self.closed, self.method = None, False, base["method"]
+        self.task, self.closed, self.method = None, False, method
 
     def give(self, task):
         self.task = task
@@ -530,11 +552,15 @@ class _Worker:
         self.closed = True
 
 
-def _run_pool(tasks, base, digest, done, jobs):
-    """``jobs`` worker processes, fed one mesh at a time."""
+def _run_pool(tasks, work, done, jobs, *, method):
+    """``jobs`` worker processes, fed one mesh at a time, each with its
+    share of the cores for its BLAS and solver threads (at least one);
+    ``work(task)`` makes a task's record, and a process that dies makes an
+    error record of ``method``."""
     from multiprocessing.connection import wait
 
     ctx = _context()
+    threads = max(1, _cores() // jobs)
     pending, workers = list(reversed(tasks)), []
     try:
         while pending or workers:
@@ -545,7 +571,7 @@ def _run_pool(tasks, base, digest, done, jobs):
                     w.stop()
                     workers.remove(w)
             while pending and len(workers) < jobs:
-                workers.append(_Worker(ctx, base, digest))
+                workers.append(_Worker(ctx, work, threads, method))
                 workers[-1].give(pending.pop())
             if not workers:
                 break
@@ -915,7 +941,8 @@ def _execute(tasks, base, outdir, *, jobs, client, force, stream, started):
         elif jobs == 1:
             _run_here(todo, base, digest, done, reporter.steps)
         else:
-            _run_pool(todo, base, digest, done, jobs)
+            work = functools.partial(_process, base=base, digest=digest)
+            _run_pool(todo, work, done, jobs, method=base["method"])
     except KeyboardInterrupt:
         interrupted = True
     except Exception as exc:  # the pool or the cluster itself failed

@@ -327,6 +327,59 @@ def test_workers_do_one_mesh_at_a_time_and_are_replaced_past_the_memory_limit(
     assert len(set(started)) == workers
 
 
+def _threads(task):
+    """A task that reports the threads of the BLAS, OpenMP and MKL of the
+    process that runs it, MKL loaded now (after the limit) as by PARDISO's
+    first solve."""
+    import threadpoolctl
+
+    if task == "mkl":
+        from nt_toolbox import solve
+
+        solve._pardiso_solver(11)
+    return {i["internal_api"]: i["num_threads"] for i in threadpoolctl.threadpool_info()}
+
+
+@pytest.mark.parametrize("task", ["blas", "mkl"])
+def test_pool_workers_share_the_cores_among_their_threads(monkeypatch, task):
+    """jobs workers on c cores: c // jobs threads each (at least 1), for the
+    libraries loaded before the limit and for those loaded after it."""
+    threadpoolctl = pytest.importorskip("threadpoolctl")
+    if task == "mkl":
+        pytest.importorskip("pypardiso")
+    default = {i["internal_api"]: i["num_threads"] for i in threadpoolctl.threadpool_info()}
+    assert default and max(default.values()) > 1 or os.cpu_count() == 1
+    found = []
+    for cores, jobs, expected in [(2, 2, 1), (4, 2, 2), (2, 3, 1)]:
+        monkeypatch.setattr(batch, "_cores", lambda cores=cores: cores)
+        records = []
+        batch._run_pool([task] * jobs, _threads, lambda t, r: records.append(r), jobs,
+                        method="harmonic")
+        assert len(records) == jobs
+        for threads in records:
+            assert "openblas" in threads and set(threads.values()) == {min(expected, max(
+                default.values()))}, (cores, jobs, threads)
+        found.append(records[0])
+    assert task != "mkl" or all("mkl" in f for f in found)
+
+
+def test_dask_workers_run_one_thread_each(cluster):
+    """What the docs say of Dask: its nanny starts each worker with
+    OMP/OPENBLAS/MKL_NUM_THREADS=1 (``distributed.nanny.pre-spawn-environ``)."""
+    pytest.importorskip("threadpoolctl")
+    from dask.distributed import Client
+
+    with Client(cluster) as client:
+        found = client.submit(_threads, "mkl" if _has("pypardiso") else "blas", pure=False)
+        assert set(found.result().values()) == {1}
+
+
+def _has(module):
+    import importlib.util
+
+    return importlib.util.find_spec(module) is not None
+
+
 def test_progress_bar_on_a_terminal(tmp_path):
     pytest.importorskip("tqdm")
 
