@@ -303,6 +303,78 @@ def test_a_killed_worker_is_an_error_row(tmp_path):
     assert [r["status"] for r in rows].count("ok") == 2
 
 
+def _idle(client, timeout=120):
+    """Wait until the cluster runs nothing (a task cancelled while it ran
+    goes on to its end on its worker) and has its two workers."""
+    deadline = time.monotonic() + timeout
+    while any(client.processing().values()) or len(client.nthreads()) < 2:
+        assert time.monotonic() < deadline, "the cluster did not settle"
+        time.sleep(0.1)
+
+
+def test_ctrl_c_on_the_dask_path_and_the_next_run_resumes(tmp_path, cluster):
+    from dask.distributed import Client
+
+    src, out = _many(tmp_path, 10), tmp_path / "out"
+    argv = [str(src), "-o", str(out), "--scheduler", cluster.scheduler_address]
+    proc = subprocess.Popen([sys.executable, "-m", "nt_toolbox", *argv], env=_env(),
+                            stderr=subprocess.PIPE, text=True)
+    _wait_for(lambda: len(list((out / ".nt-param").glob("*.json"))) >= 2, proc)
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130, err
+    assert err.splitlines()[-1] == "nt-param: interrupted; the same command resumes"
+    rows = summary(out)
+    assert len(rows) == 10 and {r["status"] for r in rows} <= {"ok", "error"}
+    assert all(r["message"] == batch._INTERRUPTED for r in rows if r["status"] == "error")
+    with Client(cluster) as client:
+        _idle(client)
+    # every mesh has its 5 files and their manifest, or nothing: never a part
+    done = []
+    for r in rows:
+        mine = {k for k in outputs(out) if k.startswith(r["output"] + ".")
+                or k.startswith(r["output"] + "_")}
+        manifest = (out / ".nt-param" / f"{r['output']}.json").exists()
+        assert len(mine) == (5 if manifest else 0), (r, mine)
+        if manifest:
+            done.append(r["output"])
+    assert 2 <= len(done) < 10 and {r["output"] for r in rows if r["status"] == "ok"} <= set(done)
+    assert not list(out.rglob("*.tmp"))
+    code, err = run([*argv, "-q"])
+    assert code == 0, err
+    rows = summary(out)
+    assert [r["output"] for r in rows if r["status"] == "skipped"] == done
+    assert {r["status"] for r in rows} <= {"ok", "skipped"}
+
+
+def test_a_killed_dask_worker_does_not_stop_the_batch(tmp_path, cluster):
+    """Dask gives the mesh of a worker that dies to another (its nanny starts
+    a new one): the batch goes on, every mesh done once, the same files."""
+    psutil = pytest.importorskip("psutil")
+    from dask.distributed import Client
+
+    src, out = _many(tmp_path, 6), tmp_path / "out"
+    argv = [str(src), "-o", str(out), "-q", "--scheduler", cluster.scheduler_address]
+    with Client(cluster) as client:
+        _idle(client)
+        pids = client.run(os.getpid)
+        proc = subprocess.Popen([sys.executable, "-m", "nt_toolbox", *argv], env=_env(),
+                                stderr=subprocess.PIPE, text=True)
+        busy = []
+        _wait_for(lambda: busy.extend(a for a, keys in client.processing().items()
+                                      if keys and a in pids) or busy, proc)
+        psutil.Process(pids[busy[0]]).kill()
+        _, err = proc.communicate(timeout=180)
+        assert proc.returncode == 0, err
+        rows = summary(out)
+        assert [r["status"] for r in rows] == ["ok"] * 6
+        _idle(client)
+    for r in rows:  # the same files as a run on this machine
+        code, _, obj = single_run(tmp_path, src / f"{r['output']}.off", r["output"])
+        assert code == 0 and (out / f"{r['output']}.obj").read_bytes() == obj
+    assert not list(out.rglob("*.tmp"))
+
+
 @pytest.mark.parametrize("recycle_mb, workers", [(batch.RECYCLE_MB, 2), (0, 4)])
 def test_workers_do_one_mesh_at_a_time_and_are_replaced_past_the_memory_limit(
         tmp_path, monkeypatch, recycle_mb, workers):
