@@ -24,8 +24,10 @@ package once, each do one mesh at a time. A worker whose peak resident
 memory has passed :data:`RECYCLE_MB` ends after its mesh, and a new one
 takes its place, so the memory of a large mesh goes back to the system
 before the next one starts; a worker that dies (killed, out of memory)
-makes one error row rather than stopping the batch. ``jobs=1`` runs the
-meshes one after the other in the calling process.
+makes one error row rather than stopping the batch. Each worker's BLAS and
+solver threads are limited to its share of the cores (cores // jobs, at
+least one). ``jobs=1`` runs the meshes one after the other in the calling
+process.
 """
 
 import argparse
@@ -59,6 +61,8 @@ SUMMARY = "summary.csv"
 SCHEDULER_TIMEOUT = 5.0  # seconds to reach a Dask scheduler before failing
 STOP_GRACE = 10.0  # seconds a process gets to clean up after an interrupt
 RECYCLE_MB = 1024  # a pool process whose peak memory passed this ends after its mesh
+# what the thread pools of BLAS, OpenMP and MKL read when they are loaded
+_THREAD_VARIABLES = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
 
 # argparse destinations that are not options of one mesh
 _NOT_OPTIONS = {"mesh", "output", "jobs", "scheduler", "force", "quiet"}
@@ -135,7 +139,7 @@ class _Task:
 
     index: int  # its place among the inputs
     input: str  # as given (BatchRecord.input)
-    spec: str  # what cli._load_mesh reads: a path or a dataset name
+    spec: str  # what cli._load_mesh reads: the input, absolute for a Dask worker
     folder: str  # the folder of its files: OUTDIR or a subfolder
     stem: str  # NAME of its files
     output: str  # folder / stem relative to OUTDIR (BatchRecord.output)
@@ -183,13 +187,21 @@ def _namespace(options):
         else:
             argv.append(f"{flag}={os.fspath(value) if isinstance(value, os.PathLike) else value}")
     args = parser.parse_args(argv)
-    try:
+    with _refused():
         cli._resolve(args)
+    return args
+
+
+@contextlib.contextmanager
+def _refused():
+    """A check made before any work fails as options that cannot run (an
+    OptionError, exit status 2), whatever CLIError it raised."""
+    try:
+        yield
     except cli.OptionError:
         raise
     except cli.CLIError as exc:
         raise cli.OptionError(str(exc)) from None
-    return args
 
 
 def _options_digest(base):
@@ -259,8 +271,8 @@ def _stem(name):
 
 
 def _sources(inputs, outdir):
-    """``[(input, spec, subfolder, stem, is_file)]``: every mesh of the
-    inputs, a file given twice (or also through its folder) once."""
+    """``[(input, subfolder, stem, is_file)]``: every mesh of the inputs, a
+    file given twice (or also through its folder) once."""
     from .datasets import dataset_names
 
     datasets = dataset_names()["meshes"]
@@ -275,7 +287,7 @@ def _sources(inputs, outdir):
         elif path.is_file():
             items = [(spec, ".", path.stem)]
         elif spec in datasets:
-            sources.append((spec, spec, ".", _stem(spec), False))
+            sources.append((spec, ".", _stem(spec), False))
             continue
         elif path.suffix.lower() in MESH_SUFFIXES or os.sep in spec or (
                 os.altsep and os.altsep in spec):
@@ -287,7 +299,7 @@ def _sources(inputs, outdir):
             key = os.path.realpath(name)
             if key not in seen:
                 seen.add(key)
-                sources.append((name, name, sub, _stem(stem), True))
+                sources.append((name, sub, _stem(stem), True))
     return sources
 
 
@@ -296,7 +308,7 @@ def _tasks(sources, outdir, name):
     folder's mesh or in another case, gets ``-2``, ``-3``, ... in input order."""
     outdir = Path(outdir)
     taken, tasks = set(), []
-    for index, (given, spec, sub, stem, is_file) in enumerate(sources):
+    for index, (given, sub, stem, is_file) in enumerate(sources):
         stem = name or stem
         candidate, k = stem, 1
         while (sub, candidate.casefold()) in taken:
@@ -304,7 +316,7 @@ def _tasks(sources, outdir, name):
             candidate = f"{stem}-{k}"
         taken.add((sub, candidate.casefold()))
         output = candidate if sub == "." else f"{sub}/{candidate}"
-        tasks.append(_Task(index=index, input=given, spec=spec, folder=str(outdir / sub),
+        tasks.append(_Task(index=index, input=given, spec=given, folder=str(outdir / sub),
                            stem=candidate, output=output, is_file=is_file,
                            manifest=str(outdir / MANIFESTS / f"{output}.json")))
     return tasks
@@ -379,37 +391,35 @@ def _process(task, base, digest, progress=None):
     a failure is an error record (an interrupt is not caught)."""
     start = time.perf_counter()
     args = argparse.Namespace(**base, mesh=task.spec, output=task.folder, name=task.stem)
-    progress = progress or cli._Progress(True, None)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         try:
             with cli._downloads_unlogged():
-                report = cli._run(args, progress)
-                lines = _warning_lines(caught)
-                measures = report.get("distortion") or {}  # none for a closed remesh
-                record = BatchRecord(
-                    input=task.input, output=task.output, status="ok",
-                    seconds=time.perf_counter() - start, vertices=report["vertices"],
-                    faces=report["faces"], method=base["method"],
-                    flipped=measures.get("flipped"),
-                    conformal_mean=measures.get("conformal", {}).get("mean"),
-                    message="; ".join(lines), warnings=tuple(lines),
-                    files=dict(report["files"]))
-                _write_manifest(task, digest, record)
-                return record
+                report = cli._run(args, progress or cli._Progress(True, None))
         except Exception as exc:
-            lines = _warning_lines(caught)
             return BatchRecord(input=task.input, output=task.output, status="error",
                                seconds=time.perf_counter() - start, method=base["method"],
-                               message=cli._error_message(exc), warnings=tuple(lines))
+                               message=cli._error_message(exc),
+                               warnings=_warning_lines(caught))
+    lines = _warning_lines(caught)
+    measures = report.get("distortion") or {}  # none for a closed remesh
+    record = BatchRecord(input=task.input, output=task.output, status="ok",
+                         seconds=time.perf_counter() - start, vertices=report["vertices"],
+                         faces=report["faces"], method=base["method"],
+                         flipped=measures.get("flipped"),
+                         conformal_mean=measures.get("conformal", {}).get("mean"),
+                         message="; ".join(lines), warnings=lines, files=dict(report["files"]))
+    try:
+        _write_manifest(task, digest, record)
+    except OSError as exc:  # the outputs are written, and done again next time
+        return dataclasses.replace(record, status="error", message=cli._error_message(exc))
+    return record
 
 
 def _warning_lines(caught):
-    lines = []
-    for w in caught:
-        text = str(w.message).strip().splitlines()
-        lines.append(text[0] if text else w.category.__name__)
-    return lines
+    """The first line of each warning caught, as a tuple."""
+    return tuple((str(w.message).strip().splitlines() or [w.category.__name__])[0]
+                 for w in caught)
 
 
 # --------------------------------------------------------------------------
@@ -482,10 +492,6 @@ def _child(conn, cwd, work, threads, recycle_mb):
         conn.close()
 
 
-#: the variables that the thread pools of BLAS, OpenMP and MKL read when loaded
-THREAD_VARIABLES = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
-
-
 def _limit_threads(threads):
     """At most ``threads`` threads in the BLAS, OpenMP and MKL of this
     process: those loaded already (NumPy's and SciPy's, by the forkserver)
@@ -493,7 +499,7 @@ def _limit_threads(threads):
     solves) through the variables they read then."""
     import threadpoolctl
 
-    for name in THREAD_VARIABLES:
+    for name in _THREAD_VARIABLES:
         os.environ[name] = str(threads)
     threadpoolctl.threadpool_limits(limits=threads)
 
@@ -774,19 +780,15 @@ def _plan(inputs, outdir, options):
     tasks, checked before anything is read or written."""
     args = _namespace(options)
     base = {k: v for k, v in vars(args).items() if k not in _NOT_OPTIONS}
-    try:
+    with _refused():
         cli._check_name(base["name"])
         cli._check_outdir(outdir)
-    except cli.CLIError as exc:
-        raise cli.OptionError(str(exc)) from None
     sources = _sources(inputs, outdir)
     if base["name"] is not None and len(sources) > 1:
         raise cli.OptionError(f"--name applies to a single MESH; got {len(sources)} meshes")
     tasks = _tasks(sources, outdir, base.pop("name"))
-    try:
+    with _refused():
         _check_tasks(tasks, base)
-    except cli.CLIError as exc:
-        raise cli.OptionError(str(exc)) from None
     cli._load_texture(base["texture"])  # a bad texture fails every mesh: say it once, now
     return base, tasks
 
