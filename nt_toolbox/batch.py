@@ -148,8 +148,8 @@ class _Task:
     input_sha256: str | None = None
 
     def absolute(self):
-        """The same task with absolute paths, for a process that may run in
-        another working directory (a forkserver's child, a Dask worker)."""
+        """The same task with absolute paths, for a Dask worker (which runs in
+        a working directory of its own)."""
         spec = os.path.abspath(self.spec) if self.is_file else self.spec
         return dataclasses.replace(self, spec=spec, folder=os.path.abspath(self.folder),
                                    manifest=os.path.abspath(self.manifest))
@@ -658,23 +658,21 @@ def _run_dask(tasks, base, digest, done, client):
     worker of several threads, whose memory they would share)."""
     from dask.distributed import as_completed
 
-    tasks = [t.absolute() for t in tasks]
     base = dict(base, texture=_absolute_texture(base["texture"]))
-    pending, futures = list(reversed(tasks)), {}
-    if not pending:
-        return
+    pending, futures = [t.absolute() for t in reversed(tasks)], {}
+    finished = as_completed(loop=client.loop)
 
     def submit():
-        task = pending.pop()
-        future = client.submit(_process, task, base, digest, pure=False,
-                               key=f"nt-param-{task.index}-{os.urandom(4).hex()}")
-        futures[future] = task
-        return future
+        """As many meshes running as there are workers (they may come and go)."""
+        while pending and len(futures) < max(1, len(client.nthreads())):
+            task = pending.pop()
+            future = client.submit(_process, task, base, digest, pure=False,
+                                   key=f"nt-param-{task.index}-{os.urandom(4).hex()}")
+            futures[future] = task
+            finished.add(future)
 
-    workers = max(1, len(client.nthreads()))
-    finished = as_completed([submit() for _ in range(min(len(pending), workers))],
-                            loop=client.loop)
     try:
+        submit()
         for future in finished:
             task = futures.pop(future)
             try:
@@ -684,9 +682,7 @@ def _run_dask(tasks, base, digest, done, client):
                                      method=base["method"],
                                      message=f"on the Dask cluster: {cli._error_message(exc)}")
             done(task, record)
-            workers = max(1, len(client.nthreads()))  # (workers may come and go)
-            while pending and len(futures) < workers:
-                finished.add(submit())
+            submit()
     except BaseException:
         # what runs goes on to its end on the workers, and writes complete files
         client.cancel(list(futures))
@@ -702,13 +698,10 @@ class _Reporter:
         self.stream, self.total, self.single = stream, total, single
         self.count, self.bar = 0, None
         if stream is not None and not single and _isatty(stream):
-            try:
-                from tqdm import tqdm
-            except ImportError:  # plain lines, then
-                tqdm = None
-            if tqdm is not None:
-                self.bar = tqdm(total=total, file=stream, unit="mesh", desc=cli.PROG,
-                                dynamic_ncols=True)
+            from tqdm import tqdm
+
+            self.bar = tqdm(total=total, file=stream, unit="mesh", desc=cli.PROG,
+                            dynamic_ncols=True)
 
     def steps(self):
         """The step lines of one mesh run here (silent but for a single mesh)."""
