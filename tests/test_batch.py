@@ -406,9 +406,10 @@ def _threads(task):
     import threadpoolctl
 
     if task == "mkl":
-        from nt_toolbox import solve
+        import pypardiso
+        import scipy.sparse
 
-        solve._pardiso_solver(11)
+        pypardiso.spsolve(scipy.sparse.eye(3, format="csr") * 2.0, np.ones(3))
     return {i["internal_api"]: i["num_threads"] for i in threadpoolctl.threadpool_info()}
 
 
