@@ -24,14 +24,17 @@ package once, each do one mesh at a time. A worker whose peak resident
 memory has passed :data:`RECYCLE_MB` ends after its mesh, and a new one
 takes its place, so the memory of a large mesh goes back to the system
 before the next one starts; a worker that dies (killed, out of memory)
-makes one error row rather than stopping the batch. ``jobs=1`` runs the
-meshes one after the other in the calling process.
+makes one error row rather than stopping the batch. Each worker's BLAS and
+solver threads are limited to its share of the cores (cores // jobs, at
+least one). ``jobs=1`` runs the meshes one after the other in the calling
+process.
 """
 
 import argparse
 import contextlib
 import csv
 import dataclasses
+import functools
 import hashlib
 import io
 import json
@@ -58,6 +61,8 @@ SUMMARY = "summary.csv"
 SCHEDULER_TIMEOUT = 5.0  # seconds to reach a Dask scheduler before failing
 STOP_GRACE = 10.0  # seconds a process gets to clean up after an interrupt
 RECYCLE_MB = 1024  # a pool process whose peak memory passed this ends after its mesh
+# what the thread pools of BLAS, OpenMP and MKL read when they are loaded
+_THREAD_VARIABLES = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
 
 # argparse destinations that are not options of one mesh
 _NOT_OPTIONS = {"mesh", "output", "jobs", "scheduler", "force", "quiet"}
@@ -134,7 +139,7 @@ class _Task:
 
     index: int  # its place among the inputs
     input: str  # as given (BatchRecord.input)
-    spec: str  # what cli._load_mesh reads: a path or a dataset name
+    spec: str  # what cli._load_mesh reads: the input, absolute for a Dask worker
     folder: str  # the folder of its files: OUTDIR or a subfolder
     stem: str  # NAME of its files
     output: str  # folder / stem relative to OUTDIR (BatchRecord.output)
@@ -143,8 +148,8 @@ class _Task:
     input_sha256: str | None = None
 
     def absolute(self):
-        """The same task with absolute paths, for a process that may run in
-        another working directory (a forkserver's child, a Dask worker)."""
+        """The same task with absolute paths, for a Dask worker (which runs in
+        a working directory of its own)."""
         spec = os.path.abspath(self.spec) if self.is_file else self.spec
         return dataclasses.replace(self, spec=spec, folder=os.path.abspath(self.folder),
                                    manifest=os.path.abspath(self.manifest))
@@ -182,13 +187,21 @@ def _namespace(options):
         else:
             argv.append(f"{flag}={os.fspath(value) if isinstance(value, os.PathLike) else value}")
     args = parser.parse_args(argv)
-    try:
+    with _refused():
         cli._resolve(args)
+    return args
+
+
+@contextlib.contextmanager
+def _refused():
+    """A check made before any work fails as options that cannot run (an
+    OptionError, exit status 2), whatever CLIError it raised."""
+    try:
+        yield
     except cli.OptionError:
         raise
     except cli.CLIError as exc:
         raise cli.OptionError(str(exc)) from None
-    return args
 
 
 def _options_digest(base):
@@ -258,8 +271,8 @@ def _stem(name):
 
 
 def _sources(inputs, outdir):
-    """``[(input, spec, subfolder, stem, is_file)]``: every mesh of the
-    inputs, a file given twice (or also through its folder) once."""
+    """``[(input, subfolder, stem, is_file)]``: every mesh of the inputs, a
+    file given twice (or also through its folder) once."""
     from .datasets import dataset_names
 
     datasets = dataset_names()["meshes"]
@@ -274,7 +287,7 @@ def _sources(inputs, outdir):
         elif path.is_file():
             items = [(spec, ".", path.stem)]
         elif spec in datasets:
-            sources.append((spec, spec, ".", _stem(spec), False))
+            sources.append((spec, ".", _stem(spec), False))
             continue
         elif path.suffix.lower() in MESH_SUFFIXES or os.sep in spec or (
                 os.altsep and os.altsep in spec):
@@ -286,7 +299,7 @@ def _sources(inputs, outdir):
             key = os.path.realpath(name)
             if key not in seen:
                 seen.add(key)
-                sources.append((name, name, sub, _stem(stem), True))
+                sources.append((name, sub, _stem(stem), True))
     return sources
 
 
@@ -295,7 +308,7 @@ def _tasks(sources, outdir, name):
     folder's mesh or in another case, gets ``-2``, ``-3``, ... in input order."""
     outdir = Path(outdir)
     taken, tasks = set(), []
-    for index, (given, spec, sub, stem, is_file) in enumerate(sources):
+    for index, (given, sub, stem, is_file) in enumerate(sources):
         stem = name or stem
         candidate, k = stem, 1
         while (sub, candidate.casefold()) in taken:
@@ -303,7 +316,7 @@ def _tasks(sources, outdir, name):
             candidate = f"{stem}-{k}"
         taken.add((sub, candidate.casefold()))
         output = candidate if sub == "." else f"{sub}/{candidate}"
-        tasks.append(_Task(index=index, input=given, spec=spec, folder=str(outdir / sub),
+        tasks.append(_Task(index=index, input=given, spec=given, folder=str(outdir / sub),
                            stem=candidate, output=output, is_file=is_file,
                            manifest=str(outdir / MANIFESTS / f"{output}.json")))
     return tasks
@@ -378,37 +391,35 @@ def _process(task, base, digest, progress=None):
     a failure is an error record (an interrupt is not caught)."""
     start = time.perf_counter()
     args = argparse.Namespace(**base, mesh=task.spec, output=task.folder, name=task.stem)
-    progress = progress or cli._Progress(True, None)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         try:
             with cli._downloads_unlogged():
-                report = cli._run(args, progress)
-                lines = _warning_lines(caught)
-                measures = report.get("distortion") or {}  # none for a closed remesh
-                record = BatchRecord(
-                    input=task.input, output=task.output, status="ok",
-                    seconds=time.perf_counter() - start, vertices=report["vertices"],
-                    faces=report["faces"], method=base["method"],
-                    flipped=measures.get("flipped"),
-                    conformal_mean=measures.get("conformal", {}).get("mean"),
-                    message="; ".join(lines), warnings=tuple(lines),
-                    files=dict(report["files"]))
-                _write_manifest(task, digest, record)
-                return record
+                report = cli._run(args, progress or cli._Progress(True, None))
         except Exception as exc:
-            lines = _warning_lines(caught)
             return BatchRecord(input=task.input, output=task.output, status="error",
                                seconds=time.perf_counter() - start, method=base["method"],
-                               message=cli._error_message(exc), warnings=tuple(lines))
+                               message=cli._error_message(exc),
+                               warnings=_warning_lines(caught))
+    lines = _warning_lines(caught)
+    measures = report.get("distortion") or {}  # none for a closed remesh
+    record = BatchRecord(input=task.input, output=task.output, status="ok",
+                         seconds=time.perf_counter() - start, vertices=report["vertices"],
+                         faces=report["faces"], method=base["method"],
+                         flipped=measures.get("flipped"),
+                         conformal_mean=measures.get("conformal", {}).get("mean"),
+                         message="; ".join(lines), warnings=lines, files=dict(report["files"]))
+    try:
+        _write_manifest(task, digest, record)
+    except OSError as exc:  # the outputs are written, and done again next time
+        return dataclasses.replace(record, status="error", message=cli._error_message(exc))
+    return record
 
 
 def _warning_lines(caught):
-    lines = []
-    for w in caught:
-        text = str(w.message).strip().splitlines()
-        lines.append(text[0] if text else w.category.__name__)
-    return lines
+    """The first line of each warning caught, as a tuple."""
+    return tuple((str(w.message).strip().splitlines() or [w.category.__name__])[0]
+                 for w in caught)
 
 
 # --------------------------------------------------------------------------
@@ -448,23 +459,28 @@ def _peak_mb():
     return peak / (2**20 if sys.platform == "darwin" else 2**10)
 
 
-def _child(conn, cwd, base, digest, recycle_mb):
-    """A pool process: meshes one at a time, each record sent back, until
-    told to stop or until its peak memory passes ``recycle_mb`` (then it
-    ends after its mesh, and gives the memory back to the system).
+def _child(conn, cwd, work, threads, recycle_mb):
+    """A pool process: ``work(task)`` for one mesh at a time, each record
+    sent back, until told to stop or until its peak memory passes
+    ``recycle_mb`` (then it ends after its mesh, and gives the memory back
+    to the system).
 
-    It works in the caller's folder (the forkserver's may differ), so that
-    the paths, and the messages that name them, are those given. Ctrl-C on
-    a terminal reaches every process of the group; only the parent acts on
-    it, and stops the workers with SIGTERM, which unwinds the mesh being
-    done (temporary files removed, renames undone) as an interrupt would.
+    Its BLAS, OpenMP and MKL (PARDISO) run ``threads`` threads, so that
+    ``jobs`` processes of a large solve share the cores rather than each
+    taking them all. It works in the caller's folder (the forkserver's may
+    differ), so that the paths, and the messages that name them, are those
+    given. Ctrl-C on a terminal reaches every process of the group; only
+    the parent acts on it, and stops the workers with SIGTERM, which
+    unwinds the mesh being done (temporary files removed, renames undone)
+    as an interrupt would.
     """
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, _terminated)
     try:
+        _limit_threads(threads)
         os.chdir(cwd)
         while (task := conn.recv()) is not None:
-            record = _process(task, base, digest)
+            record = work(task)
             peak = _peak_mb()
             retire = peak is None or peak > recycle_mb
             conn.send((record, retire))
@@ -476,6 +492,18 @@ def _child(conn, cwd, base, digest, recycle_mb):
         conn.close()
 
 
+def _limit_threads(threads):
+    """At most ``threads`` threads in the BLAS, OpenMP and MKL of this
+    process: those loaded already (NumPy's and SciPy's, by the forkserver)
+    through threadpoolctl, those loaded later (MKL, when PARDISO first
+    solves) through the variables they read then."""
+    import threadpoolctl
+
+    for name in _THREAD_VARIABLES:
+        os.environ[name] = str(threads)
+    threadpoolctl.threadpool_limits(limits=threads)
+
+
 def _terminated(signum, frame):
     signal.signal(signal.SIGTERM, signal.SIG_IGN)  # the clean-up must not be cut short
     raise KeyboardInterrupt
@@ -484,13 +512,13 @@ def _terminated(signum, frame):
 class _Worker:
     """A pool process and the mesh it is doing (``task``, None when idle)."""
 
-    def __init__(self, ctx, base, digest):
+    def __init__(self, ctx, work, threads, method):
         self.conn, theirs = ctx.Pipe()
         self.process = ctx.Process(target=_child, daemon=True,
-                                   args=(theirs, os.getcwd(), base, digest, RECYCLE_MB))
+                                   args=(theirs, os.getcwd(), work, threads, RECYCLE_MB))
         self.process.start()
         theirs.close()
-        self.task, self.closed, self.method = None, False, base["method"]
+        self.task, self.closed, self.method = None, False, method
 
     def give(self, task):
         self.task = task
@@ -530,11 +558,15 @@ class _Worker:
         self.closed = True
 
 
-def _run_pool(tasks, base, digest, done, jobs):
-    """``jobs`` worker processes, fed one mesh at a time."""
+def _run_pool(tasks, work, done, jobs, *, method):
+    """``jobs`` worker processes, fed one mesh at a time, each with its
+    share of the cores for its BLAS and solver threads (at least one);
+    ``work(task)`` makes a task's record, and a process that dies makes an
+    error record of ``method``."""
     from multiprocessing.connection import wait
 
     ctx = _context()
+    threads = max(1, _cores() // jobs)
     pending, workers = list(reversed(tasks)), []
     try:
         while pending or workers:
@@ -545,7 +577,7 @@ def _run_pool(tasks, base, digest, done, jobs):
                     w.stop()
                     workers.remove(w)
             while pending and len(workers) < jobs:
-                workers.append(_Worker(ctx, base, digest))
+                workers.append(_Worker(ctx, work, threads, method))
                 workers[-1].give(pending.pop())
             if not workers:
                 break
@@ -626,23 +658,21 @@ def _run_dask(tasks, base, digest, done, client):
     worker of several threads, whose memory they would share)."""
     from dask.distributed import as_completed
 
-    tasks = [t.absolute() for t in tasks]
     base = dict(base, texture=_absolute_texture(base["texture"]))
-    pending, futures = list(reversed(tasks)), {}
-    if not pending:
-        return
+    pending, futures = [t.absolute() for t in reversed(tasks)], {}
+    finished = as_completed(loop=client.loop)
 
     def submit():
-        task = pending.pop()
-        future = client.submit(_process, task, base, digest, pure=False,
-                               key=f"nt-param-{task.index}-{os.urandom(4).hex()}")
-        futures[future] = task
-        return future
+        """As many meshes running as there are workers (they may come and go)."""
+        while pending and len(futures) < max(1, len(client.nthreads())):
+            task = pending.pop()
+            future = client.submit(_process, task, base, digest, pure=False,
+                                   key=f"nt-param-{task.index}-{os.urandom(4).hex()}")
+            futures[future] = task
+            finished.add(future)
 
-    workers = max(1, len(client.nthreads()))
-    finished = as_completed([submit() for _ in range(min(len(pending), workers))],
-                            loop=client.loop)
     try:
+        submit()
         for future in finished:
             task = futures.pop(future)
             try:
@@ -652,9 +682,7 @@ def _run_dask(tasks, base, digest, done, client):
                                      method=base["method"],
                                      message=f"on the Dask cluster: {cli._error_message(exc)}")
             done(task, record)
-            workers = max(1, len(client.nthreads()))  # (workers may come and go)
-            while pending and len(futures) < workers:
-                finished.add(submit())
+            submit()
     except BaseException:
         # what runs goes on to its end on the workers, and writes complete files
         client.cancel(list(futures))
@@ -670,13 +698,10 @@ class _Reporter:
         self.stream, self.total, self.single = stream, total, single
         self.count, self.bar = 0, None
         if stream is not None and not single and _isatty(stream):
-            try:
-                from tqdm import tqdm
-            except ImportError:  # plain lines, then
-                tqdm = None
-            if tqdm is not None:
-                self.bar = tqdm(total=total, file=stream, unit="mesh", desc=cli.PROG,
-                                dynamic_ncols=True)
+            from tqdm import tqdm
+
+            self.bar = tqdm(total=total, file=stream, unit="mesh", desc=cli.PROG,
+                            dynamic_ncols=True)
 
     def steps(self):
         """The step lines of one mesh run here (silent but for a single mesh)."""
@@ -748,19 +773,15 @@ def _plan(inputs, outdir, options):
     tasks, checked before anything is read or written."""
     args = _namespace(options)
     base = {k: v for k, v in vars(args).items() if k not in _NOT_OPTIONS}
-    try:
+    with _refused():
         cli._check_name(base["name"])
         cli._check_outdir(outdir)
-    except cli.CLIError as exc:
-        raise cli.OptionError(str(exc)) from None
     sources = _sources(inputs, outdir)
     if base["name"] is not None and len(sources) > 1:
         raise cli.OptionError(f"--name applies to a single MESH; got {len(sources)} meshes")
     tasks = _tasks(sources, outdir, base.pop("name"))
-    try:
+    with _refused():
         _check_tasks(tasks, base)
-    except cli.CLIError as exc:
-        raise cli.OptionError(str(exc)) from None
     cli._load_texture(base["texture"])  # a bad texture fails every mesh: say it once, now
     return base, tasks
 
@@ -916,7 +937,8 @@ def _execute(tasks, base, outdir, *, jobs, client, force, stream, started):
         elif jobs == 1:
             _run_here(todo, base, digest, done, reporter.steps)
         else:
-            _run_pool(todo, base, digest, done, jobs)
+            work = functools.partial(_process, base=base, digest=digest)
+            _run_pool(todo, work, done, jobs, method=base["method"])
     except KeyboardInterrupt:
         interrupted = True
     except Exception as exc:  # the pool or the cluster itself failed
