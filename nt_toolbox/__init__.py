@@ -8,9 +8,10 @@ int64 0-based triangles, ``B`` an int array of boundary vertices, ``Z`` and
     -> map_to_circle / map_to_square -> harmonic_map -> distortion
     -> plotting, texture
 
-Plotting (:mod:`nt_toolbox.plotting`) and the slider (:mod:`nt_toolbox.widgets`)
-are re-exported here lazily, so that importing the package imports neither
-matplotlib nor ipywidgets.
+Plotting (:mod:`nt_toolbox.plotting`), the slider (:mod:`nt_toolbox.widgets`)
+and the WebGL view (:func:`view3d`, module :mod:`nt_toolbox.view3d`) are
+re-exported here lazily, so that importing the package imports neither
+matplotlib nor ipywidgets nor anywidget.
 """
 
 from .boundary import map_to_circle, map_to_polygon, map_to_square
@@ -45,6 +46,8 @@ from .weights import intrinsic_delaunay_cotangent_weights, mean_value_weights, u
 __version__ = "0.1.0"
 
 _WIDGETS = {"ShiftExplorer", "shift_explorer", "eye_angle"}
+
+_VIEW3D = {"view3d", "View3D", "StillPictureWarning"}
 
 _PLOTTING = {
     "TOUR_VIEW",
@@ -115,6 +118,7 @@ __all__ = [
     "vertex_normals",
     *sorted(_PLOTTING),
     *sorted(_WIDGETS),
+    *sorted(_VIEW3D),
 ]
 
 
@@ -127,8 +131,16 @@ def __getattr__(name):
         from . import widgets
 
         return getattr(widgets, name)
+    if name in _VIEW3D:
+        import importlib
+
+        module = importlib.import_module(".view3d", __name__)
+        # importing the submodule bound the package's "view3d" to the module;
+        # nt.view3d is the function (the module stays in sys.modules)
+        globals()["view3d"] = module.view3d
+        return getattr(module, name)
     raise AttributeError(f"module 'nt_toolbox' has no attribute {name!r}")
 
 
 def __dir__():
-    return sorted(set(globals()) | _PLOTTING | _WIDGETS)
+    return sorted(set(globals()) | _PLOTTING | _WIDGETS | _VIEW3D)
