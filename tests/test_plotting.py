@@ -1,9 +1,13 @@
 """Figures: each function draws on the axes it is given and returns what it drew."""
 
+import importlib
+
 import matplotlib
 import matplotlib.pyplot as plt
 import numpy as np
 import pytest
+from matplotlib import colormaps
+from matplotlib.colors import Normalize, to_rgba
 
 import nt_toolbox as nt
 from conftest import grid_mesh
@@ -332,3 +336,43 @@ def test_2d_frames_ignore_vertices_in_no_face():
     nt.plot_parameterization(UV, F, ax=ax)
     assert ax.get_xlim()[1] < 2
     plt.close("all")
+
+
+# Style options checked for their effect, not only for bad values (from a
+# mutation audit).
+
+
+def test_plot_mesh_colours_faces_with_the_given_colormap():
+    V, F = grid_mesh(4)
+    vals = np.arange(len(F), dtype=float)
+    for cmap in ("magma", colormaps["magma"]):
+        poly = nt.plot_mesh(V, F, face_values=vals, cmap=cmap, shading=False)
+        expected = colormaps["magma"](Normalize(vals.min(), vals.max())(vals))[:, :3]
+        got = poly.get_facecolor()[:, :3]  # (the 3D collection may reorder its faces by depth)
+        np.testing.assert_allclose(got[np.lexsort(got.T)], expected[np.lexsort(expected.T)],
+                                   atol=1e-12)
+        plt.close("all")
+
+
+def test_histogram_draws_each_map_in_its_colour():
+    V, F = grid_mesh(4)
+    d = nt.distortion(V, F, V[:, :2])
+    nt.plot_distortion_histogram({"a": d, "b": d, "c": d}, colors=["red", (0, 0, 1)])
+    ax = plt.gca()
+    got = [tuple(p.get_edgecolor()) for p in ax.patches]
+    assert got == [to_rgba("red"), to_rgba((0, 0, 1)), to_rgba("red")]  # the list repeats
+
+
+def test_textured_view_has_its_own_module_and_keeps_its_names():
+    tv = importlib.import_module("nt_toolbox.textured_view")
+    plotting = importlib.import_module("nt_toolbox.plotting")
+    assert nt.TexturedView is tv.TexturedView is plotting.TexturedView
+    assert nt.TOUR_VIEW is tv.TOUR_VIEW is plotting.TOUR_VIEW
+    # NumPy only: the module imports no matplotlib
+    import subprocess
+    import sys
+
+    code = ("import sys, nt_toolbox.textured_view; "
+            "print('matplotlib' in sys.modules)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "False"
