@@ -45,7 +45,7 @@ from .weights import intrinsic_delaunay_cotangent_weights, mean_value_weights, u
 
 __version__ = "0.1.0"
 
-_WIDGETS = {"ShiftExplorer", "shift_explorer", "eye_angle"}
+_WIDGETS = {"ShiftExplorer", "shift_explorer", "eye_angle", "distortion_view", "method_view"}
 
 _VIEW3D = {"view3d", "View3D", "StillPictureWarning"}
 

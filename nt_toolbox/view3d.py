@@ -27,6 +27,7 @@ import numpy as np
 
 from ._validate import _user_stacklevel, as_faces, as_vertices, check_bool
 from .render import view_matrix
+from .textured_view import TOUR_VIEW as _TOUR_VIEW
 from .texture import _as_float_image
 
 try:  # the widget library is optional (pip install 'nt_toolbox[widgets]')
@@ -38,7 +39,6 @@ except ImportError:  # pragma: no cover - exercised by patching in the tests
 __all__ = ["view3d", "View3D", "StillPictureWarning"]
 
 _ESM = Path(__file__).with_name("static") / "view3d.js"
-_TOUR_VIEW = {"elev": 90.0, "azim": -90.0, "roll": 0.0}  # plotting.TOUR_VIEW, without matplotlib
 
 
 class StillPictureWarning(UserWarning):
@@ -385,6 +385,30 @@ if anywidget is not None:
             o = self._options
             colours = _value_colors(vals, o["cmap"], o["vmin"], o["vmax"])
             self._values_value = np.array(values, dtype=np.float64)
+            with self.hold_sync():
+                self._colors, self._color_mode = colours.tobytes(), at
+
+        def set_colors(self, rgb, *, at):
+            """Colour the vertices or faces directly (instead of :attr:`values`).
+
+            Parameters
+            ----------
+            rgb : (n, 3|4) or (m, 3|4) float array
+                Colours in [0, 1] (alpha ignored), e.g. those of
+                :func:`nt_toolbox.plot_distortion`.
+            at : {'vertex', 'face'}
+            """
+            rgb = np.asarray(rgb, dtype=np.float64)
+            if at not in ("vertex", "face"):
+                raise ValueError(f"at must be 'vertex' or 'face'; got {at!r}")
+            rows = self._mesh.n if at == "vertex" else self._mesh.m
+            if rgb.ndim != 2 or rgb.shape[0] != rows or rgb.shape[1] not in (3, 4):
+                raise ValueError(f"rgb must have shape ({rows}, 3) or ({rows}, 4) for "
+                                 f"at={at!r}; got {rgb.shape}")
+            if at == "vertex" and self._mesh.vert is not None:
+                rgb = rgb[self._mesh.vert]
+            colours = np.ascontiguousarray((np.clip(rgb[:, :3], 0, 1) * 255 + 0.5).astype(np.uint8))
+            self._values_value = None
             with self.hold_sync():
                 self._colors, self._color_mode = colours.tobytes(), at
 

@@ -1,21 +1,29 @@
-"""Interactive exploration of the boundary shift (ipywidgets).
+"""Interactive exploration of the boundary shift (ipywidgets), and selectors
+driving one 3D view (:func:`nt_toolbox.view3d`).
 
 The factorization of the interior Laplacian is done once, by a
 :class:`~nt_toolbox.HarmonicSolver`; moving the slider only builds a new
-boundary placement and re-solves, then updates the artists of one figure.
+boundary placement and re-solves, then sets the 3D view's UVs and updates the
+artists of one figure.
+
+Every box these functions return also carries a PNG of its still picture in
+its display data: a viewer without a live kernel (GitHub, nbval, the HTML
+report of ``scripts/tour.sh``) shows that picture instead of the widget's
+text representation.
 """
 
 import numbers
 
 import numpy as np
 
-from ._validate import as_faces, as_index_array, as_vertices
+from ._validate import as_faces, as_index_array, as_vertices, check_bool
 from .boundary import map_to_square
-from .plotting import TOUR_VIEW, TexturedView, plot_parameterization
+from .plotting import plot_parameterization
 from .solve import HarmonicSolver, _read_only_view
+from .textured_view import TOUR_VIEW, TexturedView
 from .topology import edges
 
-__all__ = ["ShiftExplorer", "shift_explorer", "eye_angle"]
+__all__ = ["ShiftExplorer", "shift_explorer", "eye_angle", "distortion_view", "method_view"]
 
 
 def eye_angle(UV, landmarks):
@@ -171,8 +179,7 @@ class ShiftExplorer:
         self._title()
 
     def _render(self):
-        UVt = (self.UV - self._uv_lo) / self._uv_span
-        return self._view._render(UVt, self.texture, np.float32)
+        return self._view._render(self.texture_uv(), self.texture, np.float32)
 
     def _title(self):
         name = getattr(self.placement, "__name__", "")
@@ -209,8 +216,24 @@ class ShiftExplorer:
         matplotlib Figure
             :attr:`figure`, updated.
         """
+        self._solve(shift)
+        return self._draw()
+
+    def _solve(self, shift):
         self.shift = _shift(shift, len(self.B))
         self.UV = self.solver.solve(self.placement(self.V, self.B, shift=self.shift))
+
+    def texture_uv(self):
+        """:attr:`UV` in the texture's square: the placement's frame at shift
+        0 fitted to [0, 1]^2, as the figure maps the texture.
+
+        Returns
+        -------
+        (n, 2) float array
+        """
+        return (self.UV - self._uv_lo) / self._uv_span
+
+    def _draw(self):
         self._lines.set_segments(self.UV[self._edges])
         self._first.set_data([self.UV[self.B[0], 0]], [self.UV[self.B[0], 1]])
         if self._marks is not None:
@@ -228,45 +251,39 @@ class ShiftExplorer:
         self.figure.savefig(buf, format="png")
         return buf.getvalue()
 
-    def widget(self, value=0):
-        """An ipywidgets box: an integer slider over 0..p-1 and the figure.
+    def widget(self, value=0, *, view3d=False, **view_options):
+        """An ipywidgets box: an integer slider over 0..p-1 and the figure,
+        and with ``view3d=True`` a 3D view of the textured mesh above it.
 
-        The box also carries a PNG of the figure in its display data, so that
-        a viewer without a live kernel (GitHub, an untrusted notebook) shows
-        the picture instead of the widget's text representation.
+        Each step of the slider re-solves, sets the 3D view's ``uv`` (only
+        the UVs go to the browser: the face turns with the mouse while the
+        slider moves), then redraws the figure.
 
         Parameters
         ----------
         value : int, optional
             The shift shown first, taken modulo ``p`` as in :meth:`update`.
+        view3d : bool, optional
+            Add the WebGL view of :func:`nt_toolbox.view3d`. Without
+            anywidget, a :class:`~nt_toolbox.StillPictureWarning` says so and
+            the box has the figure only.
+        **view_options
+            Options of :func:`nt_toolbox.view3d` (``height``, ``wireframe``...).
 
         Returns
         -------
         ipywidgets.VBox
+            With ``view3d=True``, its ``view`` attribute is the 3D view.
         """
         value = _shift(value, len(self.B), "value")
-        try:
-            import ipywidgets as widgets
-        except ImportError:
-            raise ImportError(
-                "ShiftExplorer.widget needs ipywidgets: pip install 'nt_toolbox[widgets]' "
-                "(or ipywidgets); update(shift), figure and png() work without it"
-            ) from None
+        view3d = check_bool(view3d, "view3d")
+        widgets = _ipywidgets("ShiftExplorer.widget", "update(shift), figure and png() work "
+                                                      "without it")
         from IPython.display import display
 
-        explorer = self
-
-        class ExplorerBox(widgets.VBox):
-            def _repr_mimebundle_(self, **kwargs):
-                data = super()._repr_mimebundle_(**kwargs)
-                if isinstance(data, tuple):  # (data, metadata)
-                    data = data[0]
-                data = dict(data or {})
-                data["image/png"] = explorer.png()
-                data["text/plain"] = (f"<shift explorer at δ = {explorer.shift}: run the "
-                                      "notebook to move the slider>")
-                return data
-
+        view = None
+        if view3d:
+            view = _make_view(self.V, self.F, self.texture_uv(), self.texture, **view_options)
         p = len(self.B)
         slider = widgets.IntSlider(value=value, min=0, max=p - 1, step=1, description="shift δ",
                                    continuous_update=True,
@@ -275,14 +292,252 @@ class ShiftExplorer:
         out = widgets.Output()
 
         def redraw(change=None):
-            self.update(slider.value)
+            self._solve(slider.value)
+            if view is not None:  # first: the 3D view does not wait for matplotlib
+                view.uv = self.texture_uv()
+            self._draw()
             with out:
                 out.clear_output(wait=True)
                 display(self.figure)
 
         slider.observe(redraw, names="value")
         redraw()
-        return ExplorerBox([slider, out])
+        children = [slider] + ([view] if view is not None else []) + [out]
+        box = _still_box(children, self.png,
+                         lambda: f"<shift explorer at δ = {self.shift}: run the notebook to "
+                                 "move the slider>")
+        box.view = view
+        return box
+
+
+def _ipywidgets(who, works_without):
+    try:
+        import ipywidgets
+    except ImportError:
+        raise ImportError(
+            f"{who} needs ipywidgets: pip install 'nt_toolbox[widgets]' "
+            f"(or ipywidgets); {works_without}"
+        ) from None
+    return ipywidgets
+
+
+def _make_view(V, F, UV=None, texture=None, **options):
+    """nt.view3d, or None after its warning when anywidget is missing."""
+    import importlib
+
+    # the module (the package's attribute "view3d" is the function)
+    module = importlib.import_module(".view3d", __package__)
+    if module.View3D is None:
+        module.view3d(V, F, UV, texture, **options)  # checks, warns; its figure not needed
+        return None
+    return module.view3d(V, F, UV, texture, **options)
+
+
+def _still_box(children, png, text):
+    """A VBox whose display data also holds ``png()`` and ``text()``."""
+    import ipywidgets as widgets
+
+    class StillBox(widgets.VBox):
+        def _repr_mimebundle_(self, **kwargs):
+            data = super()._repr_mimebundle_(**kwargs)
+            if isinstance(data, tuple):  # (data, metadata)
+                data = data[0]
+            data = dict(data or {})
+            data["image/png"] = png()
+            data["text/plain"] = text()
+            return data
+
+    return StillBox(children)
+
+
+def _fit_unit_square(UV):
+    """UV fitted into [0, 1]^2 by its bounding box, keeping its aspect ratio
+    (as :func:`nt_toolbox.plot_checkerboard` maps its checkerboard)."""
+    lo, hi = UV.min(axis=0), UV.max(axis=0)
+    span = float((hi - lo).max())
+    if not span > 0:
+        raise ValueError("UV must not put every vertex at the same point")
+    return (UV - lo) / span
+
+
+def _check_maps(maps, n, name="maps"):
+    if not isinstance(maps, dict) or not maps:
+        raise TypeError(f"{name} must be a non-empty dict {{name: UV}}; got {type(maps).__name__}")
+    out = {}
+    for key, UV in maps.items():
+        UV = as_vertices(UV, f"{name}[{key!r}]", dim=2)
+        if len(UV) != n:
+            raise ValueError(f"{name}[{key!r}] must have one row per vertex ({n}); got {len(UV)}")
+        out[str(key)] = UV
+    return out
+
+
+def method_view(V, F, maps, texture=None, *, value=None, squares=20, **view_options):
+    """One 3D view of the mesh textured through one of several maps, and a
+    selector of the map.
+
+    Parameters
+    ----------
+    V : (n, 3) float array
+    F : (m, 3) int array
+    maps : dict of str to (n, 2) float array
+        The maps (the methods), each fitted into the texture's square by its
+        bounding box, keeping its aspect ratio.
+    texture : image, optional
+        A checkerboard of ``squares`` squares per side by default.
+    value : str, optional
+        The map shown first (the first one by default).
+    **view_options
+        Options of :func:`nt_toolbox.view3d`.
+
+    Returns
+    -------
+    ipywidgets.VBox
+        A dropdown and the view (its ``view`` attribute; None without
+        anywidget, when the box shows the still picture of the chosen map).
+    """
+    from .texture import checkerboard
+
+    V = as_vertices(V)
+    F = as_faces(F, len(V))
+    maps = {k: _fit_unit_square(UV) for k, UV in _check_maps(maps, len(V)).items()}
+    if value is None:
+        value = next(iter(maps))
+    if value not in maps:
+        raise ValueError(f"value must be one of {list(maps)}; got {value!r}")
+    texture = checkerboard(1024, squares) if texture is None else texture
+    widgets = _ipywidgets("method_view", "nt.plot_checkerboard draws each map")
+    view = _make_view(V, F, maps[value], texture, **view_options)
+    pick = widgets.Dropdown(options=list(maps), value=value, description="method")
+    current = {"name": value}
+
+    def still():
+        from .view3d import _png, still_figure
+
+        return _png(still_figure(V, F, maps[current["name"]], texture, **_still_options(
+            view_options)))
+
+    out = widgets.Output()
+
+    def choose(change):
+        current["name"] = change["new"]
+        if view is not None:
+            view.uv = maps[change["new"]]
+        else:
+            _show_png(out, still())
+
+    pick.observe(choose, names="value")
+    if view is None:
+        _show_png(out, still())
+    box = _still_box([pick, view if view is not None else out], still,
+                     lambda: f"<3D view of the {current['name']} map: run the notebook to turn it>")
+    box.view = view
+    return box
+
+
+def distortion_view(V, F, maps, *, measure="conformal", value=None, vmax=None, **view_options):
+    """One 3D view of the mesh coloured by a distortion measure, with
+    selectors of the map and of the measure.
+
+    The colours are those of :func:`nt_toolbox.plot_distortion`: ratios on a
+    log scale, white at 1 (blue below, red above), the others from their
+    optimum; degenerate faces black (in UV) or grey (in 3D).
+
+    Parameters
+    ----------
+    V : (n, 3) float array
+    F : (m, 3) int array
+    maps : dict of str to (n, 2) float array
+    measure : {'conformal', 'area', 'stretch_l2', 'stretch_linf', \
+'symmetric_dirichlet', 'angle_error'}
+        The measure shown first.
+    value : str, optional
+        The map shown first (the first one by default).
+    vmax : float, optional
+        Top of the colour scale, as in :func:`nt_toolbox.plot_distortion`
+        (the 99th percentile by default), for every measure chosen.
+    **view_options
+        Options of :func:`nt_toolbox.view3d` (``height``, ``wireframe``...).
+
+    Returns
+    -------
+    ipywidgets.VBox
+        Two dropdowns and the view (its ``view`` attribute; None without
+        anywidget, when the box shows the still picture of
+        :func:`nt_toolbox.plot_distortion`).
+    """
+    from .distortion import distortion
+    from .plotting import _DISTORTION_STYLE, _distortion_colors
+
+    V = as_vertices(V)
+    F = as_faces(F, len(V))
+    maps = _check_maps(maps, len(V))
+    if value is None:
+        value = next(iter(maps))
+    if value not in maps:
+        raise ValueError(f"value must be one of {list(maps)}; got {value!r}")
+    measures = sorted(_DISTORTION_STYLE)
+    if measure not in measures:
+        raise ValueError(f"measure must be one of {measures}; got {measure!r}")
+    dist = {k: distortion(V, F, UV) for k, UV in maps.items()}
+    _distortion_colors(dist[value], measure, vmax)  # a bad vmax fails here, before any widget
+    widgets = _ipywidgets("distortion_view", "nt.plot_distortion draws each measure")
+    current = {"map": value, "measure": measure}
+
+    def colours():
+        return _distortion_colors(dist[current["map"]], current["measure"], vmax)[0]
+
+    view = _make_view(V, F, **view_options)
+    if view is not None:
+        view.set_colors(colours(), at="face")
+    pick_map = widgets.Dropdown(options=list(maps), value=value, description="map")
+    pick_measure = widgets.Dropdown(options=measures, value=measure, description="measure")
+    out = widgets.Output()
+
+    def still():
+        import io
+
+        from .plotting import plot_distortion
+
+        out = plot_distortion(V, F, maps[current["map"]], measure=current["measure"], vmax=vmax,
+                              **_still_options(view_options, ("elev", "azim")))
+        fig = out["mesh"].axes.figure
+        buf = io.BytesIO()
+        fig.savefig(buf, format="png")
+        import matplotlib.pyplot as plt
+
+        plt.close(fig)  # plot_distortion draws on a pyplot figure
+        return buf.getvalue()
+
+    def choose(change):
+        current["map"], current["measure"] = pick_map.value, pick_measure.value
+        if view is not None:
+            view.set_colors(colours(), at="face")
+        else:
+            _show_png(out, still())
+
+    pick_map.observe(choose, names="value")
+    pick_measure.observe(choose, names="value")
+    if view is None:
+        _show_png(out, still())
+    box = _still_box([widgets.HBox([pick_map, pick_measure]),
+                      view if view is not None else out], still,
+                     lambda: f"<3D view of the {current['measure']} distortion of the "
+                             f"{current['map']} map: run the notebook to turn it>")
+    box.view = view
+    return box
+
+
+def _still_options(view_options, keys=("elev", "azim", "roll")):
+    return {k: view_options[k] for k in keys if k in view_options}
+
+
+def _show_png(out, png):
+    from IPython.display import Image, display
+
+    with out:
+        out.clear_output(wait=True)
+        display(Image(png))
 
 
 def _shift(shift, p, name="shift"):

@@ -9,7 +9,11 @@ mouse, and checks that
 
 * no cell shows an error or anything on stderr,
 * the figure in the slider's output is redrawn (its PNG changes),
-* the output does not collapse while it is redrawn (no flicker).
+* the output does not collapse while it is redrawn (no flicker),
+* the 3D view above the figure (nt.view3d, WebGL by SwiftShader: no GPU)
+  draws the face, turns when dragged, and a slider step changes the texture
+  on the surface but not its silhouette; the time from the key press to the
+  new picture is printed and kept in notes.json.
 
 Screenshots go to the test's temporary directory, and also to
 ``$NT_BROWSER_SCREENSHOTS`` when that is set. Without Playwright, JupyterLab
@@ -47,7 +51,11 @@ _WIDGET_REPR = re.compile(r"^\s*(VBox|HBox|Box|IntSlider|FloatSlider|interactive
 CHROMIUM_ARGS = [
     "--headless",
     "--no-sandbox",
-    "--disable-gpu",
+    # WebGL on the CPU (SwiftShader through ANGLE): the machines have no GPU,
+    # and Chromium refuses SwiftShader's WebGL unless told it may
+    "--use-angle=swiftshader",
+    "--enable-unsafe-swiftshader",
+    "--ignore-gpu-blocklist",
     "--disable-background-networking",
     "--disable-component-update",
     "--disable-sync",
@@ -468,3 +476,111 @@ def test_slider_drag_redraws_figure(notebook, shift_slider):
 
     _check_move(notebook, shift_slider, "drag", move)
     notebook[1].take(page, "page-after")
+
+
+# --------------------------------------------------------------------------- #
+# The 3D view (nt.view3d) in the slider's box
+
+
+def _canvas_pixels(canvas):
+    """The canvas as an (h, w, 3) uint8 array (a screenshot of the element)."""
+    import io
+
+    import numpy as np
+    from PIL import Image
+
+    return np.asarray(Image.open(io.BytesIO(canvas.screenshot())).convert("RGB"))
+
+
+def _mesh_mask(pixels):
+    """Pixels that are not the white background."""
+    return (pixels < 245).any(axis=2)
+
+
+@pytest.fixture(scope="module")
+def view3d(notebook, shift_slider):
+    """Locators of the 3D view in the slider's box and of its canvas."""
+    page, screens = notebook
+    cell = page.locator(".jp-CodeCell").filter(has=shift_slider["slider"])
+    view = cell.locator(".nt-view3d").first
+    view.wait_for(timeout=REDRAW_S * 1000)
+    fallback = view.locator(".nt-view3d-fallback")
+    if fallback.count():
+        pytest.fail("the 3D view shows its still picture: " + fallback.inner_text())
+    page.wait_for_function("el => el.dataset.ready === '1'", arg=view.element_handle(),
+                           timeout=REDRAW_S * 1000)
+    view.scroll_into_view_if_needed()
+    return {"view": view, "canvas": view.locator("canvas").first}
+
+
+def test_3d_view_draws_the_face(notebook, view3d):
+    _, screens = notebook
+    screens.take(view3d["view"], "view3d")
+    pixels = _canvas_pixels(view3d["canvas"])
+    mask = _mesh_mask(pixels)
+    screens.note("view3d drawn", {"canvas": list(pixels.shape[:2]), "covered": float(mask.mean())})
+    assert mask.mean() > 0.05, f"the canvas is blank: {mask.mean():.1%} of it is not background"
+    assert pixels[mask].std(axis=0).max() > 20, "the face is one flat colour: no texture"
+
+
+def test_3d_view_turns_when_dragged(notebook, view3d):
+    import numpy as np
+
+    page, screens = notebook
+    canvas = view3d["canvas"]
+    before = _canvas_pixels(canvas)
+    box = canvas.bounding_box()
+    x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+    page.mouse.move(x, y)
+    page.mouse.down()
+    page.mouse.move(x + 120, y + 30, steps=12)
+    page.mouse.up()
+    page.wait_for_timeout(500)
+    after = _canvas_pixels(canvas)
+    screens.take(view3d["view"], "view3d-dragged")
+    changed = float((np.abs(after.astype(int) - before).max(axis=2) > 30).mean())
+    screens.note("view3d drag", {"pixels changed": changed})
+    assert changed > 0.02, f"dragging changed {changed:.2%} of the pixels: the view did not turn"
+    silhouette = float((_mesh_mask(after) != _mesh_mask(before)).mean())
+    assert silhouette > 0.005, "the outline did not move: the view did not turn"
+
+
+def test_slider_step_changes_the_texture_not_the_silhouette(notebook, shift_slider, view3d):
+    import numpy as np
+
+    page, screens = notebook
+    view, canvas = view3d["view"], view3d["canvas"]
+    _wait_idle(page, KERNEL_IDLE_S)
+    page.wait_for_timeout(500)
+    before = _canvas_pixels(canvas)
+    updates = int(view.evaluate("el => Number(el.dataset.uvUpdates || 0)"))
+    # when the new picture is drawn: the frame after the new UVs arrived
+    view.evaluate("""el => {
+      window.__ntView = {t0: null, t1: null};
+      const obs = new MutationObserver(() => {
+        if (window.__ntView.t1 === null && Number(el.dataset.uvUpdates || 0) > %d)
+          window.__ntView.t1 = performance.now();
+      });
+      obs.observe(el, {attributes: true, attributeFilter: ['data-frames']});
+      window.__ntViewObs = obs;
+    }""" % updates)
+    handle = shift_slider["handle"]
+    handle.focus()
+    page.evaluate("() => { window.__ntView.t0 = performance.now(); }")
+    handle.press("ArrowRight")
+    page.wait_for_function("() => window.__ntView.t1 !== null", timeout=REDRAW_S * 1000)
+    ms = page.evaluate("() => { window.__ntViewObs.disconnect(); "
+                       "return window.__ntView.t1 - window.__ntView.t0; }")
+    print(f"\n3D view: key press -> new picture in {ms:.0f} ms (JupyterLab, SwiftShader)")
+    _wait_idle(page, KERNEL_IDLE_S)
+    page.wait_for_timeout(300)
+    after = _canvas_pixels(canvas)
+    screens.take(view, "view3d-after-step")
+    mb, ma = _mesh_mask(before), _mesh_mask(after)
+    outline = float((mb != ma).sum() / max(mb.sum(), 1))
+    inside = mb & ma
+    texture = float((np.abs(after.astype(int) - before)[inside].max(axis=1) > 30).mean())
+    screens.note("view3d slider step", {"key press to picture ms": round(ms, 1),
+                                        "outline changed": outline, "texture changed": texture})
+    assert texture > 0.05, f"a slider step changed {texture:.1%} of the surface's pixels"
+    assert outline < 0.01, f"a slider step moved the outline ({outline:.2%} of its pixels)"

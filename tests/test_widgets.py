@@ -205,3 +205,89 @@ def test_eye_angle_of_coincident_eyes_is_an_error():
     UV = np.array([[0.0, 0], [0, 0], [1, 1]])
     with pytest.raises(ValueError, match="eyes, vertices 0 and 1, are at the same position"):
         nt.eye_angle(UV, [0, 1, 2])
+
+
+# --------------------------------------------------------------------------- #
+# The 3D view driven by the slider and by the selectors (nt.view3d)
+
+
+def test_slider_sets_the_3d_views_uv_only(explorer, monkeypatch):
+    pytest.importorskip("anywidget")
+    box = explorer.widget(value=2, view3d=True, height=200)
+    slider, view, out = box.children
+    assert view is box.view and view.height == 200
+    np.testing.assert_allclose(view.arrays()["uv"], explorer.texture_uv(), atol=1e-6)
+    sent = []
+    monkeypatch.setattr(view, "_send", lambda msg, buffers=None: sent.append(msg))
+    slider.value = 9
+    assert [set(m["state"]) | {p[0] for p in m["buffer_paths"]} for m in sent] == [{"_uv"}]
+    # the UVs of shift 9, in the texture's square (the figure's mapping)
+    UV9 = explorer.solver.solve(nt.map_to_square(explorer.V, explorer.B, shift=9))
+    np.testing.assert_allclose(view.uv, UV9, atol=1e-12)  # map_to_square: lo 0, span 1
+    assert "image/png" in box._repr_mimebundle_()
+
+
+def test_slider_without_anywidget_keeps_the_figure(explorer, monkeypatch):
+    pytest.importorskip("anywidget")
+    import importlib
+
+    monkeypatch.setattr(importlib.import_module("nt_toolbox.view3d"), "View3D", None)
+    with pytest.warns(nt.StillPictureWarning, match="needs anywidget"):
+        box = explorer.widget(view3d=True)
+    assert box.view is None and len(box.children) == 2
+
+
+@pytest.fixture
+def two_maps(nefertiti):
+    V, F = nefertiti
+    B = nt.boundary_loop(F)
+    L = nt.laplacian(nt.cotangent_weights(V, F, clamp=1e-2))
+    return V, F, {"circle": nt.harmonic_map(L, B, nt.map_to_circle(V, B)),
+                  "square": nt.harmonic_map(L, B, nt.map_to_square(V, B))}
+
+
+def test_method_view_selector_sets_the_fitted_uv(two_maps):
+    pytest.importorskip("anywidget")
+    V, F, maps = two_maps
+    box = nt.method_view(V, F, maps, value="circle")
+    pick, view = box.children
+    assert pick.options == ("circle", "square")
+    # fitted into the unit square: a translation and one scale, touching 0 and 1
+    uv, UV = view.uv, maps["circle"]
+    s = np.ptp(uv[:, 0]) / np.ptp(UV[:, 0])
+    np.testing.assert_allclose(uv - uv[0], s * (UV - UV[0]), atol=1e-12)
+    np.testing.assert_allclose(uv.min(axis=0), 0, atol=1e-12)
+    assert np.isclose(uv.max(), 1, atol=1e-12)
+    pick.value = "square"
+    np.testing.assert_allclose(view.uv, maps["square"], atol=1e-12)  # already [0, 1]^2
+    assert box._repr_mimebundle_()["image/png"][:4] == b"\x89PNG"
+    with pytest.raises(ValueError, match="value must be one of"):
+        nt.method_view(V, F, maps, value="disk")
+    with pytest.raises(ValueError, match=r"maps\['bad'\] must have one row per vertex"):
+        nt.method_view(V, F, {"bad": maps["circle"][:-1]})
+    with pytest.raises(TypeError, match="non-empty dict"):
+        nt.method_view(V, F, [])
+
+
+def test_distortion_view_colours_are_plot_distortions(two_maps):
+    pytest.importorskip("anywidget")
+    from nt_toolbox.plotting import _distortion_colors
+
+    V, F, maps = two_maps
+    box = nt.distortion_view(V, F, maps, measure="area")
+    (pick_map, pick_measure), view = box.children[0].children, box.children[1]
+    assert view._color_mode == "face"
+
+    def expected(name, measure):
+        rgba = _distortion_colors(nt.distortion(V, F, maps[name]), measure, None)[0]
+        return np.round(rgba[:, :3] * 255)
+
+    np.testing.assert_array_equal(view.arrays()["colors"], expected("circle", "area"))
+    pick_measure.value = "conformal"
+    pick_map.value = "square"
+    np.testing.assert_array_equal(view.arrays()["colors"], expected("square", "conformal"))
+    assert box._repr_mimebundle_()["image/png"][:4] == b"\x89PNG"
+    with pytest.raises(ValueError, match="measure must be one of"):
+        nt.distortion_view(V, F, maps, measure="shear")
+    with pytest.raises(ValueError, match="vmax must be"):
+        nt.distortion_view(V, F, maps, measure="area", vmax=0.5)

@@ -326,6 +326,9 @@ plt.show()
 # **Try it.** Move the slider: each position re-solves the harmonic map with the
 # factorization computed above (only the right-hand side changes) and maps the face
 # texture through it. The texture is not re-aligned here, so you see what the shift does.
+# The 3D view above the figure turns with the mouse while the slider moves (drag to turn,
+# wheel to zoom, right button to pan): each step sends it the new texture coordinates only.
+# Without a live kernel (or without `anywidget`) you see the still picture instead.
 
 # %%
 # NBVAL_IGNORE_OUTPUT
@@ -333,7 +336,7 @@ plt.show()
 texture = nt.load_texture("astronaut")
 explorer = nt.ShiftExplorer(V, F, B, solver, texture, landmarks=marks)
 try:
-    box = explorer.widget(value=delta)
+    box = explorer.widget(value=delta, view3d=True, height=360)
 except ImportError:  # no ipywidgets: the picture at delta, without the slider
     from IPython.display import Image
 
@@ -392,6 +395,20 @@ print(nt.distortion_table(dist))
 # %%
 nt.plot_distortion(V, F, UV_circle, measure="area")
 plt.show()
+
+# %% [markdown]
+# **Turn it.** The same colours on the surface in 3D, for each map and each measure:
+# choose them above the view, drag to turn it.
+
+# %%
+# NBVAL_IGNORE_OUTPUT
+# (what a widget shows depends on the front end)
+try:
+    box = nt.distortion_view(V, F, {"circle": UV_circle, "square": UV_square, shifted: UV_shift},
+                             measure="area", height=360)
+except ImportError as err:  # no ipywidgets: the figures of this section are the still pictures
+    box = print(err)
+box
 
 # %% [markdown]
 # With its boundary nailed to the circle, the map is not free to give each part of the

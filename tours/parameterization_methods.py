@@ -249,6 +249,26 @@ def checkerboards(V, F, maps):
 checkerboards(V, F, maps)
 
 # %% [markdown]
+# **Turn them.** One 3D view of the checkerboard, and a selector of the method (drag to
+# turn the face, wheel to zoom). Without a live kernel, or without `anywidget`, you see
+# the still picture.
+
+# %%
+# NBVAL_IGNORE_OUTPUT
+# (what a widget shows depends on the front end)
+try:  # Colab renders ipywidgets 8 only with its custom widget manager
+    from google.colab import output
+
+    output.enable_custom_widget_manager()
+except ImportError:
+    pass
+try:
+    box = nt.method_view(V, F, maps, squares=20, height=360)
+except ImportError as err:  # no ipywidgets: the checkerboards above are the still pictures
+    box = print(err)
+box
+
+# %% [markdown]
 # ## Distortion
 #
 # `nt.distortion(V, F, UV)` measures every triangle, as in the section "Examine the
