@@ -283,6 +283,61 @@ def _png(fig):
 
 
 # --------------------------------------------------------------------------- #
+# The standalone view (HTML reports)
+
+#: Set to 1 to put the standalone view (:meth:`View3D.to_html`) in the display
+#: data, as ``text/html``: what ``scripts/tour.sh`` does for its HTML reports.
+EMBED_ENV = "NT_TOOLBOX_VIEW3D_HTML"
+
+
+def embed_html():
+    """Whether displayed views carry their standalone HTML (``$NT_TOOLBOX_VIEW3D_HTML=1``)."""
+    import os
+
+    return os.environ.get(EMBED_ENV, "") not in ("", "0")
+
+
+def _classic_script():
+    """The ES module as a classic script that sets ``window.__ntView3d``: a
+    module script cannot import a blob from a report opened as a file."""
+    import re
+
+    js = _ESM.read_text(encoding="utf-8")
+    js, n = re.subn(r"export\s*\{\s*([\w$]+) as default\s*\};?", r"window.__ntView3d=\1;", js)
+    if n != 1:
+        raise RuntimeError(f"{_ESM} does not end with one default export: rebuild it")
+    return "if(!window.__ntView3d){(function(){" + js + "\n})();}"
+
+
+def _standalone_html(view):
+    import base64
+    import json
+    import uuid
+
+    state = {k: getattr(view, k) for k in ("_texture_shape", "_color_mode", "_camera", "wireframe",
+                                          "show_boundary", "boundary_color", "background",
+                                          "height")}
+    buffers = {k: base64.b64encode(getattr(view, k)).decode("ascii")
+               for k in ("_positions", "_faces", "_uv", "_texture", "_colors", "_boundary")}
+    div = f"nt-view3d-{uuid.uuid4().hex}"
+    # only "</script" would end the script element (the JSON and base64 parts
+    # have none); the bundle has it in no string, checked here all the same
+    code = _classic_script()
+    if "</script" in code.lower():
+        raise RuntimeError(f"{_ESM} holds '</script': it cannot be inlined in HTML")
+    return f"""<div id="{div}" style="width: 100%"></div>
+<script>{code}</script>
+<script>(function() {{
+  const b64 = s => {{ const t = atob(s), u = new Uint8Array(t.length);
+    for (let i = 0; i < t.length; i++) u[i] = t.charCodeAt(i); return new DataView(u.buffer); }};
+  const state = {json.dumps(state)}, buffers = {json.dumps(buffers)};
+  for (const k in buffers) state[k] = b64(buffers[k]);
+  const model = {{get: k => state[k], on() {{}}, off() {{}}, send() {{}}}};
+  window.__ntView3d.render({{model, el: document.getElementById("{div}")}});
+}})();</script>"""
+
+
+# --------------------------------------------------------------------------- #
 # The widget
 
 if anywidget is not None:
@@ -432,6 +487,28 @@ if anywidget is not None:
                 "colors": np.frombuffer(self._colors, np.uint8).reshape(-1, 3),
                 "boundary": np.frombuffer(self._boundary, np.uint32).reshape(-1, 2),
             }
+
+        def to_html(self):
+            """The view as a standalone HTML fragment that turns without a kernel.
+
+            The front end and the arrays (base64) are inlined: the fragment
+            needs no network and no Jupyter, so an HTML report (nbconvert)
+            shows a live view. Later changes of the widget do not reach it.
+
+            Returns
+            -------
+            str
+            """
+            return _standalone_html(self)
+
+        def _repr_mimebundle_(self, **kwargs):
+            data = super()._repr_mimebundle_(**kwargs)
+            if isinstance(data, tuple):  # (data, metadata)
+                data = data[0]
+            data = dict(data or {})
+            if embed_html():
+                data["text/html"] = self.to_html()
+            return data
 
         def still(self, *, size=400):
             """The still picture of the current view's content (matplotlib Figure);

@@ -257,3 +257,24 @@ def test_the_front_end_is_bundled_and_loads_nothing_from_the_network():
 
     assert not re.search(r"""\bimport\s*(\(|[\w{*][^;]*?from\s*["'])""", js)
     assert re.search(r"export\s*\{\s*\w+ as default\s*\}", js)
+
+
+def test_standalone_html_inlines_the_front_end_and_the_arrays(face, monkeypatch):
+    import base64
+    import json
+    import re
+
+    V, F, B, UV = face
+    view = nt.view3d(V, F, UV, nt.checkerboard(16, 2))
+    html = view.to_html()
+    assert "<script src" not in html and "import(" not in html  # nothing fetched
+    assert "window.__ntView3d=" in html
+    assert html.count("<script>") == html.lower().count("</script") == 2  # no early end
+    buffers = json.loads(re.search(r"buffers = (\{.*?\});", html).group(1))
+    uv = np.frombuffer(base64.b64decode(buffers["_uv"]), np.float32).reshape(-1, 2)
+    np.testing.assert_allclose(uv, UV, atol=1e-6)
+    # in the display data only when asked (tour.sh's HTML reports)
+    monkeypatch.delenv(v3.EMBED_ENV, raising=False)
+    assert "text/html" not in view._repr_mimebundle_()
+    monkeypatch.setenv(v3.EMBED_ENV, "1")
+    assert view._repr_mimebundle_()["text/html"].startswith('<div id="nt-view3d-')
