@@ -345,6 +345,16 @@ def _still_box(children, png, text):
             data = dict(data or {})
             data["image/png"] = png()
             data["text/plain"] = text()
+            views = [c for c in self.children if hasattr(c, "to_html")]
+            if views and views[0].__class__.__module__ == "nt_toolbox.view3d":
+                from .view3d import embed_html
+
+                if embed_html():  # an HTML report: the view that turns, then the picture
+                    import base64
+
+                    img = base64.b64encode(data["image/png"]).decode("ascii")
+                    data["text/html"] = (views[0].to_html()
+                                         + f'<img src="data:image/png;base64,{img}">')
             return data
 
     return StillBox(children)

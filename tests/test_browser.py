@@ -569,9 +569,11 @@ def test_slider_step_changes_the_texture_not_the_silhouette(notebook, shift_slid
     page.evaluate("() => { window.__ntView.t0 = performance.now(); }")
     handle.press("ArrowRight")
     page.wait_for_function("() => window.__ntView.t1 !== null", timeout=REDRAW_S * 1000)
-    ms = page.evaluate("() => { window.__ntViewObs.disconnect(); "
-                       "return window.__ntView.t1 - window.__ntView.t0; }")
-    print(f"\n3D view: key press -> new picture in {ms:.0f} ms (JupyterLab, SwiftShader)")
+    ms, arrived = page.evaluate(
+        "el => { window.__ntViewObs.disconnect(); const v = window.__ntView; "
+        "return [v.t1 - v.t0, Number(el.dataset.uvArrived) - v.t0]; }", view.element_handle())
+    print(f"\n3D view: key press -> new picture in {ms:.0f} ms (the new UVs arrived after "
+          f"{arrived:.0f} ms; JupyterLab, SwiftShader)")
     _wait_idle(page, KERNEL_IDLE_S)
     page.wait_for_timeout(300)
     after = _canvas_pixels(canvas)
@@ -581,6 +583,7 @@ def test_slider_step_changes_the_texture_not_the_silhouette(notebook, shift_slid
     inside = mb & ma
     texture = float((np.abs(after.astype(int) - before)[inside].max(axis=1) > 30).mean())
     screens.note("view3d slider step", {"key press to picture ms": round(ms, 1),
+                                        "key press to UVs ms": round(arrived, 1),
                                         "outline changed": outline, "texture changed": texture})
     assert texture > 0.05, f"a slider step changed {texture:.1%} of the surface's pixels"
     assert outline < 0.01, f"a slider step moved the outline ({outline:.2%} of its pixels)"

@@ -252,6 +252,8 @@ function render({ model, el }) {
     "change:_positions": () => { setMesh(); setUV(); setColors(); setBoundary(); },
     "change:_faces": () => { setMesh(); setColors(); setBoundary(); },
     "change:_uv": () => {
+      // when the UVs arrived, for the browser test's timing
+      el.dataset.uvArrived = String(performance.now());
       setUV();
       el.dataset.uvUpdates = String(Number(el.dataset.uvUpdates || 0) + 1);
     },
