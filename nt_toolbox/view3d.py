@@ -9,8 +9,11 @@ once, as binary buffers.
 
 The front end (``nt_toolbox/static/view3d.js``) is one ES module with three.js
 bundled in (built from ``js/view3d`` in the repository with esbuild), so the
-view loads nothing from a CDN: it works offline, in JupyterLab, Notebook 7,
-VS Code and Colab (Colab needs ``google.colab.output.enable_custom_widget_manager()``).
+view loads nothing from a CDN and works offline. anywidget runs in JupyterLab,
+Notebook 7, VS Code and Colab (Colab needs
+``google.colab.output.enable_custom_widget_manager()``); tests/test_browser.py
+checks JupyterLab. :meth:`View3D.to_html` gives a standalone copy of the view
+that turns without a kernel (the HTML reports of ``scripts/tour.sh``).
 
 Without ``anywidget`` installed, or in a browser without WebGL, the view says
 what is missing and shows the still picture of :mod:`nt_toolbox.plotting`
