@@ -4,8 +4,9 @@ Two figures, printed (targets of issue 22):
 
 * a slider step on nefertiti: re-solve with the factorization
   (``HarmonicSolver.solve``), set ``view.uv`` (float32 bytes), then the
-  browser's share: the new uv attribute uploaded and the frame drawn
-  (target < 50 ms);
+  browser's share: the new uv attribute uploaded and the frame drawn, up to
+  a pixel read back from the canvas (target < 50 ms); the next animation
+  frame is printed too (headless Chromium's compositor, loaded machine);
 * a mesh of about 1M faces (a grid) opening in the view: ``nt.view3d``
   (checks, binary buffers), then the browser's share: geometry, normals,
   texture and the first frame (target < 3 s).
@@ -67,13 +68,17 @@ window.openView = async (meta) => {
   const t0 = performance.now();
   Object.assign(state, meta.state, buffers);
   widget.render({model, el: document.getElementById("view")});
-  await new Promise(requestAnimationFrame);
+  const gl = document.querySelector("#view canvas").getContext("webgl2");
+  gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));  // drawn
   return performance.now() - t0;
 };
 window.stepUV = async () => {
   const uv = await bytes("_uv");
   const t0 = performance.now();
-  model.set("_uv", uv);  // the front end draws the frame synchronously
+  model.set("_uv", uv);  // the front end issues the frame synchronously
+  // reading one pixel back waits until the GPU (SwiftShader) has drawn it
+  const gl = document.querySelector("#view canvas").getContext("webgl2");
+  gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
   const drawn = performance.now() - t0;
   await new Promise(requestAnimationFrame);
   return [drawn, performance.now() - t0];
@@ -146,7 +151,8 @@ def main():
         total = np.median(np.array(py) + np.array(js))
         print(f"nefertiti ({len(V)} vertices, {len(F)} faces), a slider step, median of "
               f"{args.steps}: re-solve + view.uv {np.median(py):.1f} ms, browser "
-              f"{np.median(js):.1f} ms (next animation frame: {np.median(shown_ms):.1f} ms), "
+              f"{np.median(js):.1f} ms (uv upload and frame drawn, read back; the next animation "
+              f"frame of headless Chromium: {np.median(shown_ms):.1f} ms), "
               f"total {total:.1f} ms (target < 50 ms)")
 
         Vg, Fg, UVg = grid(args.faces)

@@ -171,7 +171,9 @@ function render({ model, el }) {
       texture.magFilter = THREE.LinearFilter;
       texture.minFilter = THREE.LinearMipmapLinearFilter;
       texture.generateMipmaps = true;
-      texture.anisotropy = renderer.capabilities.getMaxAnisotropy();
+      // no anisotropic filtering: on a software renderer (SwiftShader, no GPU) it
+      // made a slider step 3 times slower; trilinear mipmaps are enough here
+      texture.anisotropy = 1;
       texture.needsUpdate = true;
     }
     setMaterial();
