@@ -93,13 +93,14 @@ def test_render_checks_its_options():
 
 
 def test_textured_view_retextures_without_rasterizing_again(monkeypatch):
-    import nt_toolbox.plotting as plotting
+    import nt_toolbox.textured_view as textured_view
 
     V, F = grid_mesh(5)
     board = nt.checkerboard(16, 2)
     expected = nt.render_textured_mesh(V, F, V[:, :2], board, size=32, supersample=1, shading=False)
     view = nt.TexturedView(V, F, size=32, supersample=1, shading=False)
-    monkeypatch.setattr(plotting, "_nearest_faces", lambda *a: pytest.fail("rasterized again"))
+    monkeypatch.setattr(textured_view, "_nearest_faces",
+                        lambda *a: pytest.fail("rasterized again"))
     a = view.render(V[:, :2], board)
     b = view.render(np.column_stack([1 - V[:, 0], V[:, 1]]), board)  # mirrored texture
     np.testing.assert_allclose(a, expected)
