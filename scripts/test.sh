@@ -7,5 +7,5 @@ REQUIREMENTS=requirements-test.txt
 source "$(dirname "$0")/_venv.sh"
 export MPLBACKEND=Agg
 exec "$VENV/bin/python" -m pytest tests nt_toolbox --doctest-modules \
-  tours/mesh_parameterization.ipynb tours/parameterization_methods.ipynb \
+  tours/mesh_parameterization.ipynb tours/parameterization_methods.ipynb tours/any_surface.ipynb \
   --nbval --nbval-sanitize-with tours/nbval_sanitize.cfg --nbval-current-env "$@"
