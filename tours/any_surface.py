@@ -223,5 +223,149 @@ plt.show()
 # %% [markdown]
 # ## Texture atlases
 #
-# *(This section is written by the atlas part of the package: `nt.atlas` and the
-# comparison with xatlas.)*
+# A cut makes one disk of the whole surface, and one map: on a closed surface of
+# high genus its boundary is long and the map stretches near it. A **texture atlas**
+# cuts the surface into several *charts* instead, each a disk flattened with little
+# stretch, and packs them side by side into the texture's square. `nt.atlas(V, F)`
+#
+# 1. grows the charts face by face from seeds, keeping the face normals of a chart
+#    within a cone, and adding a face only if the chart stays a topological disk (glued
+#    along one edge with a new vertex, or along two consecutive boundary edges);
+# 2. flattens each chart by the least-squares conformal map (`nt.lscm`), splits the
+#    charts whose map folds a triangle or whose boundary crosses itself, merges
+#    neighbouring charts while the merged chart still flattens well, and relaxes each
+#    chart by ARAP (`nt.arap`) where it lowers the stretch;
+# 3. scales each chart to minimise the atlas's stretch, turns it to its smallest
+#    bounding box and packs the charts without overlap into $[0, 1]^2$, leaving a gap of
+#    `padding` texels between them at the texture's `resolution`.
+#
+# The stretch is the $L^2$ texture stretch of Sander et al. (2001): if $S_s, S_t$ are the
+# partial derivatives of the map from the texture to the surface on a triangle $T$,
+# $L^2(T) = \sqrt{(|S_s|^2 + |S_t|^2)/2}$, and over the atlas
+# $L^2 = \sqrt{\sum_T A(T)\, L^2(T)^2 / \sum_T A(T)} \cdot \sqrt{\sum_T A'(T) / \sum_T A(T)}$
+# ($A$ the areas on the surface, $A'$ in the texture): 1 for an isometry up to scale.
+# A chart of the atlas has its own texture coordinates: a vertex on a seam has one per
+# chart, so the atlas is `UV` (k, 2) with per-corner indices `FUV` (m, 3), as OBJ's
+# `f v/vt` stores it, and `vertex` (k,) says which vertex each row of `UV` belongs to.
+#
+# * B. Lévy, S. Petitjean, N. Ray and J. Maillot, *Least squares conformal maps for
+#   automatic texture atlas generation*, SIGGRAPH 2002.
+# * P. V. Sander, J. Snyder, S. J. Gortler and H. Hoppe, *Texture mapping progressive
+#   meshes*, SIGGRAPH 2001.
+#
+# The closed mushroom and the pig with its 7 holes:
+
+# %%
+from matplotlib.collections import PolyCollection
+from matplotlib.colors import ListedColormap
+
+VIEWS = {"mushroom": {}, "pig": {"elev": 20, "azim": -60, "roll": 0}}  # {} is the tour's view
+atlases = {}
+for name in ("mushroom", "pig"):
+    V, F = nt.load_mesh(name)
+    A = nt.atlas(V, F, resolution=1024, padding=2)
+    atlases[name] = (V, F, A)
+    s = A.summary()
+    print(f"{name:>8}: {s['charts']} charts, stretch {s['stretch']:.4f}, packing "
+          f"{s['packing_efficiency']:.2f}, folds {s['folds']}, overlaps {s['overlaps']}")
+    print(f"{'':>8}  {len(V)} vertices, {len(A.UV)} texture coordinates; "
+          f"vertex[FUV] == F: {np.array_equal(A.vertex[A.FUV], F)}")
+
+# %% [markdown]
+# The charts, one colour each, on the surface and packed in the texture's square:
+
+# %%
+# alt: The mushroom and the pig with each chart of their atlases in its own colour, beside the charts packed without overlap in the unit square
+fig = plt.figure(figsize=(11, 10))
+for row, (name, (V, F, A)) in enumerate(atlases.items()):
+    colours = plt.get_cmap("tab20")(A.chart % 20)
+    ax = fig.add_subplot(2, 2, 2 * row + 1, projection="3d")
+    nt.plot_mesh(V, F, ax=ax, face_values=A.chart, edgecolor="none",
+                 cmap=ListedColormap(plt.get_cmap("tab20")(np.arange(A.charts) % 20)), **VIEWS[name])
+    ax.set_title(f"{name}: {A.charts} charts")
+    ax = fig.add_subplot(2, 2, 2 * row + 2)
+    ax.add_collection(PolyCollection(A.UV[A.FUV], facecolors=colours,
+                                     edgecolors=(0, 0, 0, 0.25), linewidths=0.2))
+    ax.set(xlim=(0, 1), ylim=(0, 1), aspect="equal",
+           title=f"packed: {A.packing_efficiency:.0%} of the square")
+plt.tight_layout()
+
+# %% [markdown]
+# A checkerboard through the atlas: squares of one size everywhere (the charts are
+# scaled together), square and not sheared inside each chart; the seams show where the
+# squares of two charts meet.
+
+# %%
+# alt: A black and white checkerboard drawn through the atlases on the mushroom and on the pig: squares of one size, meeting at the seams between charts
+board = nt.checkerboard(1024, squares=32)
+fig, axs = plt.subplots(1, 2, figsize=(11, 5.5))
+for ax, (name, (V, F, A)) in zip(axs, atlases.items()):
+    image = nt.render_textured_mesh(V[A.vertex], A.FUV, A.UV, board, size=500, **VIEWS[name])
+    ax.imshow(image)
+    ax.set_axis_off()
+    ax.set_title(name)
+plt.tight_layout()
+
+# %% [markdown]
+# **Against xatlas.** [xatlas](https://github.com/jpcy/xatlas) is the atlas generator of
+# many game engines, and a pip package. `benchmarks/bench_atlas.py` runs both on the same
+# meshes in one process and measures both atlases with the same code (charts, $L^2$
+# stretch on the mesh cut at the seams, UV area over its bounding square, folded faces,
+# crossing seam edges, seconds). When xatlas is installed, the cell below runs it on the
+# two meshes above; otherwise it prints the figures stored from the benchmark's last run
+# (see benchmarks/README.md), and says so.
+
+# %%
+# NBVAL_IGNORE_OUTPUT
+# (the live figures depend on whether xatlas is installed, and the seconds on the machine)
+STORED = {  # benchmarks/bench_atlas.py, run of 2026-12-24 20:27 UTC (benchmarks/README.md)
+    "mushroom": {"nt": (6, 1.0020, 0.588, 0), "xatlas": (8, 1.0029, 0.507, 0)},
+    "pig": {"nt": (11, 1.0027, 0.538, 0), "xatlas": (26, 1.0030, 0.600, 0)},
+}
+
+
+def xatlas_figures(V, F):
+    """(charts, stretch, packing, folds) of xatlas's atlas, measured as nt.atlas's."""
+    import xatlas
+
+    atlas = xatlas.Atlas()
+    atlas.add_mesh(V.astype(np.float32), F.astype(np.uint32))
+    atlas.generate()
+    vmapping, indices, uvs = atlas[0]
+    UV = uvs.astype(float) * [atlas.width, atlas.height]  # in texels: the same scale on u and v
+    FUV = indices.astype(np.int64)
+    P = UV[FUV]
+    e1, e2 = P[:, 1] - P[:, 0], P[:, 2] - P[:, 0]
+    a = (e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0]) / 2
+    stretch = nt.distortion(V[vmapping.astype(np.int64)], FUV, UV).summary()["stretch_l2_mesh"]
+    side = max(np.ptp(UV[:, 0]), np.ptp(UV[:, 1]))
+    # a fold: a face turned against the others of its chart (xatlas mirrors some charts)
+    import scipy.sparse as sp
+    from scipy.sparse.csgraph import connected_components
+
+    G = sp.coo_array((np.ones(FUV.size), (np.repeat(np.arange(len(FUV)), 3), FUV.ravel())))
+    _, chart = connected_components((G @ G.T).tocsr(), directed=False)
+    sign = np.sign(np.bincount(chart, weights=a))
+    return atlas.chart_count, stretch, np.abs(a).sum() / side**2, int(np.sum(a * sign[chart] <= 0))
+
+
+try:
+    import xatlas  # noqa: F401
+
+    live = True
+except ImportError:
+    live = False
+print("xatlas is installed: measured now" if live else
+      "xatlas is not installed: the figures stored from benchmarks/bench_atlas.py")
+print(f"{'mesh':>8} | {'tool':>8} {'charts':>6} {'stretch':>8} {'packing':>8} {'folds':>6}")
+for name, (V, F, A) in atlases.items():
+    rows = {"nt": (A.charts, A.stretch, A.packing_efficiency, A.folds)}
+    rows["xatlas"] = xatlas_figures(V, F) if live else STORED[name]["xatlas"]
+    for tool, (charts, stretch, packing, folds) in rows.items():
+        print(f"{name:>8} | {tool:>8} {charts:>6} {stretch:>8.4f} {packing:>8.2f} {folds:>6}")
+
+# %% [markdown]
+# On these meshes the atlas has fewer charts than xatlas's, a stretch no higher, and
+# none of its faces folds; xatlas packs its many small charts a little tighter. The full
+# table (six meshes, including the 35k-vertex closed bunny and a genus-2 surface, with
+# the timings) is in benchmarks/README.md.
