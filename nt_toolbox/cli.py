@@ -932,12 +932,12 @@ def _error_message(exc):
 
 def _not_a_disk(F):
     """Why F is not a disk, in a few words, or '' when it is one."""
-    from .topology import _pieces, boundary_loops, euler_characteristic
+    from .topology import _genus, _pieces, boundary_loops, euler_characteristic
 
     loops, chi, pieces = len(boundary_loops(F)), euler_characteristic(F), _pieces(F)
     if pieces == 1 and loops == 1 and chi == 1:
         return ""
-    what = [f"{pieces} connected pieces"] if pieces > 1 else [f"genus {(2 - chi - loops) // 2}"]
+    what = [f"{pieces} connected pieces"] if pieces > 1 else [f"genus {_genus(loops, chi, 1)}"]
     what.append(f"{loops} boundary loop" + ("" if loops == 1 else "s"))
     return ", ".join(what)
 

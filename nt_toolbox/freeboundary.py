@@ -134,7 +134,8 @@ def _require_boundary(F):
     if not boundary_loops(F):
         raise ValueError(
             "F is a closed surface (no boundary loop): cut it open before a "
-            "free-boundary parameterization"
+            "free-boundary parameterization, with nt.cut_to_disk, or split it into "
+            "charts with nt.atlas"
         )
 
 

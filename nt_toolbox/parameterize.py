@@ -18,7 +18,7 @@ from .distortion import distortion
 from .freeboundary import arap, lscm
 from .operators import DegenerateFaceWarning, cotangent_weights, laplacian
 from .solve import harmonic_map
-from .topology import _loops_and_euler, _pieces
+from .topology import _genus, _loops_and_euler, _next_step, _pieces
 from .weights import intrinsic_delaunay_cotangent_weights, mean_value_weights, uniform_weights
 
 __all__ = ["parameterize", "FlippedTrianglesError", "FlippedTrianglesWarning"]
@@ -429,12 +429,17 @@ def parameterize(V, F, *, method="harmonic", boundary=None, weights=None, on_fli
     if method in _FREE and not loops:  # LSCM and ARAP need a boundary, not a disk
         raise ValueError(
             f"F is a closed surface (no boundary loop, Euler characteristic {chi}); "
-            f"method={method!r} needs a boundary: cut it open first"
+            f"method={method!r} needs a boundary: {_next_step(0, _pieces(F))}"
         )
     if method not in _FREE and (len(loops) != 1 or chi != 1):
+        pieces = _pieces(F)
+        free = (" (or method='lscm' or 'arap', which take a connected mesh with holes)"
+                if loops and pieces == 1 else "")
         raise ValueError(
             f"F must be a disk (one boundary loop, Euler characteristic 1); got "
-            f"{len(loops)} boundary loops and Euler characteristic {chi}"
+            f"{len(loops)} boundary loops and Euler characteristic {chi}, genus "
+            f"{_genus(len(loops), chi, pieces)}, {pieces} component{'' if pieces == 1 else 's'}: "
+            f"{_next_step(len(loops), pieces)}{free}"
         )
     info = {"method": method, "weights": None, "fallback": False}
     # The weights, the free-boundary methods and the flip check each notice

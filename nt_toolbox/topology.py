@@ -487,27 +487,33 @@ def boundary_loop(F):
     return loops[0]
 
 
+def _genus(n_loops, chi, components):
+    """For an oriented surface of ``c`` components, ``chi = 2 c - 2 g - b``,
+    so the genus (summed over the components) is ``g = (2 c - b - chi) / 2``."""
+    return (2 * components - n_loops - chi) // 2
+
+
+def _next_step(n_loops, components):
+    """What to do with a mesh that is not a disk."""
+    if components > 1:
+        return "parameterize each piece on its own, or split the mesh into charts with nt.atlas"
+    if n_loops == 0:
+        return "cut it open with nt.cut_to_disk, or split it into charts with nt.atlas"
+    return "cut it to a disk with nt.cut_to_disk, or split it into charts with nt.atlas"
+
+
 def _topology_description(n_loops, chi, components, *, kind=""):
     """What a mesh that is not a disk is, and what to do with it.
 
     ``"it has 2 boundary loops and Euler characteristic 0, genus 0, 1
     component; a disk has ...: "`` and the next step (``kind``, e.g. "a
-    closed surface", is put in brackets after the characteristic). For an oriented surface of ``c``
-    components, ``chi = 2 c - 2 g - b``, so the genus (summed over the
-    components) is ``g = (2 c - b - chi) / 2``.
+    closed surface", is put in brackets after the characteristic).
     """
-    genus = (2 * components - n_loops - chi) // 2
-    if components > 1:
-        step = "parameterize each piece on its own, or split the mesh into charts with nt.atlas"
-    elif n_loops == 0:
-        step = "cut it open with nt.cut_to_disk, or split it into charts with nt.atlas"
-    else:  # holes or handles
-        step = "cut it to a disk with nt.cut_to_disk, or split it into charts with nt.atlas"
     return (
         f"it has {n_loops} boundary loop{'' if n_loops == 1 else 's'} and Euler characteristic {chi}"
-        f"{f' ({kind})' if kind else ''}, genus {genus}, {components} "
+        f"{f' ({kind})' if kind else ''}, genus {_genus(n_loops, chi, components)}, {components} "
         f"component{'' if components == 1 else 's'}; a disk has 1 loop, characteristic 1, genus 0 "
-        f"and 1 component: {step}"
+        f"and 1 component: {_next_step(n_loops, components)}"
     )
 
 

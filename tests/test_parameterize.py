@@ -143,11 +143,16 @@ def test_rejects_bad_arguments(kwargs, error, match):
         nt.parameterize(V, F, **kwargs)
 
 
-@pytest.mark.parametrize("name", ["mushroom", "pig"])
-def test_rejects_non_disks(name):
+@pytest.mark.parametrize("name, what", [
+    ("mushroom", "0 boundary loops and Euler characteristic 2, genus 0, 1 component: cut it open"),
+    ("torus", "0 boundary loops and Euler characteristic 0, genus 1, 1 component: cut it open"),
+    ("pig", "7 boundary loops and Euler characteristic -5, genus 0, 1 component: cut it to a disk"),
+])
+def test_rejects_non_disks_and_names_the_call_that_works(name, what):
     V, F = nt.load_mesh(name)
-    with pytest.raises(ValueError, match="must be a disk.*Euler characteristic"):
+    with pytest.raises(ValueError, match=f"must be a disk.*{what}.*nt.cut_to_disk.*nt.atlas") as err:
         nt.parameterize(V, F)
+    assert ("method='lscm' or 'arap'" in str(err.value)) == (name == "pig")  # they need a boundary
 
 
 def _torus(k=8, R=3.0, r=1.0):
