@@ -98,7 +98,7 @@ print(f"{len(Vc) - len(V)} vertices duplicated; same faces: {np.array_equal(J[Fc
 # is the two loops (a meridian and the inner equator), each run along twice.
 
 # %%
-# alt: The cut graphs drawn in red on a torus, two loops around and through the hole, and a red cut path on the closed mushroom
+# alt: The cut graphs drawn in red on a torus, two loops around and through the hole, and on the upright closed mushroom a red cut path from the top of the cap down the stem
 def plot_cut(V, F, Vc, Fc, J, ax, **view):
     nt.plot_mesh(V, F, ax=ax, edgecolor="none", **view)
     for B in nt.boundary_loops(Fc):
@@ -111,7 +111,7 @@ fig = plt.figure(figsize=(10, 5))
 plot_cut(V, F, Vc, Fc, J, fig.add_subplot(1, 2, 1, projection="3d"), elev=60, azim=-60)
 Vm, Fm = nt.load_mesh("mushroom")
 Vmc, Fmc, Jm = nt.cut_to_disk(Vm, Fm)
-plot_cut(Vm, Fm, Vmc, Fmc, Jm, fig.add_subplot(1, 2, 2, projection="3d"), elev=10, azim=-60)
+plot_cut(Vm, Fm, Vmc, Fmc, Jm, fig.add_subplot(1, 2, 2, projection="3d"))  # upright, the tour's view
 fig.suptitle("cut graphs: the torus (genus 1) and the mushroom (genus 0)")
 plt.show()
 print("mushroom:", describe(Fm), "->", describe(Fmc))
@@ -366,6 +366,7 @@ for name, (V, F, A) in atlases.items():
 
 # %% [markdown]
 # On these meshes the atlas has fewer charts than xatlas's, a stretch no higher, and
-# none of its faces folds; xatlas packs its many small charts a little tighter. The full
+# none of its faces folds. The packing goes both ways: xatlas packs the pig's 26 small
+# charts tighter (0.60 against 0.54), the mushroom's 8 looser (0.51 against 0.59). The full
 # table (six meshes, including the 35k-vertex closed bunny and a genus-2 surface, with
 # the timings) is in benchmarks/README.md.
