@@ -428,7 +428,7 @@ half = 0.6 * (corners_uv.max(axis=0) - corners_uv.min(axis=0)).max()
 lo, hi = centre - half, centre + half
 
 fig, axes = plt.subplots(1, 3, figsize=(13, 4.6))
-panels = [(UV_cot, "exact cotangent"), (UV_cot, None), (UV_safe, "fallback: mean value")]
+panels = [(UV_cot, "exact cotangent"), (UV_cot, None), (UV_safe, "mean-value fallback")]
 for ax, (UV, title) in zip(axes, panels):
     nt.plot_parameterization(UV, Fg, ax=ax, linewidth=0.5)
     bad = nt.distortion(Vg, Fg, UV).flipped
