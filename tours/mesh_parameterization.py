@@ -739,7 +739,7 @@ plt.show()
 # most, such as the nose, set its constant.
 
 # %%
-# alt: Log-log plot of the Hausdorff and RMS reconstruction errors against the geometry image size: beside a reference line of slope -2
+# alt: Log-log plot of the Hausdorff and RMS reconstruction errors against the geometry image size, beside dashed and dotted reference lines of slopes -2 and -1
 err = nt.geometry_image_error(V, F, UV_shift, [8, 16, 32, 64, 128], samples=5000)
 rel_h = err["hausdorff"] / err["diagonal"]
 rel_rms = err["rms"] / err["diagonal"]
