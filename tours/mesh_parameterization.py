@@ -53,7 +53,9 @@ if importlib.util.find_spec("nt_toolbox") is None:
                 "%env NT_TOOLBOX_SOURCE=<pip address of the repository> in a cell (or set "
                 "source above), then this cell again"
             )
-        subprocess.run([sys.executable, "-m", "pip", "install", "-q", source], check=True)
+        # with the widget libraries of the slider and of the 3D view (the [widgets] extra)
+        subprocess.run([sys.executable, "-m", "pip", "install", "-q", source,
+                        "ipywidgets>=8.1", "anywidget>=0.9"], check=True)
         importlib.invalidate_caches()  # a package installed after the interpreter started
 
 try:  # Colab renders ipywidgets 8 only with its custom widget manager
