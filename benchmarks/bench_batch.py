@@ -1,11 +1,12 @@
 """Throughput of nt-param over many meshes: one process, a pool, a Dask cluster.
 
 The collection: the shared meshes (nefertiti, nefertiti-dense, mannequin, and
-the closed or non-disk mushroom, pig, and bunny-closed and torus when
-$NT_TOOLBOX_DATA has them, which fail after reading, as they would in a real
-collection) and 1-to-4 midpoint subdivisions
-of the three disks, cycled with a random rotation each until there are
-``--count`` files (40 by default), written as OFF to a temporary folder.
+the closed or holed mushroom, torus and pig, which get a texture atlas, as
+in a real collection) and 1-to-4 midpoint subdivisions of the three disks,
+cycled with a random rotation each until there are ``--count`` files (40 by
+default), written as OFF to a temporary folder. (mannequin's cotangent map
+flips 4 triangles: with the default ``--on-flip raise`` its copies are error
+rows, after the work.)
 
 Each configuration runs ``nt.parameterize_many`` over the whole folder into
 a fresh OUTDIR, with the command's default options:
@@ -42,8 +43,7 @@ import nt_toolbox as nt  # noqa: E402
 from bench_harmonic import subdivide  # noqa: E402
 
 DISKS = ("nefertiti", "mannequin", "nefertiti-dense")
-OTHERS = ("mushroom", "pig")
-FILES = ("bunny-closed.off", "torus.off")  # in $NT_TOOLBOX_DATA when there
+OTHERS = ("mushroom", "torus", "pig")
 
 
 def rotation(rng):
@@ -62,8 +62,6 @@ def collection(folder, count, max_faces, seed=0):
             base.append((name, V, F))
             V, F = subdivide(V, F)
     base += [(name, *nt.load_mesh(name)) for name in OTHERS]
-    data = Path(os.environ.get("NT_TOOLBOX_DATA", "."))
-    base += [(Path(f).stem, *nt.read_mesh(data / f)) for f in FILES if (data / f).is_file()]
     rng = np.random.default_rng(seed)
     faces = []
     for i in range(count):
