@@ -136,6 +136,14 @@ def as_index_array(B, n=None, name="B"):
     return A
 
 
+def read_only(a):
+    """A read-only view of ``a`` (C-contiguous, copied first if it is not):
+    what the package hands out of the state it keeps; ``a`` stays writable."""
+    view = np.ascontiguousarray(a).view()
+    view.flags.writeable = False
+    return view
+
+
 def check_bool(value, name):
     """Raise TypeError unless ``value`` is a bool (or numpy bool): a string
     such as ``"False"`` is truthy and would do the opposite of what it says."""

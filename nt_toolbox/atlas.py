@@ -26,18 +26,12 @@ import warnings
 import numpy as np
 from scipy.spatial import ConvexHull
 
-from ._validate import as_faces, as_vertices
+from ._validate import as_faces, as_vertices, read_only
 from .freeboundary import arap, lscm
 from ._geometry import double_areas
 from .topology import boundary_loops
 
 __all__ = ["Atlas", "atlas"]
-
-
-def _readonly(a):
-    a = np.ascontiguousarray(a)
-    a.flags.writeable = False
-    return a
 
 
 @dataclasses.dataclass(frozen=True, eq=False, repr=False)
@@ -92,7 +86,7 @@ class Atlas:
 
     def __post_init__(self):
         for name in ("UV", "FUV", "chart", "vertex"):
-            object.__setattr__(self, name, _readonly(getattr(self, name)))
+            object.__setattr__(self, name, read_only(getattr(self, name)))
 
     def summary(self):
         """The figures of the atlas as a dict: ``charts``, ``stretch``,

@@ -26,7 +26,7 @@ import warnings
 import numpy as np
 
 from ._geometry import DegenerateFaceWarning, corner_angles, double_areas, face_frames, to_unit
-from ._validate import _user_stacklevel, as_faces, as_vertices
+from ._validate import _user_stacklevel, as_faces, as_vertices, read_only
 
 __all__ = ["Distortion", "DistortionSummary", "distortion", "distortion_table"]
 
@@ -39,12 +39,6 @@ MEASURES = {
     "symmetric_dirichlet": "symm. Dirichlet",
     "angle_error": "angle error (deg)",
 }
-
-
-def _readonly(a):
-    a = np.ascontiguousarray(a)
-    a.flags.writeable = False
-    return a
 
 
 @dataclasses.dataclass(frozen=True, eq=False, repr=False)
@@ -436,23 +430,23 @@ def _distortion(V, F, UV):
         area_3d = np.ldexp(area_3d, 2 * ev)
         area_uv = np.ldexp(area_uv, 2 * eu)
     return Distortion(
-        sigma1=_readonly(s1),
-        sigma2=_readonly(s2),
-        conformal=_readonly(conformal),
-        area=_readonly(area),
-        stretch_l2=_readonly(stretch_l2),
-        stretch_linf=_readonly(stretch_linf),
-        symmetric_dirichlet=_readonly(sym_dir),
-        angle_error=_readonly(angle_error),
-        flipped=_readonly(flipped),
-        degenerate=_readonly(bad_uv),
-        degenerate_3d=_readonly(bad3),
-        area_3d=_readonly(area_3d),
-        area_uv=_readonly(area_uv),
+        sigma1=read_only(s1),
+        sigma2=read_only(s2),
+        conformal=read_only(conformal),
+        area=read_only(area),
+        stretch_l2=read_only(stretch_l2),
+        stretch_linf=read_only(stretch_linf),
+        symmetric_dirichlet=read_only(sym_dir),
+        angle_error=read_only(angle_error),
+        flipped=read_only(flipped),
+        degenerate=read_only(bad_uv),
+        degenerate_3d=read_only(bad3),
+        area_3d=read_only(area_3d),
+        area_uv=read_only(area_uv),
         scale=scale,
         stretch_l2_mesh=l2_mesh,
         stretch_linf_mesh=linf_mesh,
-        _weights=_readonly(weights),
+        _weights=read_only(weights),
     )
 
 

@@ -29,7 +29,7 @@ from . import _backends
 from ._backends import SOLVERS, available_solvers
 from ._conditioning import PROBE_TOL, IllConditionedWarning, check_probe, probe_error
 from ._ordering import geometric_ordering
-from ._validate import as_index_array, as_square_sparse, as_vertices
+from ._validate import as_index_array, as_square_sparse, as_vertices, read_only
 
 __all__ = ["HarmonicSolver", "harmonic_map", "available_solvers", "SOLVERS", "IllConditionedWarning"]
 
@@ -108,12 +108,6 @@ def _dense_z(Z, shape):
         return np.asarray(Z)
     except Exception as exc:  # ragged lists and the like
         raise TypeError(f"Z must be an array of shape {shape}; {exc}") from None
-
-
-def _read_only_view(a):
-    view = a.view()
-    view.flags.writeable = False
-    return view
 
 
 def _check_options(solver, tol, ordering):
@@ -329,11 +323,11 @@ class HarmonicSolver:
 
     @property
     def B(self):
-        return _read_only_view(self._B)
+        return read_only(self._B)
 
     @property
     def interior(self):
-        return _read_only_view(self._interior)
+        return read_only(self._interior)
 
     @property
     def symmetric(self):

@@ -16,10 +16,10 @@ import numbers
 
 import numpy as np
 
-from ._validate import as_faces, as_index_array, as_vertices, check_bool
+from ._validate import as_faces, as_index_array, as_vertices, check_bool, read_only
 from .boundary import map_to_square
 from .plotting import plot_parameterization
-from .solve import HarmonicSolver, _read_only_view
+from .solve import HarmonicSolver
 from .textured_view import TOUR_VIEW, TexturedView
 from .topology import edges
 
@@ -190,16 +190,16 @@ class ShiftExplorer:
         self._ax_uv.set_title(text, fontsize=11)
         self._ax_tex.set_title("texture mapped through it", fontsize=11)
 
-    V = property(lambda self: _read_only_view(self._V),
+    V = property(lambda self: read_only(self._V),
                  doc="(n, 3) vertex positions (a copy of the input).")
-    F = property(lambda self: _read_only_view(self._F), doc="(m, 3) faces (a copy of the input).")
+    F = property(lambda self: read_only(self._F), doc="(m, 3) faces (a copy of the input).")
     B = property(lambda self: self._B, doc="(p,) the solver's boundary loop.")
     solver = property(lambda self: self._solver, doc="The HarmonicSolver re-solved on update.")
     placement = property(lambda self: self._placement, doc="``placement(V, B, shift=k) -> Z``.")
-    texture = property(lambda self: _read_only_view(self._texture),
+    texture = property(lambda self: read_only(self._texture),
                        doc="The texture mapped on the mesh (a copy of the input).")
     landmarks = property(lambda self: None if self._landmarks is None
-                         else _read_only_view(self._landmarks),
+                         else read_only(self._landmarks),
                          doc="(k,) vertex indices of the eyes and mouth, or None (a copy).")
 
     def update(self, shift):
