@@ -315,6 +315,20 @@ def _idle(client, timeout=120):
         time.sleep(0.1)
 
 
+def _settled(out, timeout=120):
+    """Wait until the meshes still running on the workers after Ctrl-C have
+    written their files: no temporary file, and the same files for a second
+    (the scheduler forgets a cancelled task at once; its thread goes on)."""
+    deadline, before = time.monotonic() + timeout, None
+    while True:
+        now = sorted(str(p) for p in out.rglob("*"))
+        if now == before and not any(p.endswith(".tmp") for p in now):
+            return
+        assert time.monotonic() < deadline, "the outputs did not settle"
+        before = now
+        time.sleep(1.0)
+
+
 def test_ctrl_c_on_the_dask_path_and_the_next_run_resumes(tmp_path, cluster):
     from dask.distributed import Client
 
@@ -332,6 +346,7 @@ def test_ctrl_c_on_the_dask_path_and_the_next_run_resumes(tmp_path, cluster):
     assert all(r["message"] == batch._INTERRUPTED for r in rows if r["status"] == "error")
     with Client(cluster) as client:
         _idle(client)
+    _settled(out)
     # every mesh has its 5 files and their manifest, or nothing: never a part
     done = []
     for r in rows:
