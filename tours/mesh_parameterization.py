@@ -427,6 +427,7 @@ plt.show()
 # %%
 # NBVAL_IGNORE_OUTPUT
 # (what a widget shows depends on the front end)
+# alt: Still picture of the 3D view: the face and its circle map coloured by area distortion, red where the map spreads a triangle, blue where it squeezes it, the nose dark blue
 try:
     box = nt.distortion_view(V, F, {"circle": UV_circle, "square": UV_square, shifted: UV_shift},
                              measure="area", height=360)

@@ -260,6 +260,7 @@ checkerboards(V, F, maps)
 # %%
 # NBVAL_IGNORE_OUTPUT
 # (what a widget shows depends on the front end)
+# alt: Still picture of the 3D view: a checkerboard on the face through the first method's map, Tutte's; the view's selector changes the method
 try:  # Colab renders ipywidgets 8 only with its custom widget manager
     from google.colab import output
 
