@@ -40,29 +40,18 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.dirname(HERE))
+sys.path.insert(0, os.path.join(os.path.dirname(HERE), "tests"))
 
 import nt_toolbox as nt  # noqa: E402
+from _meshes import double_torus  # noqa: E402  (the genus-2 surface of the tests)
 from nt_toolbox.atlas import _boundary_edges, _segment_crossings  # noqa: E402
 
 MESHES = ["mushroom", "torus", "pig", "bunny-closed", "nefertiti", "genus2"]
 
 
-def double_torus(n=40):
-    """Closed genus 2: ``(x (x-1)^2 (x-2) + y^2)^2 + z^2 = 0.03``, marching cubes."""
-    from skimage.measure import marching_cubes
-
-    x = np.linspace(-0.6, 2.6, 2 * n)
-    y = np.linspace(-1.1, 1.1, n)
-    z = np.linspace(-0.4, 0.4, n // 2)
-    X, Y, Z = np.meshgrid(x, y, z, indexing="ij")
-    f = (X * (X - 1) ** 2 * (X - 2) + Y**2) ** 2 + Z**2 - 0.03
-    V, F, _, _ = marching_cubes(f, 0.0, spacing=(x[1] - x[0], y[1] - y[0], z[1] - z[0]))
-    return V.astype(np.float64), F.astype(np.int64)
-
-
 def load(name):
     if name == "genus2":
-        return double_torus()
+        return double_torus(40)
     folder = os.environ.get("NT_TOOLBOX_DATA")
     if folder and os.path.isfile(os.path.join(folder, f"{name}.off")):
         return nt.read_mesh(os.path.join(folder, f"{name}.off"))

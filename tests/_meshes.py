@@ -93,3 +93,17 @@ def tori(genus=2, resolution=0.08):
     V = V + [x[0], y[0], z[0]]
     # marching_cubes orients its faces towards increasing d (inwards here)
     return V.astype(np.float64), F[:, ::-1].astype(np.int64)
+
+
+def double_torus(n=30):
+    """A closed surface of genus 2: marching cubes of an implicit double
+    torus, ``(x (x-1)^2 (x-2) + y^2)^2 + z^2 = 0.03``."""
+    from skimage.measure import marching_cubes
+
+    x = np.linspace(-0.6, 2.6, 2 * n)
+    y = np.linspace(-1.1, 1.1, n)
+    z = np.linspace(-0.4, 0.4, n // 2)
+    X, Y, Z = np.meshgrid(x, y, z, indexing="ij")
+    f = (X * (X - 1) ** 2 * (X - 2) + Y**2) ** 2 + Z**2 - 0.03
+    V, F, _, _ = marching_cubes(f, 0.0, spacing=(x[1] - x[0], y[1] - y[0], z[1] - z[0]))
+    return V.astype(np.float64), F.astype(np.int64)

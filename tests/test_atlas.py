@@ -10,6 +10,7 @@ import pytest
 import nt_toolbox as nt
 from nt_toolbox.atlas import _is_disk, _segment_crossings, _stretch_terms
 
+from _meshes import double_torus
 from _meshes import tetrahedron as _tetrahedron_faces
 
 
@@ -25,20 +26,6 @@ def torus_mesh():
     if not path.is_file():
         pytest.skip("torus.off is not in NT_TOOLBOX_DATA")
     return nt.read_mesh(path)
-
-
-def double_torus(n=30):
-    """A closed surface of genus 2: marching cubes of an implicit double
-    torus, ``(x (x-1)^2 (x-2) + y^2)^2 + z^2 = 0.03``."""
-    from skimage.measure import marching_cubes
-
-    x = np.linspace(-0.6, 2.6, 2 * n)
-    y = np.linspace(-1.1, 1.1, n)
-    z = np.linspace(-0.4, 0.4, n // 2)
-    X, Y, Z = np.meshgrid(x, y, z, indexing="ij")
-    f = (X * (X - 1) ** 2 * (X - 2) + Y**2) ** 2 + Z**2 - 0.03
-    V, F, _, _ = marching_cubes(f, 0.0, spacing=(x[1] - x[0], y[1] - y[0], z[1] - z[0]))
-    return V.astype(np.float64), F.astype(np.int64)
 
 
 def uv_sphere(k=12):
@@ -323,4 +310,3 @@ def test_the_benchmark_measures_an_atlas_as_the_atlas_does():
     folded = np.array([[0.0, 0], [1, 0], [1, 1], [0.8, 0.2]])  # vertex 3 across edge (0, 2)
     assert bench.measure(Vs, Fs, Vs[:, :2], Fs, 1)["folds"] == 0
     assert bench.measure(Vs, Fs, folded, Fs, 1)["folds"] == 1
-    assert bench.double_torus(20)[1].shape[1] == 3
