@@ -231,24 +231,19 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
 
 
-def _positive_int(text):
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a positive integer; got {text!r}") from None
-    if value < 2:
-        raise argparse.ArgumentTypeError(f"expected an integer >= 2; got {value}")
-    return value
+def _int_at_least(lo):
+    """An argparse type: an integer >= lo."""
 
+    def parse(text):
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected a positive integer; got {text!r}") from None
+        if value < lo:
+            raise argparse.ArgumentTypeError(f"expected an integer >= {lo}; got {value}")
+        return value
 
-def _jobs(text):
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a positive integer; got {text!r}") from None
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"expected an integer >= 1; got {value}")
-    return value
+    return parse
 
 
 def _float(text):
@@ -349,7 +344,7 @@ def build_parser():
                    help="texture image: 'astronaut' (a face from scikit-image), 'checkerboard', "
                    "or the path of an image file (PNG, JPEG, ...); default: astronaut")
     _add_alignment_options(p)
-    p.add_argument("--geometry-image", type=_positive_int, default=None, metavar="SIZE",
+    p.add_argument("--geometry-image", type=_int_at_least(2), default=None, metavar="SIZE",
                    help="also write the SIZE x SIZE geometry image (.npy and .png) and its "
                    "reconstruction error (needs --boundary square)")
     p.add_argument("--atlas", action="store_true",
@@ -357,7 +352,7 @@ def build_parser():
                    "instead of one map; the default for a mesh that is not a disk")
     p.add_argument("--render", action="store_true",
                    help="also write a picture of the textured mesh (NAME_render.png)")
-    p.add_argument("-j", "--jobs", type=_jobs, default=None, metavar="N",
+    p.add_argument("-j", "--jobs", type=_int_at_least(1), default=None, metavar="N",
                    help="meshes parameterized at once, by N worker processes (default: 1 "
                    "for one mesh, the number of cores for several)")
     p.add_argument("--scheduler", default=None, metavar="ADDRESS",
