@@ -48,6 +48,7 @@ from pathlib import Path
 
 from . import cli
 from ._validate import check_bool
+from .datasets import _sha256
 
 __all__ = ["parameterize_many", "BatchRecord", "SUMMARY_COLUMNS"]
 
@@ -216,14 +217,6 @@ def _options_digest(base):
         described["texture_sha256"] = _sha256(texture)
     text = json.dumps(described, sort_keys=True, default=str)
     return hashlib.sha256(text.encode("utf-8")).hexdigest()
-
-
-def _sha256(path):
-    h = hashlib.sha256()
-    with open(path, "rb") as fh:
-        for chunk in iter(lambda: fh.read(1 << 20), b""):
-            h.update(chunk)
-    return h.hexdigest()
 
 
 # --------------------------------------------------------------------------

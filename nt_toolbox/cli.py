@@ -759,19 +759,25 @@ def _stage_domain(files, F, UVt, B, texture, progress):
         files.add("domain", "_uv.png", _figure_png(draw))
 
 
+def _add_geometry_image(files, G):
+    """Stage NAME_geometry_image.npy, and .png: x, y, z as red, green, blue."""
+    from .export import encode_png
+
+    buf = io.BytesIO()
+    np.save(buf, G)
+    files.add("geometry_image", "_geometry_image.npy", buf.getvalue())
+    lo, hi = G.reshape(-1, 3).min(0), G.reshape(-1, 3).max(0)
+    rgb = (G - lo) / np.where(hi > lo, hi - lo, 1.0)
+    files.add("geometry_image_png", "_geometry_image.png", encode_png(np.clip(rgb, 0, 1)))
+
+
 def _stage_geometry_image(files, V, F, UV, size, progress):
     """NAME_geometry_image.npy and .png; returns the reconstruction error."""
-    from .export import encode_png
     from .geometry_image import geometry_image, mesh_from_geometry_image, surface_distance
 
     with progress.step("geometry_image", f"geometry image {size} x {size}"):
         G = geometry_image(V, F, UV, size)
-        buf = io.BytesIO()
-        np.save(buf, G)
-        files.add("geometry_image", "_geometry_image.npy", buf.getvalue())
-        lo, hi = G.reshape(-1, 3).min(0), G.reshape(-1, 3).max(0)
-        rgb = (G - lo) / np.where(hi > lo, hi - lo, 1.0)
-        files.add("geometry_image_png", "_geometry_image.png", encode_png(np.clip(rgb, 0, 1)))
+        _add_geometry_image(files, G)
     with progress.step("geometry_image_error", "geometry image reconstruction error"):
         d = surface_distance(V, F, *mesh_from_geometry_image(G))
     return {
@@ -873,8 +879,8 @@ def _run_closed_geometry_image(V, F, args, progress):
     closed surface has no disk parameterization), the geometry image of
     :func:`nt_toolbox.remesh_geometry_image`, its welded remesh as OFF and
     the distance report."""
-    from .export import encode_png
     from .geometry_image import _diagonal, remesh_geometry_image, surface_distance
+    from .mesh_io import _off_text
     from .topology import euler_characteristic
 
     size = args.geometry_image
@@ -882,19 +888,9 @@ def _run_closed_geometry_image(V, F, args, progress):
         Vg, Fg, G, seams = remesh_geometry_image(V, F, size, return_image=True)
     with progress.step("geometry_image_error", "geometry image reconstruction error"):
         d = surface_distance(V, F, Vg, Fg)
-    buf = io.BytesIO()
-    np.save(buf, G)
-    lo, hi = G.reshape(-1, 3).min(0), G.reshape(-1, 3).max(0)
-    rgb = np.clip((G - lo) / np.where(hi > lo, hi - lo, 1.0), 0, 1)
-    off = io.StringIO()
-    off.write(f"OFF\n{len(Vg)} {len(Fg)} 0\n")
-    np.savetxt(off, Vg, fmt="%.17g")
-    np.savetxt(off, np.column_stack([np.full(len(Fg), 3), Fg]), fmt="%d")
-
     files = _Files(args.output, _output_name(args))
-    files.add("geometry_image", "_geometry_image.npy", buf.getvalue())
-    files.add("geometry_image_png", "_geometry_image.png", encode_png(rgb))
-    files.add("remesh", "_remesh.off", off.getvalue().encode("ascii"))
+    _add_geometry_image(files, G)
+    files.add("remesh", "_remesh.off", _off_text(Vg, Fg).encode("ascii"))
     report = {"mesh": args.mesh, "vertices": len(V), "faces": len(F),
               "euler_characteristic": euler_characteristic(F),
               "geometry_image": {"size": size, "hausdorff": d["hausdorff"], "rms": d["rms"],

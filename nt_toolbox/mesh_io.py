@@ -520,7 +520,7 @@ def write_mesh(path, V, F, *, UV=None):
         if ext == ".off":
             raise ValueError("UV can only be written to an OBJ file; OFF has no texture coordinates")
     if ext == ".off":
-        text = f"OFF\n{len(V)} {len(F)} 0\n" + _format_rows(V, "{!r} {!r} {!r}") + _format_rows(F, "3 {} {} {}")
+        text = _off_text(V, F)
     else:
         parts = ["# written by nt_toolbox\n", _format_rows(V, "v {!r} {!r} {!r}")]
         if UV is None:
@@ -531,6 +531,11 @@ def write_mesh(path, V, F, *, UV=None):
             parts.append(_format_rows(G, "f {}/{} {}/{} {}/{}"))
         text = "".join(parts)
     atomic_write_text(p, text)
+
+
+def _off_text(V, F):
+    """The OFF file of checked ``V``, ``F``, floats in their shortest round-trip form."""
+    return f"OFF\n{len(V)} {len(F)} 0\n" + _format_rows(V, "{!r} {!r} {!r}") + _format_rows(F, "3 {} {} {}")
 
 
 def _new_file_mode(path):
