@@ -15,7 +15,8 @@ The baseline, in the same process, is the plain matplotlib way to get the
 picture: ``figure.savefig(format="png")`` of the same figure, which draws
 everything (tick labels, legend, frames) at every step; ``png()`` has its
 pixels (tests/test_widgets.py holds them together). Prints the median of
-each part over ``--steps`` shifts, and the ratio.
+each part over ``--steps`` shifts and the best, the whole step's (solve,
+texture, encode) median and best, and the ratio of medians.
 
 Usage::
 
@@ -67,14 +68,18 @@ def main():
         for name, dt in zip(parts, (t1 - t0, t2 - t1, t3 - t2, t4 - t3, t5 - t4)):
             parts[name].append(dt)
     ms = {name: 1e3 * float(np.median(t)) for name, t in parts.items()}
-    step = ms["solve"] + ms["texture"] + ms["encode"]
+    best = {name: 1e3 * float(np.min(t)) for name, t in parts.items()}
+    # the step as a whole, step by step: solve + texture + encode
+    steps = 1e3 * (np.array(parts["solve"]) + parts["texture"] + parts["encode"])
     base = ms["solve"] + ms["texture"] + ms["baseline encode"]
-    print(f"nefertiti ({len(V)} vertices), a slider step at {args.size} px, median of "
-          f"{args.steps} steps (ms):")
+    print(f"nefertiti ({len(V)} vertices), a slider step at {args.size} px, over "
+          f"{args.steps} steps (ms), load {os.getloadavg()[0]:.2f}:")
+    print(f"  {'':16s} {'median':>7s} {'best':>7s}")
     for name, value in ms.items():
-        print(f"  {name:16s} {value:7.1f}")
-    print(f"  step             {step:7.1f}   (baseline {base:.1f}: {base / step:.2f}x; "
-          "target < 40)")
+        print(f"  {name:16s} {value:7.1f} {best[name]:7.1f}")
+    step = float(np.median(steps))
+    print(f"  step             {step:7.1f} {steps.min():7.1f}   (baseline {base:.1f}: "
+          f"{base / step:.2f}x; target < 40)")
 
 
 if __name__ == "__main__":

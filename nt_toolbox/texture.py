@@ -286,16 +286,20 @@ def _bilinear_block(pad, h, w, r, c, out):
     idx += j
     a = np.empty(len(idx), dtype=np.float32)
     b = np.empty(len(idx), dtype=np.float32)
+    # The indices are in range of every slice below (the last, (h - 1) *
+    # (w + 1) + w - 1 in p[w + 2:], is its last element), so any mode of
+    # np.take gives the same values; "wrap" is its fastest loop (a third
+    # less time than "clip" or "raise" for numpy 2 on x86-64).
     for ch, p in enumerate(pad):
         top = out[ch]
         # corner (i, j) of p; p[1:] gives (i, j + 1), p[w + 1:] (i + 1, j), ...
-        np.take(p, idx, out=top, mode="clip")
-        np.take(p[1:], idx, out=a, mode="clip")
+        np.take(p, idx, out=top, mode="wrap")
+        np.take(p[1:], idx, out=a, mode="wrap")
         a -= top
         a *= fc
         top += a  # row i, interpolated along the columns
-        np.take(p[w + 1:], idx, out=b, mode="clip")
-        np.take(p[w + 2:], idx, out=a, mode="clip")
+        np.take(p[w + 1:], idx, out=b, mode="wrap")
+        np.take(p[w + 2:], idx, out=a, mode="wrap")
         a -= b
         a *= fc
         b += a  # row i + 1

@@ -112,7 +112,12 @@ class TexturedView:
     corner. The view keeps, for each covered pixel of the supersampled
     raster, its face and that offset (float32, small numbers), and per face
     the gradients of the barycentric coordinates; the work per pixel is done
-    by blocks that stay in the processor's cache.
+    by blocks that stay in the processor's cache. The sub-pixels are kept
+    face by face, so a face's coefficients are repeated over its run of
+    sub-pixels rather than gathered one by one; and the output pixels seen
+    whole through one face come first, their ``supersample**2`` sub-pixels
+    together, so that most of the averaging is a sum of strided slices
+    (``np.bincount`` sums the rest: face edges and the silhouette).
     """
 
     def __init__(self, V, F, *, elev=TOUR_VIEW["elev"], azim=TOUR_VIEW["azim"],
@@ -146,25 +151,35 @@ class TexturedView:
         P = np.column_stack([(C[:, 0] + half) * s, (half - C[:, 1]) * s, -C[:, 2]])
         face = _nearest_faces(P, F, big, big)
         hit = np.flatnonzero(face >= 0)
-        self._face = np.take(face, hit)
         index = np.int32 if big * big < 2**31 else np.int64
         py, px = np.divmod(hit.astype(index), index(big))
+        # the output pixel of each covered sub-pixel, and the coverage of each output pixel
+        pixel = (py // k).astype(np.intp) * self.size + px // k
+        self._alpha = np.bincount(pixel, minlength=self.size**2) / k**2
+        order, whole = _subpixel_order(np.take(face, hit), pixel, k * k)
+        self._face = np.take(face, np.take(hit, order))
+        px, py, pixel = np.take(px, order), np.take(py, order), np.take(pixel, order)
         T = P[F]
         self._dx = (px - np.take(T[:, 0, 0], self._face)).astype(np.float32)
         self._dy = (py - np.take(T[:, 0, 1], self._face)).astype(np.float32)
-        # the output pixel of each covered pixel, and the coverage of each output pixel
-        px //= k
-        py //= k
-        py *= self.size
-        py += px
-        self._pixel = py.astype(np.intp)
-        self._alpha = np.bincount(self._pixel, minlength=self.size**2) / k**2
+        # The first `whole` output pixels are seen whole through one face:
+        # their k**2 sub-pixels follow each other, and their colour is the
+        # mean of those, with no background; the other covered pixels
+        # (a face's edge or the silhouette) are summed by bincount.
+        q = whole * k * k
+        self._whole = whole
+        self._whole_pixel = pixel[:q:k * k]
+        self._part_pixel, self._part_index = np.unique(pixel[q:], return_inverse=True)
         if self.background is None:  # straight colours: the mean of the covered sub-pixels
-            self._norm = 1 / np.where(self._alpha > 0, self._alpha * k**2, 1.0)
-            self._back = np.where(self._alpha > 0, 0.0, 1.0)[None]  # white where none
+            self._part_norm = 1 / (self._alpha[self._part_pixel] * k**2)
+            blank = np.ones((1, self.size**2))  # white where no face is seen
+            blank[:, self._part_pixel] = 0.0
         else:  # composited onto the background, opaque
-            self._norm = np.full(self.size**2, 1 / k**2)
-            self._back = (1 - self._alpha) * self.background[:, None]  # (3, size**2)
+            self._part_norm = np.full(len(self._part_pixel), 1 / k**2)
+            blank = (1 - self._alpha) * self.background[:, None]  # (3, size**2)
+        self._blank = blank.astype(np.float32)  # where whole pixels are written over
+        self._part_back = blank[:, self._part_pixel]
+        self._runs = _runs(self._face, q)
         # gradients of the barycentric coordinates, (m, 3) each
         _, G = _edge_functions(T)
         self._gx, self._gy = G[:, :, 0], G[:, :, 1]
@@ -173,8 +188,8 @@ class TexturedView:
             L = (_LIGHT / np.linalg.norm(_LIGHT)).astype(np.float32)
             N = self._coefficients(_vertex_normals(V, F) @ R.T)
             self._light = light = np.empty(len(hit), dtype=np.float32)
-            for b, (f, dx, dy) in self._blocks():
-                n = [self._affine(N[c], f, dx, dy) for c in range(3)]
+            for b, runs in self._blocks():
+                n = [self._affine(N[c], runs, b) for c in range(3)]
                 dot = n[0] * L[0] + n[1] * L[1] + n[2] * L[2]
                 norm = np.sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).clip(1e-12)
                 np.abs(dot, out=dot)
@@ -184,10 +199,17 @@ class TexturedView:
                 light[b] = dot
 
     def _blocks(self):
-        """Slices of the covered pixels, with their faces and offsets."""
-        for s in range(0, len(self._face), _BLOCK):
-            b = slice(s, s + _BLOCK)
-            yield b, (self._face[b], self._dx[b], self._dy[b])
+        """Slices of the covered sub-pixels of about ``_BLOCK`` each, cut
+        between runs of one face, with their runs ``(faces, lengths)``."""
+        faces, lengths = self._runs
+        ends = np.cumsum(lengths)
+        start, r = 0, 0
+        while r < len(lengths):
+            # the runs that end within _BLOCK of the start (one at least)
+            stop = max(int(np.searchsorted(ends, start + _BLOCK, side="right")), r + 1)
+            end = int(ends[stop - 1])
+            yield slice(start, end), (faces[r:stop], lengths[r:stop])
+            start, r = end, stop
 
     def _coefficients(self, A):
         """Per-face affine coefficients of per-vertex values A (n, d):
@@ -196,15 +218,17 @@ class TexturedView:
         return np.stack([AF[:, 0, :].T, np.einsum("mj,mjd->dm", self._gx, AF),
                          np.einsum("mj,mjd->dm", self._gy, AF)], axis=1).astype(np.float32)
 
-    @staticmethod
-    def _affine(coef, f, dx, dy):
-        """a0 + ax * dx + ay * dy at pixels of faces f, coef = (a0, ax, ay)."""
-        out = np.take(coef[1], f, mode="clip")
-        out *= dx
-        t = np.take(coef[2], f, mode="clip")
-        t *= dy
+    def _affine(self, coef, runs, b):
+        """a0 + ax * dx + ay * dy at the sub-pixels ``b`` (a slice of
+        :meth:`_blocks`), coef = (a0, ax, ay) per face: the sub-pixels of a
+        face follow each other, so its coefficients are repeated, not gathered."""
+        f, n = runs
+        out = np.repeat(coef[1][f], n)
+        out *= self._dx[b]
+        t = np.repeat(coef[2][f], n)
+        t *= self._dy[b]
         out += t
-        out += np.take(coef[0], f, mode="clip")
+        out += np.repeat(coef[0][f], n)
         return out
 
     def render(self, UV, texture):
@@ -235,25 +259,69 @@ class TexturedView:
         # texture coordinates are affine over a face: interpolate (row, col) directly
         RC = self._coefficients(_uv_to_pixel(UV, h, w))
         cols = np.empty((len(pad), len(self._face)), dtype=np.float32)
-        for b, (f, dx, dy) in self._blocks():
+        for b, runs in self._blocks():
             c = cols[:, b]
-            _bilinear_block(pad, h, w, self._affine(RC[0], f, dx, dy),
-                            self._affine(RC[1], f, dx, dy), c)
+            _bilinear_block(pad, h, w, self._affine(RC[0], runs, b),
+                            self._affine(RC[1], runs, b), c)
             if self._light is not None:
                 c *= self._light[b]
             np.clip(c, 0, 1, out=c)
         # per output pixel: the mean of its covered sub-pixels (straight
         # colours, alpha the coverage), or their sum over k**2 composited onto
-        # the background (opaque). (Composited colours with alpha the
-        # coverage, as before, were blended with what lies under the image a
-        # second time: a half-covered black outline pixel showed at 0.73
-        # instead of 0.5 on white.)
+        # the background (opaque).
+        kk = self.supersample**2
+        q = self._whole * kk
         out = np.empty((self.size**2, 4), dtype=dtype)
         for ch in range(3):
-            sums = np.bincount(self._pixel, weights=cols[min(ch, len(cols) - 1)],
-                               minlength=self.size**2).astype(np.float64, copy=False)
-            sums *= self._norm  # (bincount of no pixel is int64)
-            sums += self._back[min(ch, len(self._back) - 1)]
-            out[:, ch] = sums
+            c = cols[min(ch, len(cols) - 1)]
+            plane = self._blank[min(ch, len(self._blank) - 1)].copy()
+            S = c[:q].reshape(-1, kk)  # a whole pixel's sub-pixels, in a row
+            whole = S[:, 0].copy()
+            for j in range(1, kk):
+                whole += S[:, j]
+            whole *= np.float32(1 / kk)
+            plane[self._whole_pixel] = whole
+            part = np.bincount(self._part_index, weights=c[q:],
+                               minlength=len(self._part_pixel)).astype(np.float64, copy=False)
+            part *= self._part_norm  # (bincount of no sub-pixel is int64)
+            part += self._part_back[min(ch, len(self._part_back) - 1)]
+            plane[self._part_pixel] = part
+            out[:, ch] = plane
         out[:, 3] = self._alpha if self.background is None else 1.0
         return out.reshape(self.size, self.size, 4)
+
+
+def _subpixel_order(face, pixel, kk):
+    """The order in which :class:`TexturedView` keeps its covered sub-pixels.
+
+    First the output pixels whose ``kk`` sub-pixels are all covered by one
+    face, each pixel's sub-pixels together, then the sub-pixels of the other
+    covered pixels; within each part, by face (the sub-pixels of a face in a
+    few runs), then by pixel, then as given (raster order).
+
+    Returns
+    -------
+    order : (s,) int array
+        The permutation of the sub-pixels.
+    whole : int
+        How many output pixels come first, whole.
+    """
+    by_pixel = np.argsort(pixel, kind="stable")
+    ps, fs = pixel[by_pixel], face[by_pixel]
+    starts = np.flatnonzero(np.r_[True, ps[1:] != ps[:-1]]) if len(ps) else np.zeros(0, int)
+    counts = np.diff(np.r_[starts, len(ps)])
+    one_face = np.minimum.reduceat(fs, starts) == np.maximum.reduceat(fs, starts) if len(ps) \
+        else np.zeros(0, bool)
+    whole = (counts == kk) & one_face
+    last = ~np.repeat(whole, counts)
+    order = by_pixel[np.lexsort((ps, fs, last))]  # lexsort is stable: raster order within a pixel
+    return order, int(whole.sum())
+
+
+def _runs(face, cut):
+    """Runs of equal faces in ``face`` (the part boundary ``cut`` ends one
+    too): ``(faces, lengths)``."""
+    change = np.flatnonzero(face[1:] != face[:-1]) + 1
+    starts = np.union1d(np.r_[0, change], [cut]) if len(face) else np.zeros(0, int)
+    starts = starts[starts < len(face)]
+    return np.take(face, starts), np.diff(np.r_[starts, len(face)])

@@ -91,7 +91,9 @@ class ShiftExplorer:
     placement : callable, optional
         ``placement(V, B, shift=k) -> Z``; :func:`map_to_square` by default.
     size : int, optional
-        Pixel size of the textured rendering.
+        Pixel size of the textured rendering (:class:`TexturedView`, 2x2
+        supersampled, composited onto the figure's colour when that is
+        opaque).
     figsize : (float, float), optional
         Size of the figure in inches.
     dpi : float, optional
@@ -143,8 +145,13 @@ class ShiftExplorer:
         self._placement, self.size = placement, size
         # A bare Figure (not pyplot): no global state, nothing shown twice inline.
         self.figure = Figure(figsize=figsize, dpi=dpi, layout="constrained")
-        # the camera does not move: rasterize once, re-texture on every shift
-        self._view = TexturedView(V, F, size=size, **TOUR_VIEW)
+        # The camera does not move: rasterize once, re-texture on every
+        # shift. The picture is composited onto the figure's colour: opaque,
+        # it is resampled as it is (a transparent one is premultiplied by its
+        # alpha and divided again at each draw), and looks the same.
+        face = self.figure.get_facecolor()
+        self._view = TexturedView(V, F, size=size, background=face[:3] if face[3] == 1 else None,
+                                  **TOUR_VIEW)
         self._ax_uv, self._ax_tex = self.figure.subplots(1, 2)
         self.shift = 0
         self.UV = solver.solve(placement(V, B, shift=0))
@@ -171,6 +178,7 @@ class ShiftExplorer:
                            frameon=False)
         self._image = self._ax_tex.imshow(self._render())
         self._ax_tex.set_axis_off()
+        self._ax_tex.set_title("texture mapped through it", fontsize=11)
         self._title()
         # Laid out once: every shift draws the same artists in the same
         # places, so the constrained layout (text extents of every label, a
@@ -193,7 +201,6 @@ class ShiftExplorer:
         if self.landmarks is not None:
             text += f"\neye line at {eye_angle(self.UV, self.landmarks):+.1f}°"
         self._ax_uv.set_title(text, fontsize=11)
-        self._ax_tex.set_title("texture mapped through it", fontsize=11)
 
     V = property(lambda self: read_only(self._V),
                  doc="(n, 3) vertex positions (a copy of the input).")
@@ -250,9 +257,9 @@ class ShiftExplorer:
 
     def _changing(self):
         """The artists a shift changes: the mesh's edges, the marks, the
-        textured picture and the titles."""
+        textured picture and the title of the parameterization."""
         marks = [self._first] + ([self._marks] if self._marks is not None else [])
-        return [self._lines, *marks, self._image, self._ax_uv.title, self._ax_tex.title]
+        return [self._lines, *marks, self._image, self._ax_uv.title]
 
     def png(self):
         """The current figure as PNG bytes, the pixels of
@@ -294,9 +301,12 @@ class ShiftExplorer:
         renderer = canvas.get_renderer()
         for a in changing:
             a.draw(renderer)
-        rgb = np.asarray(canvas.buffer_rgba())[..., :3]
+        # Agg's RGBA buffer read as RGBX, without a copy: JPEG writes the
+        # three colours of it, PNG needs them converted to RGB first
+        image = Image.frombuffer("RGBX", canvas.get_width_height(), canvas.buffer_rgba(), "raw",
+                                 "RGBX", 0, 1)
         buf = io.BytesIO()
-        Image.fromarray(rgb).save(buf, format=fmt, **options)
+        (image if fmt == "jpeg" else image.convert("RGB")).save(buf, format=fmt, **options)
         return buf.getvalue()
 
     def widget(self, value=0, *, view3d=False, **view_options):

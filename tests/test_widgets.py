@@ -113,7 +113,7 @@ def test_circle_placement_textures_through_the_unit_square(nefertiti):
     solver = nt.HarmonicSolver(nt.laplacian(nt.cotangent_weights(V, F, clamp=1e-2)), B)
     tex = nt.checkerboard(64, 4)
     ex = nt.ShiftExplorer(V, F, B, solver, tex, placement=nt.map_to_circle, size=60)
-    view = nt.TexturedView(V, F, size=60, **nt.TOUR_VIEW)
+    view = nt.TexturedView(V, F, size=60, background="white", **nt.TOUR_VIEW)  # the figure's
     lo = ex.UV[B].min(axis=0)
     span = (ex.UV[B].max(axis=0) - lo).max()
     np.testing.assert_allclose(lo, -1, atol=1e-2)  # the circle: [-1, 1]^2
