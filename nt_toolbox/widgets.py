@@ -17,7 +17,7 @@ import numpy as np
 from ._validate import (as_faces, as_index_array, as_vertices, check_bool, check_choice, check_int,
                         read_only)
 from .boundary import map_to_square
-from .plotting import _fit_unit_square, plot_parameterization
+from .plotting import _fit_unit_square, _frame_2d
 from .solve import HarmonicSolver
 from .textured_view import TOUR_VIEW, TexturedView, _prepare_texture
 from .topology import _edges
@@ -156,7 +156,14 @@ class ShiftExplorer:
         self.shift = 0
         self.UV = solver.solve(placement(V, B, shift=0))
         self._edges = _edges(F)
-        self._lines = plot_parameterization(self.UV, F, ax=self._ax_uv, linewidth=0.5)
+        # The wireframe of plot_parameterization (its colour and frame) as
+        # one line through every edge, NaN between edges: a shift sets its
+        # points, where a LineCollection made a Path per edge again, and Agg
+        # strokes one path.
+        self._edge_xy = np.full((len(self._edges), 3, 2), np.nan)
+        (self._lines,) = self._ax_uv.plot(*self._edge_points().T, color="tab:blue", linewidth=0.5,
+                                          solid_capstyle="butt")
+        _frame_2d(self._ax_uv, self.UV[np.unique(F)])
         (self._first,) = self._ax_uv.plot(*self.UV[self.B[0]], "*", color="black", markersize=12,
                                           label="$B[0]$")
         self._marks = None
@@ -245,8 +252,13 @@ class ShiftExplorer:
         """
         return (self.UV - self._uv_lo) / self._uv_span
 
+    def _edge_points(self):
+        """(3 * #E, 2): the two ends of each edge of :attr:`UV`, then NaN."""
+        self._edge_xy[:, :2] = self.UV[self._edges]
+        return self._edge_xy.reshape(-1, 2)
+
     def _draw(self):
-        self._lines.set_segments(self.UV[self._edges])
+        self._lines.set_data(*self._edge_points().T)
         self._first.set_data([self.UV[self.B[0], 0]], [self.UV[self.B[0], 1]])
         if self._marks is not None:
             P = self.UV[np.append(self.landmarks, self.landmarks[0])]

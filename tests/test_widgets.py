@@ -29,8 +29,10 @@ def test_update_reuses_the_factorization(explorer, monkeypatch):
     explorer.update(7)
     assert calls == []  # no new factorization
     np.testing.assert_allclose(explorer.UV, expected, atol=1e-12)
-    np.testing.assert_allclose(explorer._lines.get_segments()[0],
-                               explorer.UV[nt.edges(explorer.F)[0]])
+    edges = nt.edges(explorer.F)
+    xy = explorer._lines.get_xydata().reshape(len(edges), 3, 2)  # each edge, then NaN
+    np.testing.assert_allclose(xy[:, :2], explorer.UV[edges])
+    assert np.isnan(xy[:, 2]).all()
     assert not np.array_equal(before, explorer._image.get_array())
     assert "δ = 7" in explorer._ax_uv.get_title()
 
