@@ -12,8 +12,9 @@ mouse, and checks that
 * the output does not collapse while it is redrawn (no flicker),
 * the 3D view above the figure (nt.view3d, WebGL by SwiftShader: no GPU)
   draws the face, turns when dragged, and a slider step changes the texture
-  on the surface but not its silhouette; the time from the key press to the
-  new picture is printed and kept in notes.json.
+  on the surface but not its silhouette; the times from the key press to the
+  new picture, in the 3D view and in the figure below it, are printed and
+  kept in notes.json (measured, not asserted: the machine is shared).
 
 The same 3D view is then checked in Notebook 7 (the ``notebook`` package: an
 application of its own built from JupyterLab's components, with its own page,
@@ -315,6 +316,25 @@ _UNWATCH_OUTPUT = """() => {
   window.__ntResize.disconnect();
   window.__ntMutation.disconnect();
   return window.__nt;
+}"""
+
+
+# When the slider's figure shows a new picture: the first frame drawn after a
+# new <img> has loaded in the output (window.__ntFigure.t1, performance.now()).
+_WATCH_NEW_FIGURE = """(el) => {
+  const before = (el.querySelector('img') || {}).src || null;
+  window.__ntFigure = {t1: null};
+  const shown = () => requestAnimationFrame(() => {
+    if (window.__ntFigure.t1 === null) window.__ntFigure.t1 = performance.now();
+  });
+  window.__ntFigureObs = new MutationObserver(() => {
+    const img = el.querySelector('img');
+    if (!img || img.src === before || img.dataset.ntWatched) return;
+    img.dataset.ntWatched = '1';
+    if (img.complete) shown(); else img.addEventListener('load', shown, {once: true});
+  });
+  window.__ntFigureObs.observe(el, {childList: true, subtree: true, attributes: true,
+                                    attributeFilter: ['src']});
 }"""
 
 
@@ -664,6 +684,7 @@ def test_slider_step_changes_the_texture_not_the_silhouette(notebook, shift_slid
       obs.observe(el, {attributes: true, attributeFilter: ['data-frames']});
       window.__ntViewObs = obs;
     }""" % updates)
+    shift_slider["output"].evaluate(_WATCH_NEW_FIGURE)
     handle = shift_slider["handle"]
     handle.focus()
     page.evaluate("() => { window.__ntView.t0 = performance.now(); }")
@@ -672,14 +693,20 @@ def test_slider_step_changes_the_texture_not_the_silhouette(notebook, shift_slid
     ms, arrived = page.evaluate(
         "el => { window.__ntViewObs.disconnect(); const v = window.__ntView; "
         "return [v.t1 - v.t0, Number(el.dataset.uvArrived) - v.t0]; }", view.element_handle())
+    page.wait_for_function("() => window.__ntFigure.t1 !== null", timeout=REDRAW_S * 1000)
+    figure_ms = page.evaluate("() => { window.__ntFigureObs.disconnect(); "
+                              "return window.__ntFigure.t1 - window.__ntView.t0; }")
     print(f"\n3D view: key press -> new picture in {ms:.0f} ms (the new UVs arrived after "
           f"{arrived:.0f} ms; JupyterLab, SwiftShader)")
+    print(f"figure below it: key press -> new picture in {figure_ms:.0f} ms (the kernel "
+          "re-solves, re-textures and sends a JPEG frame)")
     _wait_idle(page, KERNEL_IDLE_S)
     page.wait_for_timeout(300)
     after = _canvas_pixels(canvas)
     screens.take(view, "view3d-after-step")
     outline, texture = _step_changes(before, after)
     screens.note("view3d slider step", {"key press to picture ms": round(ms, 1),
+                                        "key press to figure ms": round(figure_ms, 1),
                                         "key press to UVs ms": round(arrived, 1),
                                         "outline changed": outline, "texture changed": texture})
     assert texture > 0.05, f"a slider step changed {texture:.1%} of the surface's pixels"
