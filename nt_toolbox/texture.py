@@ -288,8 +288,7 @@ def _bilinear_block(pad, h, w, r, c, out):
     b = np.empty(len(idx), dtype=np.float32)
     # The indices are in range of every slice below (the last, (h - 1) *
     # (w + 1) + w - 1 in p[w + 2:], is its last element), so any mode of
-    # np.take gives the same values; "wrap" is its fastest loop (a third
-    # less time than "clip" or "raise" for numpy 2 on x86-64).
+    # np.take gives the same values, and "wrap" is its fastest loop.
     for ch, p in enumerate(pad):
         top = out[ch]
         # corner (i, j) of p; p[1:] gives (i, j + 1), p[w + 1:] (i + 1, j), ...

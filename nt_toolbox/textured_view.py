@@ -116,7 +116,7 @@ class TexturedView:
     face by face, so a face's coefficients are repeated over its run of
     sub-pixels rather than gathered one by one; and the output pixels seen
     whole through one face come first, their ``supersample**2`` sub-pixels
-    together, so that most of the averaging is a sum of strided slices
+    together, so that most of the averaging is one matrix-vector product
     (``np.bincount`` sums the rest: face edges and the silhouette).
     """
 
@@ -277,7 +277,6 @@ class TexturedView:
             c = cols[min(ch, len(cols) - 1)]
             plane = self._blank[min(ch, len(self._blank) - 1)].copy()
             # a whole pixel's sub-pixels in a row of S: their mean is S @ mean
-            # (a matrix-vector product: a third of the time of strided sums)
             plane[self._whole_pixel] = c[:q].reshape(-1, kk) @ mean
             part = np.bincount(self._part_index, weights=c[q:],
                                minlength=len(self._part_pixel)).astype(np.float64, copy=False)

@@ -158,8 +158,7 @@ class ShiftExplorer:
         self._edges = _edges(F)
         # The wireframe of plot_parameterization (its colour and frame) as
         # one line through every edge, NaN between edges: a shift sets its
-        # points, where a LineCollection made a Path per edge again, and Agg
-        # strokes one path.
+        # points (no path per edge to make again) and Agg strokes one path.
         self._edge_xy = np.full((len(self._edges), 3, 2), np.nan)
         (self._lines,) = self._ax_uv.plot(*self._edge_points().T, color="tab:blue", linewidth=0.5,
                                           solid_capstyle="butt")

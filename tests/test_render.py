@@ -294,6 +294,38 @@ def test_barycentric_coordinates_of_small_faces_far_from_the_origin():
     np.testing.assert_allclose(got, lam, atol=1e-6)
 
 
+@pytest.mark.parametrize("supersample", [1, 2, 3])
+def test_textured_view_order_of_sub_pixels(supersample, monkeypatch):
+    """The sub-pixels are kept whole pixels first, each one's k**2 together
+    and in one face, the rest after, each part by face; the picture does not
+    depend on where the blocks are cut (runs of a face split or not)."""
+    import nt_toolbox.textured_view as textured_view
+
+    V, F = grid_mesh(9, jitter=0.3)
+    V[:, 2] = 0.3 * np.sin(5 * V[:, 0]) * np.cos(3 * V[:, 1])
+    V[V[:, 0] > 0.7, 0] = 1.4 - V[V[:, 0] > 0.7, 0]  # folded over: occlusion
+    texture = np.random.default_rng(2).random((23, 17, 3))
+    UV = V[:, :2] * [0.8, 1.1] + 0.05
+    view = nt.TexturedView(V, F, size=40, supersample=supersample)
+    kk, whole = supersample**2, view._whole
+    q = whole * kk
+    faces = view._face[:q].reshape(whole, kk)
+    assert 0 < whole < (view._alpha == 1).sum() + 1 and np.all(faces == faces[:, :1])
+    if supersample > 1:  # face edges and the silhouette: sub-pixels of several faces, or fewer
+        assert q < len(view._face)
+    assert np.all(view._alpha[view._whole_pixel] == 1)
+    assert np.all(np.diff(view._face[:q]) >= 0) and np.all(np.diff(view._face[q:]) >= 0)
+    assert len(np.intersect1d(view._whole_pixel, view._part_pixel)) == 0
+    faces, lengths = view._runs
+    np.testing.assert_array_equal(np.repeat(faces, lengths), view._face)
+    expected = view.render(UV, texture)
+    for block in (1, 7, 64):
+        monkeypatch.setattr(textured_view, "_BLOCK", block)
+        np.testing.assert_array_equal(view.render(UV, texture), expected)
+        cuts = [b.stop for b, _ in view._blocks()]
+        assert cuts[-1] == len(view._face) and len(cuts) >= len(view._face) // max(block, lengths.max())
+
+
 def test_textured_view_keeps_its_own_faces():
     """render() reads F again: the caller's F changed in place (here the
     same triangles, reoriented) must not change the picture made from the
