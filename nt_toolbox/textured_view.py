@@ -116,7 +116,7 @@ class TexturedView:
     face by face, so a face's coefficients are repeated over its run of
     sub-pixels rather than gathered one by one; and the output pixels seen
     whole through one face come first, their ``supersample**2`` sub-pixels
-    together, so that most of the averaging is one matrix-vector product
+    together, so that most of the averaging is a sum of columns
     (``np.bincount`` sums the rest: face edges and the silhouette).
     """
 
@@ -272,12 +272,16 @@ class TexturedView:
         kk = self.supersample**2
         q = self._whole * kk
         out = np.empty((self.size**2, 4), dtype=dtype)
-        mean = np.full(kk, 1 / kk, dtype=np.float32)
         for ch in range(3):
             c = cols[min(ch, len(cols) - 1)]
             plane = self._blank[min(ch, len(self._blank) - 1)].copy()
-            # a whole pixel's sub-pixels in a row of S: their mean is S @ mean
-            plane[self._whole_pixel] = c[:q].reshape(-1, kk) @ mean
+            S = c[:q].reshape(-1, kk)  # a whole pixel's sub-pixels in a row
+            # the mean of the columns (summed one by one: no BLAS threads)
+            mean = S[:, 0] + S[:, 1] if kk > 1 else S[:, 0].copy()
+            for j in range(2, kk):
+                mean += S[:, j]
+            mean *= np.float32(1 / kk)
+            plane[self._whole_pixel] = mean
             part = np.bincount(self._part_index, weights=c[q:],
                                minlength=len(self._part_pixel)).astype(np.float64, copy=False)
             part *= self._part_norm  # (bincount of no sub-pixel is int64)
