@@ -320,10 +320,11 @@ _UNWATCH_OUTPUT = """() => {
 
 
 # When the slider's figure shows a new picture: the first frame drawn after a
-# new <img> has loaded in the output (window.__ntFigure.t1, performance.now()).
+# new <img> has loaded in the output (window.__ntFigure.t1, performance.now()),
+# and when that <img> came (t0).
 _WATCH_NEW_FIGURE = """(el) => {
   const before = (el.querySelector('img') || {}).src || null;
-  window.__ntFigure = {t1: null};
+  window.__ntFigure = {t0: null, t1: null};
   const shown = () => requestAnimationFrame(() => {
     if (window.__ntFigure.t1 === null) window.__ntFigure.t1 = performance.now();
   });
@@ -331,6 +332,7 @@ _WATCH_NEW_FIGURE = """(el) => {
     const img = el.querySelector('img');
     if (!img || img.src === before || img.dataset.ntWatched) return;
     img.dataset.ntWatched = '1';
+    window.__ntFigure.t0 = performance.now();
     if (img.complete) shown(); else img.addEventListener('load', shown, {once: true});
   });
   window.__ntFigureObs.observe(el, {childList: true, subtree: true, attributes: true,
@@ -694,12 +696,13 @@ def test_slider_step_changes_the_texture_not_the_silhouette(notebook, shift_slid
         "el => { window.__ntViewObs.disconnect(); const v = window.__ntView; "
         "return [v.t1 - v.t0, Number(el.dataset.uvArrived) - v.t0]; }", view.element_handle())
     page.wait_for_function("() => window.__ntFigure.t1 !== null", timeout=REDRAW_S * 1000)
-    figure_ms = page.evaluate("() => { window.__ntFigureObs.disconnect(); "
-                              "return window.__ntFigure.t1 - window.__ntView.t0; }")
+    figure_ms, figure_came = page.evaluate(
+        "() => { window.__ntFigureObs.disconnect(); const f = window.__ntFigure; "
+        "return [f.t1 - window.__ntView.t0, f.t0 - window.__ntView.t0]; }")
     print(f"\n3D view: key press -> new picture in {ms:.0f} ms (the new UVs arrived after "
           f"{arrived:.0f} ms; JupyterLab, SwiftShader)")
-    print(f"figure below it: key press -> new picture in {figure_ms:.0f} ms (the kernel "
-          "re-solves, re-textures and sends a JPEG frame)")
+    print(f"figure below it: key press -> new picture in {figure_ms:.0f} ms (its JPEG frame "
+          f"came after {figure_came:.0f} ms: the kernel re-solves, re-textures, encodes)")
     _wait_idle(page, KERNEL_IDLE_S)
     page.wait_for_timeout(300)
     after = _canvas_pixels(canvas)
@@ -707,6 +710,7 @@ def test_slider_step_changes_the_texture_not_the_silhouette(notebook, shift_slid
     outline, texture = _step_changes(before, after)
     screens.note("view3d slider step", {"key press to picture ms": round(ms, 1),
                                         "key press to figure ms": round(figure_ms, 1),
+                                        "key press to figure's frame ms": round(figure_came, 1),
                                         "key press to UVs ms": round(arrived, 1),
                                         "outline changed": outline, "texture changed": texture})
     assert texture > 0.05, f"a slider step changed {texture:.1%} of the surface's pixels"
