@@ -200,13 +200,19 @@ class TexturedView:
 
     def _blocks(self):
         """Slices of the covered sub-pixels of about ``_BLOCK`` each, cut
-        between runs of one face, with their runs ``(faces, lengths)``."""
+        between runs of one face and where the whole pixels end, with their
+        runs ``(faces, lengths)``."""
         faces, lengths = self._runs
         ends = np.cumsum(lengths)
+        # the runs of the whole pixels: those that end by their last sub-pixel
+        whole = int(np.searchsorted(ends, self._whole * self.supersample**2, side="right"))
         start, r = 0, 0
         while r < len(lengths):
-            # the runs that end within _BLOCK of the start (one at least)
+            # the runs that end within _BLOCK of the start (one at least),
+            # on one side of the end of the whole pixels
             stop = max(int(np.searchsorted(ends, start + _BLOCK, side="right")), r + 1)
+            if r < whole:
+                stop = min(stop, whole)
             end = int(ends[stop - 1])
             yield slice(start, end), (faces[r:stop], lengths[r:stop])
             start, r = end, stop
@@ -258,36 +264,40 @@ class TexturedView:
         h, w = shape[:2]
         # texture coordinates are affine over a face: interpolate (row, col) directly
         RC = self._coefficients(_uv_to_pixel(UV, h, w))
-        cols = np.empty((len(pad), len(self._face)), dtype=np.float32)
+        # Per output pixel: the mean of its covered sub-pixels (straight
+        # colours, alpha the coverage), or their sum over k**2 composited onto
+        # the background (opaque). A block lies in the whole pixels (which
+        # it holds whole: a run of one face is made of them) or after them.
+        kk = self.supersample**2
+        q = self._whole * kk
+        channel = [min(ch, len(pad) - 1) for ch in range(3)]  # grey: three times the one
+        planes = self._blank[[min(ch, len(self._blank) - 1) for ch in range(3)]]  # a copy
+        part = np.empty((len(pad), len(self._face) - q), dtype=np.float32)
         for b, runs in self._blocks():
-            c = cols[:, b]
+            c = part[:, b.start - q:b.stop - q] if b.start >= q else \
+                np.empty((len(pad), b.stop - b.start), dtype=np.float32)
             _bilinear_block(pad, h, w, self._affine(RC[0], runs, b),
                             self._affine(RC[1], runs, b), c)
             if self._light is not None:
                 c *= self._light[b]
             np.clip(c, 0, 1, out=c)
-        # per output pixel: the mean of its covered sub-pixels (straight
-        # colours, alpha the coverage), or their sum over k**2 composited onto
-        # the background (opaque).
-        kk = self.supersample**2
-        q = self._whole * kk
+            if b.start < q:  # the mean of each whole pixel's kk sub-pixels, in cache still
+                S = c.reshape(len(pad), -1, kk)
+                mean = S[:, :, 0] + S[:, :, 1] if kk > 1 else S[:, :, 0].copy()
+                for j in range(2, kk):
+                    mean += S[:, :, j]
+                mean *= np.float32(1 / kk)
+                pixels = self._whole_pixel[b.start // kk:b.stop // kk]
+                for ch in range(3):
+                    planes[ch, pixels] = mean[channel[ch]]
         out = np.empty((self.size**2, 4), dtype=dtype)
         for ch in range(3):
-            c = cols[min(ch, len(cols) - 1)]
-            plane = self._blank[min(ch, len(self._blank) - 1)].copy()
-            S = c[:q].reshape(-1, kk)  # a whole pixel's sub-pixels in a row
-            # the mean of the columns (summed one by one: no BLAS threads)
-            mean = S[:, 0] + S[:, 1] if kk > 1 else S[:, 0].copy()
-            for j in range(2, kk):
-                mean += S[:, j]
-            mean *= np.float32(1 / kk)
-            plane[self._whole_pixel] = mean
-            part = np.bincount(self._part_index, weights=c[q:],
+            sums = np.bincount(self._part_index, weights=part[channel[ch]],
                                minlength=len(self._part_pixel)).astype(np.float64, copy=False)
-            part *= self._part_norm  # (bincount of no sub-pixel is int64)
-            part += self._part_back[min(ch, len(self._part_back) - 1)]
-            plane[self._part_pixel] = part
-            out[:, ch] = plane
+            sums *= self._part_norm  # (bincount of no sub-pixel is int64)
+            sums += self._part_back[min(ch, len(self._part_back) - 1)]
+            planes[ch, self._part_pixel] = sums
+            out[:, ch] = planes[ch]
         out[:, 3] = self._alpha if self.background is None else 1.0
         return out.reshape(self.size, self.size, 4)
 

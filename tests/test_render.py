@@ -324,6 +324,8 @@ def test_textured_view_order_of_sub_pixels(supersample, monkeypatch):
         np.testing.assert_array_equal(view.render(UV, texture), expected)
         cuts = [b.stop for b, _ in view._blocks()]
         assert cuts[-1] == len(view._face) and len(cuts) >= len(view._face) // max(block, lengths.max())
+        # blocks hold whole pixels whole, or none of them
+        assert q in cuts and all(cut % kk == 0 for cut in cuts if cut <= q)
 
 
 def test_textured_view_keeps_its_own_faces():
