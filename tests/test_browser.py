@@ -689,8 +689,11 @@ def test_slider_step_changes_the_texture_not_the_silhouette(notebook, shift_slid
     shift_slider["output"].evaluate(_WATCH_NEW_FIGURE)
     handle = shift_slider["handle"]
     handle.focus()
-    page.evaluate("() => { window.__ntView.t0 = performance.now(); }")
-    handle.press("ArrowRight")
+    # the key press: when its keydown reaches the page, not when the test
+    # asks for it (Playwright's round trips to the browser left out)
+    page.evaluate("() => document.addEventListener('keydown', () => { "
+                  "window.__ntView.t0 = performance.now(); }, {capture: true, once: true})")
+    page.keyboard.press("ArrowRight")
     page.wait_for_function("() => window.__ntView.t1 !== null", timeout=REDRAW_S * 1000)
     ms, arrived = page.evaluate(
         "el => { window.__ntViewObs.disconnect(); const v = window.__ntView; "
