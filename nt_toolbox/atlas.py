@@ -1149,27 +1149,31 @@ def _pack_grid(cells, G, rows):
 _TURNS = (0.0, 45.0)
 
 
-def _pack(shapes, boundaries, W, padding, *, G=256, tol=0.005, attempts=6):
-    """The charts packed in the ``W`` x ``W`` square at the largest scale
-    that fits, ``padding`` texels apart: each chart's points in texels, or
-    None when they fit at no scale.
+def _pack(shapes, boundaries, W, padding, *, G=256, slack=0.1, attempts=3, tol=0.02):
+    """The charts packed in the ``W`` x ``W`` square, ``padding`` texels
+    apart and half of it from the square's edges, at the largest scale of a
+    few packings: each chart's points in texels, or None when they fit at
+    no scale.
 
     ``shapes``: each chart's points at unit scale, ``boundaries`` its
     boundary edges, counter-clockwise.
     Each chart may be placed turned by any of :data:`_TURNS`, and each of
-    those by quarter turns. A packing at scale ``t``
-    (texels per unit) is :func:`_pack_grid` on a grid of ``G`` x ``G``
-    cells, each chart's cells those of the chart dilated by half the
-    padding (:func:`_raster`), so that charts are at least ``padding``
-    apart and half of it from the square's edges. The height it needs
-    grows as ``t ** 2``: the next scale tried is ``t * sqrt(G / height)``,
-    kept between the largest scale that fitted and the smallest that did
-    not, until they are ``tol`` apart or a packing fits with less than
-    ``tol`` of the square's height (and one row) to spare.
+    those by quarter turns. A packing at scale ``t`` (texels per unit) is
+    :func:`_pack_grid` on a strip ``G`` cells wide, each chart's cells those
+    of the chart dilated by half the padding times ``1 + slack``
+    (:func:`_raster`): the charts are at least ``(1 + slack) * padding``
+    apart. The packed layout is then scaled by ``s`` to fill the square
+    (its larger side ``W - padding``), which keeps them ``padding`` apart
+    as long as ``s >= 1 / (1 + slack)``: a packing a little taller than the
+    square counts, at ``t * s``. The packing's height grows about as ``t **
+    2`` but jumps as charts no longer fit where they did: the next scale
+    tried is ``t * sqrt(G / height) * (1 - tol / 2)``, and the best ``t *
+    s`` of at most ``attempts`` packings is kept, the search ending at one
+    that fits the square with less than ``tol`` of its height to spare.
     """
     G = min(W, G)
     cell = W / G
-    d = padding / 2 / cell
+    d = padding / 2 / cell * (1 + slack)
     turns = [np.array([[np.cos(a), np.sin(a)], [-np.sin(a), np.cos(a)]]) for a in np.radians(_TURNS)]
     turned = [[(P @ R) - (P @ R).min(axis=0) for R in turns] for P in shapes]  # (x, y) turned on by a
     total = 0.0  # the charts' area, from their boundaries (the shoelace formula)
@@ -1177,41 +1181,38 @@ def _pack(shapes, boundaries, W, padding, *, G=256, tol=0.005, attempts=6):
         total += 0.5 * float(np.sum(P[B[:, 0], 0] * P[B[:, 1], 1] - P[B[:, 1], 0] * P[B[:, 0], 1]))
 
     def packing(t):
+        """The packed height (cells) and, when the layout can be scaled to
+        the square, ``(t * s, points in texels)``."""
         cells = [[M for Q in Qs for M in _quarter_turns(_raster(Q * (t / cell), B, d))]
                  for Qs, B in zip(turned, boundaries)]
         h, place = _pack_grid(cells, G, 2 * G)
-        return h, (t, place, cells)
+        if place is None:
+            return h, None
+        out = []
+        for Qs, C, (k, x, y) in zip(turned, cells, place):
+            o, r = divmod(k, 4)
+            rows, cols = C[4 * o].shape
+            out.append(_turned(Qs[o] * (t / cell) + d, r, rows, cols) + [x, y])  # as packed, in cells
+        lo = np.min([P.min(axis=0) for P in out], axis=0)
+        side = max(np.max([P.max(axis=0) for P in out], axis=0) - lo)
+        s = (W - padding) / (cell * side) if side > 0 else 1.0
+        if s * (1 + slack) < 1 and padding > 0:
+            return h, None
+        return h, (t * s, [(P - lo) * (s * cell) + padding / 2 for P in out])
 
     t = W * np.sqrt(0.6 / total)
-    lo, hi, best = 0.0, np.inf, None
+    best = None
     for _ in range(attempts):
         h, packed = packing(t)
-        if h <= G:
-            lo, best = t, packed
-            if h >= (1 - tol) * G - 1:
-                break
-        else:
-            hi = t
-        if best is not None and hi / lo < 1 + tol:
+        if packed is not None and (best is None or packed[0] > best[0]):
+            best = packed
+        if abs(h - G) <= tol * G:
             break
-        guess = t * np.sqrt(G / h) if np.isfinite(h) else t / 2
-        if not lo < guess < hi:
-            guess = np.sqrt(lo * hi) if lo > 0 and np.isfinite(hi) else (2 * lo if lo > 0 else hi / 2)
-        t = guess
+        t = t * np.sqrt(G / h) * (1 - tol / 2) if np.isfinite(h) else t / 2
     while best is None and t > 1e-9 * W:  # a tiny texture: shrink until the charts fit
         t /= 2
-        h, packed = packing(t)
-        if h <= G:
-            best = packed
-    if best is None:
-        return None
-    t, place, cells = best
-    out = []
-    for Qs, C, (k, x, y) in zip(turned, cells, place):
-        o, r = divmod(k, 4)
-        h, w = C[4 * o].shape
-        out.append((_turned(Qs[o] * (t / cell) + d, r, h, w) + [x, y]) * cell)  # as packed, in texels
-    return out
+        best = packing(t)[1]
+    return None if best is None else best[1]
 
 
 # ---------------------------------------------------------------------------
@@ -1297,9 +1298,12 @@ def atlas(V, F, *, resolution=1024, padding=2, max_angle=75.0, max_stretch=1.02,
     turn (by quarter turns, from that box or 45 degrees off it) that ends
     lowest, where charts nest in each other's hollows: each chart's cells are those its shape dilated by half the
     padding meets (exactly, conservatively), so that the charts never
-    overlap and never come closer than ``padding`` texels. The scale is the
-    largest at which the packing fits the square, found by a secant search
-    on the packing's height (which grows as the square of the scale).
+    overlap and never come closer than ``padding`` texels. The layout is
+    packed 10% further apart than that and then scaled to fill the square
+    (by at least 1 / 1.1, so a packing a little taller than the square
+    still keeps the padding); of a few packings at scales predicted from
+    the last one's height (which grows about as the square of the scale),
+    the one that ends largest is kept.
 
     Faces of zero area (collinear or repeated corners) belong to no chart's
     map: each is given the chart of a neighbour and its three corners one

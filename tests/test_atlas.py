@@ -2,14 +2,16 @@
 texture coordinates in the unit square, the stretch against nt.distortion."""
 
 import os
+import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
+from scipy.spatial.distance import pdist
 
 import nt_toolbox as nt
 from nt_toolbox.atlas import (_Surface, _arap, _face_adjacency, _flatten, _flatten_all, _is_disk, _lscm_solve,
-                              _one_path, _raster, _segment_crossings, _stretch_terms)
+                              _one_path, _pack, _pack_grid, _raster, _segment_crossings, _stretch_terms)
 
 from _meshes import double_torus, grid_disk
 from _meshes import tetrahedron as _tetrahedron_faces
@@ -431,3 +433,94 @@ def test_the_benchmark_measures_an_atlas_as_the_atlas_does():
     folded = np.array([[0.0, 0], [1, 0], [1, 1], [0.8, 0.2]])  # vertex 3 across edge (0, 2)
     assert bench.measure(Vs, Fs, Vs[:, :2], Fs, 1)["folds"] == 0
     assert bench.measure(Vs, Fs, folded, Fs, 1)["folds"] == 1
+
+
+def _star(rng, k, radius, center=(0.0, 0.0)):
+    """A star-shaped polygon of ``k`` vertices, counter-clockwise, and its
+    edges."""
+    t = np.sort(rng.random(k)) * 2 * np.pi
+    P = np.column_stack([np.cos(t), np.sin(t)]) * rng.uniform(0.3, 1.0, (k, 1)) * radius + center
+    return P, np.column_stack([np.arange(k), np.roll(np.arange(k), -1)])
+
+
+def _point_segment_distances(X, A, B):
+    """Euclidean distance of each point ``X`` (p, 2) to each segment ``[A, B]``
+    (s, 2): a (p, s) array."""
+    AB = B - A
+    t = np.einsum("psk,sk->ps", X[:, None] - A[None], AB) / np.einsum("sk,sk->s", AB, AB)
+    foot = A[None] + np.clip(t, 0, 1)[..., None] * AB[None]
+    return np.linalg.norm(X[:, None] - foot, axis=2)
+
+
+def _packing_charts():
+    """Charts to pack: star-shaped polygons of several sizes, concave, and
+    long thin triangles (which pack loosely)."""
+    rng = np.random.default_rng(7)
+    shapes, boundaries = [], []
+    for radius in (5.0, 4.0, 3.0, 3.0, 2.0, 1.5, 1.0, 1.0, 0.7, 0.5):
+        P, B = _star(rng, 17, radius)
+        shapes.append(P)
+        boundaries.append(B)
+    for length in (6.0, 4.0, 2.5):
+        shapes.append(np.array([[0.0, 0.0], [length, 0.0], [length / 2, 0.4]]))
+        boundaries.append(np.array([[0, 1], [1, 2], [2, 0]]))
+    return shapes, boundaries
+
+
+def _check_packing(out, boundaries, W, padding):
+    """Every chart within ``padding / 2`` of the square's edges, no two
+    charts crossing, and any two at least ``padding`` apart: the least
+    distance between the boundaries of two charts that do not cross is
+    that of an endpoint of one segment to a segment of the other."""
+    P = np.concatenate(out)
+    assert P.min() >= padding / 2 - 1e-9 and P.max() <= W - padding / 2 + 1e-9
+    start = np.cumsum([0] + [len(Q) for Q in out])
+    S = np.concatenate([B + s for B, s in zip(boundaries, start)])
+    owner = np.repeat(np.arange(len(out)), [len(B) for B in boundaries])
+    I = _segment_crossings(P, S)
+    assert np.all(owner[I[:, 0]] == owner[I[:, 1]])  # (a chart's own consecutive edges share endpoints)
+    for i in range(len(out)):
+        for j in range(len(out)):
+            if i != j:
+                Bj = boundaries[j]
+                d = _point_segment_distances(out[i], out[j][Bj[:, 0]], out[j][Bj[:, 1]])
+                assert d.min() >= padding - 1e-9
+
+
+def test_pack_keeps_charts_apart_and_in_the_square():
+    shapes, boundaries = _packing_charts()
+    for W, padding in ((512, 3.0), (1024, 2.0), (300, 0.0)):
+        out = _pack(shapes, boundaries, W, padding)
+        assert len(out) == len(shapes)
+        _check_packing(out, boundaries, W, padding)
+        # each chart is its shape moved, turned and scaled by one factor for all
+        scale = [np.linalg.norm(Q[1] - Q[0]) / np.linalg.norm(P[1] - P[0]) for P, Q in zip(shapes, out)]
+        np.testing.assert_allclose(scale, scale[0], rtol=1e-9)
+        for P, Q in zip(shapes, out):
+            np.testing.assert_allclose(pdist(Q), pdist(P) * scale[0], rtol=1e-9)
+        # the layout fills the square along one side: no scale left unused
+        assert max(np.ptp(np.concatenate(out), axis=0)) == pytest.approx(W - padding, rel=1e-12)
+
+
+def test_pack_scales_a_tall_packing_down_and_keeps_the_padding(monkeypatch):
+    """A packing taller than the square is scaled down to it: its charts,
+    packed ``(1 + slack)`` times the padding apart, stay ``padding`` apart
+    while the factor is at least ``1 / (1 + slack)``."""
+    atlas_module = sys.modules["nt_toolbox.atlas"]
+    heights = []
+
+    def recorded(cells, G, rows):
+        h, place = _pack_grid(cells, G, rows)
+        heights.append((h, G))
+        return h, place
+
+    monkeypatch.setattr(atlas_module, "_pack_grid", recorded)
+    shapes, boundaries = _packing_charts()
+    out = _pack(shapes, boundaries, 512, 3.0, attempts=1, slack=1.0)
+    assert len(heights) == 1 and heights[0][0] > heights[0][1]  # taller than the square
+    _check_packing(out, boundaries, 512, 3.0)
+
+
+def test_pack_gives_none_when_nothing_fits():
+    shapes, boundaries = _packing_charts()
+    assert _pack(shapes, boundaries, 64, 70.0) is None
