@@ -1108,6 +1108,7 @@ def _pack_grid(cells, G, rows):
         Rf = fft.next_fast_len(-(-R // 64) * 64, real=True)  # few lengths: their FFT plans are kept
         spectrum = fft.rfft2(taken[:R], s=(Rf, Gf)) if top else None  # (nothing taken yet: no test)
         best = None
+        charts = {}  # the spectra of the turns computed, by turn
         # the flattest turns first: a turn at least as tall as the lowest top
         # found cannot end lower
         for r in sorted(range(len(cells[i])), key=lambda r: cells[i][r].shape[0]):
@@ -1121,10 +1122,20 @@ def _pack_grid(cells, G, rows):
             if spectrum is None:
                 y = x = 0
             else:
-                # rfft2 and irfft2, a pass at a time: the chart's h rows alone
-                # along x, and only the ny rows of places back along x
-                chart = fft.fft(fft.rfft(M.astype(np.float32), n=Gf, axis=1), n=Rf, axis=0)
-                hits = fft.irfft(fft.ifft(spectrum * np.conj(chart), axis=0)[:ny], n=Gf, axis=1)[:, :nx]
+                # the half turn of a turn q (r = q + 2, see _quarter_turns)
+                # is M[y, x] = Q[h-1-y, w-1-x]: the correlation with M is the
+                # convolution with Q moved by (h-1, w-1), from Q's spectrum
+                q = r - 2 if r % 4 >= 2 else r
+                half = q != r and q in charts
+                if not half and r not in charts:
+                    # rfft2 and irfft2, a pass at a time: the chart's h rows
+                    # alone along x, and only the ny rows of places back along x
+                    charts[r] = fft.fft(fft.rfft(M.astype(np.float32), n=Gf, axis=1), n=Rf, axis=0)
+                if half:
+                    hits = fft.irfft(fft.ifft(spectrum * charts[q], axis=0)[h - 1:h - 1 + ny], n=Gf,
+                                     axis=1)[:, w - 1:w - 1 + nx]
+                else:
+                    hits = fft.irfft(fft.ifft(spectrum * np.conj(charts[r]), axis=0)[:ny], n=Gf, axis=1)[:, :nx]
                 k = int(np.argmax(hits.ravel() < 0.5))
                 y, x = divmod(k, nx)
                 if hits[y, x] >= 0.5:

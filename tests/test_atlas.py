@@ -524,3 +524,46 @@ def test_pack_scales_a_tall_packing_down_and_keeps_the_padding(monkeypatch):
 def test_pack_gives_none_when_nothing_fits():
     shapes, boundaries = _packing_charts()
     assert _pack(shapes, boundaries, 64, 70.0) is None
+
+
+def _bottom_left(cells, G, rows):
+    """:func:`_pack_grid` by brute force: each chart, largest box first, in
+    the turn that ends lowest at its lowest (then leftmost) free place."""
+    taken = np.zeros((rows, G), dtype=bool)
+    top, place = 0, [None] * len(cells)
+    for i in sorted(range(len(cells)), key=lambda i: -cells[i][0].size):
+        best = None
+        for r in sorted(range(len(cells[i])), key=lambda r: cells[i][r].shape[0]):
+            M = cells[i][r]
+            h, w = M.shape
+            if best is not None and h >= best[0]:
+                break
+            free = [(y, x) for y in range(min(top, rows - h) + 1) for x in range(G - w + 1)
+                    if not np.any(taken[y:y + h, x:x + w] & M)]
+            if free and (best is None or free[0][0] + h < best[0]):
+                best = (free[0][0] + h, r, free[0][1], free[0][0])
+        if best is None:
+            return np.inf, None
+        end, r, x, y = best
+        M = cells[i][r]
+        taken[y:y + M.shape[0], x:x + M.shape[1]] |= M
+        top = max(top, end)
+        place[i] = (r, x, y)
+    return top, place
+
+
+def test_pack_grid_is_bottom_left():
+    """The FFT correlations (a half turn's from its turn's spectrum) find
+    the places of the brute-force bottom-left packing."""
+    from nt_toolbox.atlas import _quarter_turns
+
+    rng = np.random.default_rng(11)
+    cells = []
+    for size in (9, 8, 7, 6, 6, 5, 4, 4, 3, 3, 2, 2):
+        M = rng.random((size, size + 3)) < 0.6
+        M[0, :], M[:, 0] = True, True  # an L-shaped frame: the box is its own, the chart hollow
+        cells.append(_quarter_turns(M) + _quarter_turns(M[:, ::-1][:size - 1 or 1]))
+    for G, rows in ((24, 48), (20, 40), (16, 20)):
+        h, place = _pack_grid(cells, G, rows)
+        assert (h, place) == _bottom_left(cells, G, rows)
+    assert _pack_grid(cells, 16, 20)[1] is None  # (16 columns, 20 rows: too few)
