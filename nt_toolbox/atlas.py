@@ -181,7 +181,9 @@ def _segment_crossings(P, S, group=None):
         pairs.append(np.column_stack([seg[:-d][same], seg[d:][same]]))
     if not pairs:
         return np.zeros((0, 2), dtype=np.int64)
-    I = np.unique(np.sort(np.concatenate(pairs), axis=1), axis=0)
+    I = np.sort(np.concatenate(pairs), axis=1)
+    I = np.unique(I[:, 0] * len(S) + I[:, 1])  # (one key a pair: sorted as the pairs)
+    I = np.column_stack([I // len(S), I % len(S)])
     I = I[I[:, 0] != I[:, 1]]
     s, t = S[I[:, 0]], S[I[:, 1]]
     shared = (s[:, :1] == t).any(axis=1) | (s[:, 1:] == t).any(axis=1)
@@ -199,6 +201,18 @@ def _segment_crossings(P, S, group=None):
     return I[hit]
 
 
+def _member(x, keys):
+    """Whether each of the integers ``x`` is one of ``keys``: ``np.isin``, by
+    one sort of ``keys`` and a binary search for each of ``x`` (``np.isin``
+    sorts both together, three times slower on a mesh's half-edges)."""
+    if not len(keys):
+        return np.zeros(len(x), dtype=bool)
+    sorted_keys = np.sort(keys)
+    pos = np.searchsorted(sorted_keys, x)
+    pos[pos == len(keys)] = 0
+    return sorted_keys[pos] == x
+
+
 def _boundary_edges(F):
     """Directed boundary edges of a set of faces, (b, 2): the half-edges
     whose twin is not in ``F``."""
@@ -206,7 +220,7 @@ def _boundary_edges(F):
     n = int(F.max()) + 1
     key = H[:, 0] * n + H[:, 1]
     twin = H[:, 1] * n + H[:, 0]
-    return H[~np.isin(twin, key)]
+    return H[~_member(twin, key)]
 
 
 def _count_overlaps(UV, FUV):
@@ -243,7 +257,7 @@ def _is_disk(F):
     H = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
     key = H[:, 0] * n + H[:, 1]
     twin = H[:, 1] * n + H[:, 0]
-    boundary = ~np.isin(twin, key)
+    boundary = ~_member(twin, key)
     # interior edges are two half-edges, boundary edges one
     n_edges = (len(H) + np.count_nonzero(boundary)) // 2
     n_verts = np.count_nonzero(np.bincount(F.ravel(), minlength=n))
@@ -722,7 +736,7 @@ def _glue(S, keep, other, *, max_stretch):
     n = len(S.V)
     E = np.concatenate([keep.boundary, other.boundary])
     key, twin = E[:, 0] * n + E[:, 1], E[:, 1] * n + E[:, 0]
-    E = E[~np.isin(twin, key)]
+    E = E[~_member(twin, key)]
     if len(_segment_crossings(UVu, np.searchsorted(union, E))):
         return None
     return _Chart(np.concatenate([keep.faces, other.faces]), union, UVu, a_u, b_u, A_u, E)

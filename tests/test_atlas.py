@@ -11,7 +11,7 @@ from scipy.spatial.distance import pdist
 
 import nt_toolbox as nt
 from nt_toolbox.atlas import (_Surface, _arap, _face_adjacency, _flatten, _flatten_all, _is_disk, _lscm_solve,
-                              _one_path, _pack, _pack_grid, _raster, _segment_crossings, _stretch_terms)
+                              _member, _one_path, _pack, _pack_grid, _raster, _segment_crossings, _stretch_terms)
 
 from _meshes import double_torus, grid_disk
 from _meshes import tetrahedron as _tetrahedron_faces
@@ -243,6 +243,14 @@ def test_segment_crossings_against_brute_force():
             if o(c, d, a) * o(c, d, b) <= 0 and o(a, b, c) * o(a, b, d) <= 0:
                 want.add((i, j))
     assert got == want and want
+
+
+def test_member_is_isin():
+    rng = np.random.default_rng(5)
+    keys = rng.integers(-50, 50, 60)
+    x = np.concatenate([rng.integers(-70, 70, 200), [keys.max(), keys.min(), 10**9, -10**9]])
+    np.testing.assert_array_equal(_member(x, keys), np.isin(x, keys))
+    assert not _member(x, keys[:0]).any()
 
 
 def test_stretch_terms_of_an_isometry_and_a_scaling():
