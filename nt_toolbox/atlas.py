@@ -119,12 +119,14 @@ def _signed_areas(UV, F):
     return 0.5 * (a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0])
 
 
-def _stretch_terms(X, UV, F):
+def _stretch_terms(X, UV, F, A=None):
     """Per face: 3D area ``A``, UV area ``a`` and ``A * L2(T)**2``.
 
     ``L2(T)**2 = (|S_s|**2 + |S_t|**2) / 2`` with ``S_s, S_t`` the partial
     derivatives of the map from texture to surface (Sander et al. 2001,
-    eq. 2-3); faces of zero UV area give inf.
+    eq. 2-3); faces of zero UV area give inf. ``A``, when given, is the
+    faces' 3D area as computed here (:attr:`_Surface.A` for the surface's
+    faces: the maps of a chart change, its faces' areas do not).
     """
     q1, q2, q3 = X[F[:, 0]], X[F[:, 1]], X[F[:, 2]]
     s1, s2, s3 = UV[F[:, 0], 0], UV[F[:, 1], 0], UV[F[:, 2], 0]
@@ -134,8 +136,14 @@ def _stretch_terms(X, UV, F):
         Ss = (q1 * (t2 - t3)[:, None] + q2 * (t3 - t1)[:, None] + q3 * (t1 - t2)[:, None]) / (2 * a)[:, None]
         St = (q1 * (s3 - s2)[:, None] + q2 * (s1 - s3)[:, None] + q3 * (s2 - s1)[:, None]) / (2 * a)[:, None]
         L2sq = (np.einsum("ij,ij->i", Ss, Ss) + np.einsum("ij,ij->i", St, St)) / 2
-    A = np.linalg.norm(np.cross(q2 - q1, q3 - q1), axis=1) / 2
+    if A is None:
+        A = _areas_3d(q1, q2, q3)
     return A, a, np.where(a > 0, A * L2sq, np.inf)
+
+
+def _areas_3d(q1, q2, q3):
+    """The areas of the triangles of corners ``q1, q2, q3`` (k, 3)."""
+    return np.linalg.norm(np.cross(q2 - q1, q3 - q1), axis=1) / 2
 
 
 def _normalised_stretch(A, a, AL2):
@@ -390,7 +398,8 @@ class _Surface:
     ``V`` (n, 3), ``F`` (k, 3): the vertices (at unit scale) and the faces of
     non-zero area; ``adj`` (k, 3) the face across each edge
     (:func:`_face_adjacency`). Per face: ``X`` (k, 3, 2) its corners in its
-    own isometric frame, ``area``; ``w`` (k, 3) complex, the LSCM weights
+    own isometric frame, ``area``, and ``A``, the area as :func:`_stretch_terms`
+    computes it; ``w`` (k, 3) complex, the LSCM weights
     ``w_j = e_j / (2 sqrt(A))``, ``e_j`` the edge opposite corner ``j`` in the
     face's own isometric frame as a complex number and ``A`` the area
     (:func:`nt_toolbox.freeboundary._lscm_matrix`'s entries); ``cot`` (k, 3)
@@ -405,6 +414,7 @@ class _Surface:
         E = self.X[:, [2, 0, 1]] - self.X[:, [1, 2, 0]]  # e_j = x_{j+2} - x_{j+1}
         self.w = (E[..., 0] + 1j * E[..., 1]) / np.sqrt(2 * double_area)[:, None]
         self.cot, self.DX = _edge_data(V, F)
+        self.A = _areas_3d(V[F[:, 0]], V[F[:, 1]], V[F[:, 2]])  # as _stretch_terms computes them
         # the faces at each vertex: incident[first[v]:first[v + 1]]
         order = np.argsort(F.ravel(), kind="stable")
         self.incident = order // 3
@@ -535,7 +545,7 @@ def _chart(S, faces, verts, Fc, UV, B, *, max_stretch):
     (:func:`_stretch_terms`), None when it folds or there is no map."""
     if UV is None:
         return None, None
-    terms = _stretch_terms(S.V[verts], UV, Fc)
+    terms = _stretch_terms(S.V[verts], UV, Fc, S.A[faces])
     A, a, AL2 = terms
     if not np.all(a > 0):
         return None, None
@@ -637,7 +647,7 @@ def _flatten_all(S, parts, *, max_stretch):
     UV = _lscm_solve(S.w[faces], Fc, len(vert), pins, pin_uv)
     if UV is None:  # a block is singular: each on its own
         return [_flatten(S, part, max_stretch=max_stretch) for part in parts]
-    A, a, AL2 = _stretch_terms(X, UV, Fc)
+    A, a, AL2 = _stretch_terms(X, UV, Fc, S.A[faces])
     folded = np.bincount(label, ~(a > 0), minlength=k) > 0
     sA, sa, sAL2 = (np.bincount(label, t, minlength=k) for t in (A, np.where(a > 0, a, 0), AL2))
     with np.errstate(invalid="ignore"):
@@ -718,10 +728,10 @@ def _glue(S, keep, other, *, max_stretch):
     UV = _lscm_solve(S.w[faces], Fc, len(verts), pins, keep.UV[np.searchsorted(keep.verts, verts[pins])])
     if UV is None:
         return None
-    A, a, AL2 = _stretch_terms(S.V[verts], UV, Fc)
+    A, a, AL2 = _stretch_terms(S.V[verts], UV, Fc, S.A[faces])
     if not np.all(a > 0):
         return None
-    A0, a0, AL20 = _stretch_terms(S.V[keep.verts], keep.UV, np.searchsorted(keep.verts, S.F[band]))
+    A0, a0, AL20 = _stretch_terms(S.V[keep.verts], keep.UV, np.searchsorted(keep.verts, S.F[band]), S.A[band])
     a_u = keep.a - float(AL20.sum()) + float(AL2.sum())
     b_u = keep.b - float(a0.sum()) + float(a.sum())
     A_u = keep.A + float(A[:len(other.faces)].sum())
@@ -757,7 +767,7 @@ def _relax(S, ch, *, iterations):
     Fc = ch.local_faces(S.F)
     B = np.searchsorted(ch.verts, ch.boundary)
     for UV in _arap(S.cot[ch.faces], S.DX[ch.faces], Fc, ch.UV, iterations=iterations, tol=0.05)[::-1]:
-        A, a, AL2 = _stretch_terms(S.V[ch.verts], UV, Fc)
+        A, a, AL2 = _stretch_terms(S.V[ch.verts], UV, Fc, S.A[ch.faces])
         if not np.all(a > 0) or np.sqrt(AL2.sum() * a.sum()) >= np.sqrt(ch.a * ch.b):
             continue
         if len(_segment_crossings(UV, B)):
