@@ -320,9 +320,9 @@ plt.tight_layout()
 # %%
 # NBVAL_IGNORE_OUTPUT
 # (the live figures depend on whether xatlas is installed, and the seconds on the machine)
-STORED = {  # benchmarks/bench_atlas.py, run of 2026-12-25 00:52 UTC (benchmarks/README.md)
-    "mushroom": {"nt": (6, 1.0021, 0.645, 0), "xatlas": (8, 1.0029, 0.507, 0)},
-    "pig": {"nt": (12, 1.0019, 0.580, 0), "xatlas": (26, 1.0030, 0.600, 0)},
+STORED = {  # benchmarks/bench_atlas.py, run of 2026-12-25 02:11 UTC (benchmarks/README.md)
+    "mushroom": {"nt": (6, 1.0021, 0.603, 0), "xatlas": (8, 1.0029, 0.507, 0)},
+    "pig": {"nt": (12, 1.0019, 0.575, 0), "xatlas": (26, 1.0030, 0.600, 0)},
 }
 
 
@@ -369,6 +369,6 @@ for name, (V, F, A) in atlases.items():
 # %% [markdown]
 # On these meshes the atlas has fewer charts than xatlas's, a stretch no higher, and
 # none of its faces folds. The packing goes both ways: xatlas packs the pig's 26 small
-# charts tighter (0.60 against 0.58), the mushroom's 8 looser (0.51 against 0.64). The full
+# charts tighter (0.60 against 0.57), the mushroom's 8 looser (0.51 against 0.60). The full
 # table (six meshes, including the 35k-vertex closed bunny and a genus-2 surface, with
 # the timings) is in benchmarks/README.md.
