@@ -320,7 +320,7 @@ plt.tight_layout()
 # %%
 # NBVAL_IGNORE_OUTPUT
 # (the live figures depend on whether xatlas is installed, and the seconds on the machine)
-STORED = {  # benchmarks/bench_atlas.py, run of 2026-12-25 02:11 UTC (benchmarks/README.md)
+STORED = {  # benchmarks/bench_atlas.py, run of 2026-12-25 02:23 UTC (benchmarks/README.md)
     "mushroom": {"nt": (6, 1.0021, 0.603, 0), "xatlas": (8, 1.0029, 0.507, 0)},
     "pig": {"nt": (12, 1.0019, 0.575, 0), "xatlas": (26, 1.0030, 0.600, 0)},
 }
