@@ -119,12 +119,14 @@ def _signed_areas(UV, F):
     return 0.5 * (a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0])
 
 
-def _stretch_terms(X, UV, F):
+def _stretch_terms(X, UV, F, A=None):
     """Per face: 3D area ``A``, UV area ``a`` and ``A * L2(T)**2``.
 
     ``L2(T)**2 = (|S_s|**2 + |S_t|**2) / 2`` with ``S_s, S_t`` the partial
     derivatives of the map from texture to surface (Sander et al. 2001,
-    eq. 2-3); faces of zero UV area give inf.
+    eq. 2-3); faces of zero UV area give inf. ``A``, when given, is the
+    faces' 3D area as computed here (:attr:`_Surface.A` for the surface's
+    faces: the maps of a chart change, its faces' areas do not).
     """
     q1, q2, q3 = X[F[:, 0]], X[F[:, 1]], X[F[:, 2]]
     s1, s2, s3 = UV[F[:, 0], 0], UV[F[:, 1], 0], UV[F[:, 2], 0]
@@ -134,8 +136,14 @@ def _stretch_terms(X, UV, F):
         Ss = (q1 * (t2 - t3)[:, None] + q2 * (t3 - t1)[:, None] + q3 * (t1 - t2)[:, None]) / (2 * a)[:, None]
         St = (q1 * (s3 - s2)[:, None] + q2 * (s1 - s3)[:, None] + q3 * (s2 - s1)[:, None]) / (2 * a)[:, None]
         L2sq = (np.einsum("ij,ij->i", Ss, Ss) + np.einsum("ij,ij->i", St, St)) / 2
-    A = np.linalg.norm(np.cross(q2 - q1, q3 - q1), axis=1) / 2
+    if A is None:
+        A = _areas_3d(q1, q2, q3)
     return A, a, np.where(a > 0, A * L2sq, np.inf)
+
+
+def _areas_3d(q1, q2, q3):
+    """The areas of the triangles of corners ``q1, q2, q3`` (k, 3)."""
+    return np.linalg.norm(np.cross(q2 - q1, q3 - q1), axis=1) / 2
 
 
 def _normalised_stretch(A, a, AL2):
@@ -181,7 +189,9 @@ def _segment_crossings(P, S, group=None):
         pairs.append(np.column_stack([seg[:-d][same], seg[d:][same]]))
     if not pairs:
         return np.zeros((0, 2), dtype=np.int64)
-    I = np.unique(np.sort(np.concatenate(pairs), axis=1), axis=0)
+    I = np.sort(np.concatenate(pairs), axis=1)
+    I = np.unique(I[:, 0] * len(S) + I[:, 1])  # (one key a pair: sorted as the pairs)
+    I = np.column_stack([I // len(S), I % len(S)])
     I = I[I[:, 0] != I[:, 1]]
     s, t = S[I[:, 0]], S[I[:, 1]]
     shared = (s[:, :1] == t).any(axis=1) | (s[:, 1:] == t).any(axis=1)
@@ -199,6 +209,18 @@ def _segment_crossings(P, S, group=None):
     return I[hit]
 
 
+def _member(x, keys):
+    """Whether each of the integers ``x`` is one of ``keys``: ``np.isin``, by
+    one sort of ``keys`` and a binary search for each of ``x`` (``np.isin``
+    sorts both together, three times slower on a mesh's half-edges)."""
+    if not len(keys):
+        return np.zeros(len(x), dtype=bool)
+    sorted_keys = np.sort(keys)
+    pos = np.searchsorted(sorted_keys, x)
+    pos[pos == len(keys)] = 0
+    return sorted_keys[pos] == x
+
+
 def _boundary_edges(F):
     """Directed boundary edges of a set of faces, (b, 2): the half-edges
     whose twin is not in ``F``."""
@@ -206,7 +228,7 @@ def _boundary_edges(F):
     n = int(F.max()) + 1
     key = H[:, 0] * n + H[:, 1]
     twin = H[:, 1] * n + H[:, 0]
-    return H[~np.isin(twin, key)]
+    return H[~_member(twin, key)]
 
 
 def _count_overlaps(UV, FUV):
@@ -243,7 +265,7 @@ def _is_disk(F):
     H = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
     key = H[:, 0] * n + H[:, 1]
     twin = H[:, 1] * n + H[:, 0]
-    boundary = ~np.isin(twin, key)
+    boundary = ~_member(twin, key)
     # interior edges are two half-edges, boundary edges one
     n_edges = (len(H) + np.count_nonzero(boundary)) // 2
     n_verts = np.count_nonzero(np.bincount(F.ravel(), minlength=n))
@@ -376,7 +398,8 @@ class _Surface:
     ``V`` (n, 3), ``F`` (k, 3): the vertices (at unit scale) and the faces of
     non-zero area; ``adj`` (k, 3) the face across each edge
     (:func:`_face_adjacency`). Per face: ``X`` (k, 3, 2) its corners in its
-    own isometric frame, ``area``; ``w`` (k, 3) complex, the LSCM weights
+    own isometric frame, ``area``, and ``A``, the area as :func:`_stretch_terms`
+    computes it; ``w`` (k, 3) complex, the LSCM weights
     ``w_j = e_j / (2 sqrt(A))``, ``e_j`` the edge opposite corner ``j`` in the
     face's own isometric frame as a complex number and ``A`` the area
     (:func:`nt_toolbox.freeboundary._lscm_matrix`'s entries); ``cot`` (k, 3)
@@ -391,6 +414,7 @@ class _Surface:
         E = self.X[:, [2, 0, 1]] - self.X[:, [1, 2, 0]]  # e_j = x_{j+2} - x_{j+1}
         self.w = (E[..., 0] + 1j * E[..., 1]) / np.sqrt(2 * double_area)[:, None]
         self.cot, self.DX = _edge_data(V, F)
+        self.A = _areas_3d(V[F[:, 0]], V[F[:, 1]], V[F[:, 2]])  # as _stretch_terms computes them
         # the faces at each vertex: incident[first[v]:first[v + 1]]
         order = np.argsort(F.ravel(), kind="stable")
         self.incident = order // 3
@@ -521,7 +545,7 @@ def _chart(S, faces, verts, Fc, UV, B, *, max_stretch):
     (:func:`_stretch_terms`), None when it folds or there is no map."""
     if UV is None:
         return None, None
-    terms = _stretch_terms(S.V[verts], UV, Fc)
+    terms = _stretch_terms(S.V[verts], UV, Fc, S.A[faces])
     A, a, AL2 = terms
     if not np.all(a > 0):
         return None, None
@@ -623,7 +647,7 @@ def _flatten_all(S, parts, *, max_stretch):
     UV = _lscm_solve(S.w[faces], Fc, len(vert), pins, pin_uv)
     if UV is None:  # a block is singular: each on its own
         return [_flatten(S, part, max_stretch=max_stretch) for part in parts]
-    A, a, AL2 = _stretch_terms(X, UV, Fc)
+    A, a, AL2 = _stretch_terms(X, UV, Fc, S.A[faces])
     folded = np.bincount(label, ~(a > 0), minlength=k) > 0
     sA, sa, sAL2 = (np.bincount(label, t, minlength=k) for t in (A, np.where(a > 0, a, 0), AL2))
     with np.errstate(invalid="ignore"):
@@ -704,10 +728,10 @@ def _glue(S, keep, other, *, max_stretch):
     UV = _lscm_solve(S.w[faces], Fc, len(verts), pins, keep.UV[np.searchsorted(keep.verts, verts[pins])])
     if UV is None:
         return None
-    A, a, AL2 = _stretch_terms(S.V[verts], UV, Fc)
+    A, a, AL2 = _stretch_terms(S.V[verts], UV, Fc, S.A[faces])
     if not np.all(a > 0):
         return None
-    A0, a0, AL20 = _stretch_terms(S.V[keep.verts], keep.UV, np.searchsorted(keep.verts, S.F[band]))
+    A0, a0, AL20 = _stretch_terms(S.V[keep.verts], keep.UV, np.searchsorted(keep.verts, S.F[band]), S.A[band])
     a_u = keep.a - float(AL20.sum()) + float(AL2.sum())
     b_u = keep.b - float(a0.sum()) + float(a.sum())
     A_u = keep.A + float(A[:len(other.faces)].sum())
@@ -722,7 +746,7 @@ def _glue(S, keep, other, *, max_stretch):
     n = len(S.V)
     E = np.concatenate([keep.boundary, other.boundary])
     key, twin = E[:, 0] * n + E[:, 1], E[:, 1] * n + E[:, 0]
-    E = E[~np.isin(twin, key)]
+    E = E[~_member(twin, key)]
     if len(_segment_crossings(UVu, np.searchsorted(union, E))):
         return None
     return _Chart(np.concatenate([keep.faces, other.faces]), union, UVu, a_u, b_u, A_u, E)
@@ -743,7 +767,7 @@ def _relax(S, ch, *, iterations):
     Fc = ch.local_faces(S.F)
     B = np.searchsorted(ch.verts, ch.boundary)
     for UV in _arap(S.cot[ch.faces], S.DX[ch.faces], Fc, ch.UV, iterations=iterations, tol=0.05)[::-1]:
-        A, a, AL2 = _stretch_terms(S.V[ch.verts], UV, Fc)
+        A, a, AL2 = _stretch_terms(S.V[ch.verts], UV, Fc, S.A[ch.faces])
         if not np.all(a > 0) or np.sqrt(AL2.sum() * a.sum()) >= np.sqrt(ch.a * ch.b):
             continue
         if len(_segment_crossings(UV, B)):
@@ -1108,6 +1132,7 @@ def _pack_grid(cells, G, rows):
         Rf = fft.next_fast_len(-(-R // 64) * 64, real=True)  # few lengths: their FFT plans are kept
         spectrum = fft.rfft2(taken[:R], s=(Rf, Gf)) if top else None  # (nothing taken yet: no test)
         best = None
+        charts = {}  # the spectra of the turns computed, by turn
         # the flattest turns first: a turn at least as tall as the lowest top
         # found cannot end lower
         for r in sorted(range(len(cells[i])), key=lambda r: cells[i][r].shape[0]):
@@ -1121,10 +1146,20 @@ def _pack_grid(cells, G, rows):
             if spectrum is None:
                 y = x = 0
             else:
-                # rfft2 and irfft2, a pass at a time: the chart's h rows alone
-                # along x, and only the ny rows of places back along x
-                chart = fft.fft(fft.rfft(M.astype(np.float32), n=Gf, axis=1), n=Rf, axis=0)
-                hits = fft.irfft(fft.ifft(spectrum * np.conj(chart), axis=0)[:ny], n=Gf, axis=1)[:, :nx]
+                # the half turn of a turn q (r = q + 2, see _quarter_turns)
+                # is M[y, x] = Q[h-1-y, w-1-x]: the correlation with M is the
+                # convolution with Q moved by (h-1, w-1), from Q's spectrum
+                q = r - 2 if r % 4 >= 2 else r
+                half = q != r and q in charts
+                if not half and r not in charts:
+                    # rfft2 and irfft2, a pass at a time: the chart's h rows
+                    # alone along x, and only the ny rows of places back along x
+                    charts[r] = fft.fft(fft.rfft(M.astype(np.float32), n=Gf, axis=1), n=Rf, axis=0)
+                if half:
+                    hits = fft.irfft(fft.ifft(spectrum * charts[q], axis=0)[h - 1:h - 1 + ny], n=Gf,
+                                     axis=1)[:, w - 1:w - 1 + nx]
+                else:
+                    hits = fft.irfft(fft.ifft(spectrum * np.conj(charts[r]), axis=0)[:ny], n=Gf, axis=1)[:, :nx]
                 k = int(np.argmax(hits.ravel() < 0.5))
                 y, x = divmod(k, nx)
                 if hits[y, x] >= 0.5:
@@ -1149,27 +1184,31 @@ def _pack_grid(cells, G, rows):
 _TURNS = (0.0, 45.0)
 
 
-def _pack(shapes, boundaries, W, padding, *, G=256, tol=0.005, attempts=6):
-    """The charts packed in the ``W`` x ``W`` square at the largest scale
-    that fits, ``padding`` texels apart: each chart's points in texels, or
-    None when they fit at no scale.
+def _pack(shapes, boundaries, W, padding, *, G=256, slack=0.1, attempts=3, tol=0.02):
+    """The charts packed in the ``W`` x ``W`` square, ``padding`` texels
+    apart and half of it from the square's edges, at the largest scale of a
+    few packings: each chart's points in texels, or None when they fit at
+    no scale.
 
     ``shapes``: each chart's points at unit scale, ``boundaries`` its
     boundary edges, counter-clockwise.
     Each chart may be placed turned by any of :data:`_TURNS`, and each of
-    those by quarter turns. A packing at scale ``t``
-    (texels per unit) is :func:`_pack_grid` on a grid of ``G`` x ``G``
-    cells, each chart's cells those of the chart dilated by half the
-    padding (:func:`_raster`), so that charts are at least ``padding``
-    apart and half of it from the square's edges. The height it needs
-    grows as ``t ** 2``: the next scale tried is ``t * sqrt(G / height)``,
-    kept between the largest scale that fitted and the smallest that did
-    not, until they are ``tol`` apart or a packing fits with less than
-    ``tol`` of the square's height (and one row) to spare.
+    those by quarter turns. A packing at scale ``t`` (texels per unit) is
+    :func:`_pack_grid` on a strip ``G`` cells wide, each chart's cells those
+    of the chart dilated by half the padding times ``1 + slack``
+    (:func:`_raster`): the charts are at least ``(1 + slack) * padding``
+    apart. The packed layout is then scaled by ``s`` to fill the square
+    (its larger side ``W - padding``), which keeps them ``padding`` apart
+    as long as ``s >= 1 / (1 + slack)``: a packing a little taller than the
+    square counts, at ``t * s``. The packing's height grows about as ``t **
+    2`` but jumps as charts no longer fit where they did: the next scale
+    tried is ``t * sqrt(G / height) * (1 - tol / 2)``, and the best ``t *
+    s`` of at most ``attempts`` packings is kept, the search ending at one
+    that fits the square with less than ``tol`` of its height to spare.
     """
     G = min(W, G)
     cell = W / G
-    d = padding / 2 / cell
+    d = padding / 2 / cell * (1 + slack)
     turns = [np.array([[np.cos(a), np.sin(a)], [-np.sin(a), np.cos(a)]]) for a in np.radians(_TURNS)]
     turned = [[(P @ R) - (P @ R).min(axis=0) for R in turns] for P in shapes]  # (x, y) turned on by a
     total = 0.0  # the charts' area, from their boundaries (the shoelace formula)
@@ -1177,41 +1216,38 @@ def _pack(shapes, boundaries, W, padding, *, G=256, tol=0.005, attempts=6):
         total += 0.5 * float(np.sum(P[B[:, 0], 0] * P[B[:, 1], 1] - P[B[:, 1], 0] * P[B[:, 0], 1]))
 
     def packing(t):
+        """The packed height (cells) and, when the layout can be scaled to
+        the square, ``(t * s, points in texels)``."""
         cells = [[M for Q in Qs for M in _quarter_turns(_raster(Q * (t / cell), B, d))]
                  for Qs, B in zip(turned, boundaries)]
         h, place = _pack_grid(cells, G, 2 * G)
-        return h, (t, place, cells)
+        if place is None:
+            return h, None
+        out = []
+        for Qs, C, (k, x, y) in zip(turned, cells, place):
+            o, r = divmod(k, 4)
+            rows, cols = C[4 * o].shape
+            out.append(_turned(Qs[o] * (t / cell) + d, r, rows, cols) + [x, y])  # as packed, in cells
+        lo = np.min([P.min(axis=0) for P in out], axis=0)
+        side = max(np.max([P.max(axis=0) for P in out], axis=0) - lo)
+        s = (W - padding) / (cell * side) if side > 0 else 1.0
+        if s * (1 + slack) < 1 and padding > 0:
+            return h, None
+        return h, (t * s, [(P - lo) * (s * cell) + padding / 2 for P in out])
 
     t = W * np.sqrt(0.6 / total)
-    lo, hi, best = 0.0, np.inf, None
+    best = None
     for _ in range(attempts):
         h, packed = packing(t)
-        if h <= G:
-            lo, best = t, packed
-            if h >= (1 - tol) * G - 1:
-                break
-        else:
-            hi = t
-        if best is not None and hi / lo < 1 + tol:
+        if packed is not None and (best is None or packed[0] > best[0]):
+            best = packed
+        if abs(h - G) <= tol * G:
             break
-        guess = t * np.sqrt(G / h) if np.isfinite(h) else t / 2
-        if not lo < guess < hi:
-            guess = np.sqrt(lo * hi) if lo > 0 and np.isfinite(hi) else (2 * lo if lo > 0 else hi / 2)
-        t = guess
+        t = t * np.sqrt(G / h) * (1 - tol / 2) if np.isfinite(h) else t / 2
     while best is None and t > 1e-9 * W:  # a tiny texture: shrink until the charts fit
         t /= 2
-        h, packed = packing(t)
-        if h <= G:
-            best = packed
-    if best is None:
-        return None
-    t, place, cells = best
-    out = []
-    for Qs, C, (k, x, y) in zip(turned, cells, place):
-        o, r = divmod(k, 4)
-        h, w = C[4 * o].shape
-        out.append((_turned(Qs[o] * (t / cell) + d, r, h, w) + [x, y]) * cell)  # as packed, in texels
-    return out
+        best = packing(t)[1]
+    return None if best is None else best[1]
 
 
 # ---------------------------------------------------------------------------
@@ -1297,9 +1333,12 @@ def atlas(V, F, *, resolution=1024, padding=2, max_angle=75.0, max_stretch=1.02,
     turn (by quarter turns, from that box or 45 degrees off it) that ends
     lowest, where charts nest in each other's hollows: each chart's cells are those its shape dilated by half the
     padding meets (exactly, conservatively), so that the charts never
-    overlap and never come closer than ``padding`` texels. The scale is the
-    largest at which the packing fits the square, found by a secant search
-    on the packing's height (which grows as the square of the scale).
+    overlap and never come closer than ``padding`` texels. The layout is
+    packed 10% further apart than that and then scaled to fill the square
+    (by at least 1 / 1.1, so a packing a little taller than the square
+    still keeps the padding); of a few packings at scales predicted from
+    the last one's height (which grows about as the square of the scale),
+    the one that ends largest is kept.
 
     Faces of zero area (collinear or repeated corners) belong to no chart's
     map: each is given the chart of a neighbour and its three corners one

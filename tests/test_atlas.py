@@ -2,14 +2,16 @@
 texture coordinates in the unit square, the stretch against nt.distortion."""
 
 import os
+import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
+from scipy.spatial.distance import pdist
 
 import nt_toolbox as nt
 from nt_toolbox.atlas import (_Surface, _arap, _face_adjacency, _flatten, _flatten_all, _is_disk, _lscm_solve,
-                              _one_path, _raster, _segment_crossings, _stretch_terms)
+                              _member, _one_path, _pack, _pack_grid, _raster, _segment_crossings, _stretch_terms)
 
 from _meshes import double_torus, grid_disk
 from _meshes import tetrahedron as _tetrahedron_faces
@@ -243,6 +245,14 @@ def test_segment_crossings_against_brute_force():
     assert got == want and want
 
 
+def test_member_is_isin():
+    rng = np.random.default_rng(5)
+    keys = rng.integers(-50, 50, 60)
+    x = np.concatenate([rng.integers(-70, 70, 200), [keys.max(), keys.min(), 10**9, -10**9]])
+    np.testing.assert_array_equal(_member(x, keys), np.isin(x, keys))
+    assert not _member(x, keys[:0]).any()
+
+
 def test_stretch_terms_of_an_isometry_and_a_scaling():
     """Sander's L2 stretch is 1 for an isometry, 1/s for a scaling by s."""
     V = np.array([[0.0, 0, 0], [1, 0, 0], [0.3, 0.8, 0]])
@@ -431,3 +441,137 @@ def test_the_benchmark_measures_an_atlas_as_the_atlas_does():
     folded = np.array([[0.0, 0], [1, 0], [1, 1], [0.8, 0.2]])  # vertex 3 across edge (0, 2)
     assert bench.measure(Vs, Fs, Vs[:, :2], Fs, 1)["folds"] == 0
     assert bench.measure(Vs, Fs, folded, Fs, 1)["folds"] == 1
+
+
+def _star(rng, k, radius, center=(0.0, 0.0)):
+    """A star-shaped polygon of ``k`` vertices, counter-clockwise, and its
+    edges."""
+    t = np.sort(rng.random(k)) * 2 * np.pi
+    P = np.column_stack([np.cos(t), np.sin(t)]) * rng.uniform(0.3, 1.0, (k, 1)) * radius + center
+    return P, np.column_stack([np.arange(k), np.roll(np.arange(k), -1)])
+
+
+def _point_segment_distances(X, A, B):
+    """Euclidean distance of each point ``X`` (p, 2) to each segment ``[A, B]``
+    (s, 2): a (p, s) array."""
+    AB = B - A
+    t = np.einsum("psk,sk->ps", X[:, None] - A[None], AB) / np.einsum("sk,sk->s", AB, AB)
+    foot = A[None] + np.clip(t, 0, 1)[..., None] * AB[None]
+    return np.linalg.norm(X[:, None] - foot, axis=2)
+
+
+def _packing_charts():
+    """Charts to pack: star-shaped polygons of several sizes, concave, and
+    long thin triangles (which pack loosely)."""
+    rng = np.random.default_rng(7)
+    shapes, boundaries = [], []
+    for radius in (5.0, 4.0, 3.0, 3.0, 2.0, 1.5, 1.0, 1.0, 0.7, 0.5):
+        P, B = _star(rng, 17, radius)
+        shapes.append(P)
+        boundaries.append(B)
+    for length in (6.0, 4.0, 2.5):
+        shapes.append(np.array([[0.0, 0.0], [length, 0.0], [length / 2, 0.4]]))
+        boundaries.append(np.array([[0, 1], [1, 2], [2, 0]]))
+    return shapes, boundaries
+
+
+def _check_packing(out, boundaries, W, padding):
+    """Every chart within ``padding / 2`` of the square's edges, no two
+    charts crossing, and any two at least ``padding`` apart: the least
+    distance between the boundaries of two charts that do not cross is
+    that of an endpoint of one segment to a segment of the other."""
+    P = np.concatenate(out)
+    assert P.min() >= padding / 2 - 1e-9 and P.max() <= W - padding / 2 + 1e-9
+    start = np.cumsum([0] + [len(Q) for Q in out])
+    S = np.concatenate([B + s for B, s in zip(boundaries, start)])
+    owner = np.repeat(np.arange(len(out)), [len(B) for B in boundaries])
+    I = _segment_crossings(P, S)
+    assert np.all(owner[I[:, 0]] == owner[I[:, 1]])  # (a chart's own consecutive edges share endpoints)
+    for i in range(len(out)):
+        for j in range(len(out)):
+            if i != j:
+                Bj = boundaries[j]
+                d = _point_segment_distances(out[i], out[j][Bj[:, 0]], out[j][Bj[:, 1]])
+                assert d.min() >= padding - 1e-9
+
+
+def test_pack_keeps_charts_apart_and_in_the_square():
+    shapes, boundaries = _packing_charts()
+    for W, padding in ((512, 3.0), (1024, 2.0), (300, 0.0)):
+        out = _pack(shapes, boundaries, W, padding)
+        assert len(out) == len(shapes)
+        _check_packing(out, boundaries, W, padding)
+        # each chart is its shape moved, turned and scaled by one factor for all
+        scale = [np.linalg.norm(Q[1] - Q[0]) / np.linalg.norm(P[1] - P[0]) for P, Q in zip(shapes, out)]
+        np.testing.assert_allclose(scale, scale[0], rtol=1e-9)
+        for P, Q in zip(shapes, out):
+            np.testing.assert_allclose(pdist(Q), pdist(P) * scale[0], rtol=1e-9)
+        # the layout fills the square along one side: no scale left unused
+        assert max(np.ptp(np.concatenate(out), axis=0)) == pytest.approx(W - padding, rel=1e-12)
+
+
+def test_pack_scales_a_tall_packing_down_and_keeps_the_padding(monkeypatch):
+    """A packing taller than the square is scaled down to it: its charts,
+    packed ``(1 + slack)`` times the padding apart, stay ``padding`` apart
+    while the factor is at least ``1 / (1 + slack)``."""
+    atlas_module = sys.modules["nt_toolbox.atlas"]
+    heights = []
+
+    def recorded(cells, G, rows):
+        h, place = _pack_grid(cells, G, rows)
+        heights.append((h, G))
+        return h, place
+
+    monkeypatch.setattr(atlas_module, "_pack_grid", recorded)
+    shapes, boundaries = _packing_charts()
+    out = _pack(shapes, boundaries, 512, 3.0, attempts=1, slack=1.0)
+    assert len(heights) == 1 and heights[0][0] > heights[0][1]  # taller than the square
+    _check_packing(out, boundaries, 512, 3.0)
+
+
+def test_pack_gives_none_when_nothing_fits():
+    shapes, boundaries = _packing_charts()
+    assert _pack(shapes, boundaries, 64, 70.0) is None
+
+
+def _bottom_left(cells, G, rows):
+    """:func:`_pack_grid` by brute force: each chart, largest box first, in
+    the turn that ends lowest at its lowest (then leftmost) free place."""
+    taken = np.zeros((rows, G), dtype=bool)
+    top, place = 0, [None] * len(cells)
+    for i in sorted(range(len(cells)), key=lambda i: -cells[i][0].size):
+        best = None
+        for r in sorted(range(len(cells[i])), key=lambda r: cells[i][r].shape[0]):
+            M = cells[i][r]
+            h, w = M.shape
+            if best is not None and h >= best[0]:
+                break
+            free = [(y, x) for y in range(min(top, rows - h) + 1) for x in range(G - w + 1)
+                    if not np.any(taken[y:y + h, x:x + w] & M)]
+            if free and (best is None or free[0][0] + h < best[0]):
+                best = (free[0][0] + h, r, free[0][1], free[0][0])
+        if best is None:
+            return np.inf, None
+        end, r, x, y = best
+        M = cells[i][r]
+        taken[y:y + M.shape[0], x:x + M.shape[1]] |= M
+        top = max(top, end)
+        place[i] = (r, x, y)
+    return top, place
+
+
+def test_pack_grid_is_bottom_left():
+    """The FFT correlations (a half turn's from its turn's spectrum) find
+    the places of the brute-force bottom-left packing."""
+    from nt_toolbox.atlas import _quarter_turns
+
+    rng = np.random.default_rng(11)
+    cells = []
+    for size in (9, 8, 7, 6, 6, 5, 4, 4, 3, 3, 2, 2):
+        M = rng.random((size, size + 3)) < 0.6
+        M[0, :], M[:, 0] = True, True  # an L-shaped frame: the box is its own, the chart hollow
+        cells.append(_quarter_turns(M) + _quarter_turns(M[:, ::-1][:size - 1 or 1]))
+    for G, rows in ((24, 48), (20, 40), (16, 20)):
+        h, place = _pack_grid(cells, G, rows)
+        assert (h, place) == _bottom_left(cells, G, rows)
+    assert _pack_grid(cells, 16, 20)[1] is None  # (16 columns, 20 rows: too few)
