@@ -53,7 +53,7 @@ def steps(V, F, init):
     tick("edge vectors")
     L = _laplacian(_cotangent_weights(Vs, F))
     tick("Laplacian")
-    solve, _ = fb._factor_spd(L[1:, 1:], Vs[1:])
+    solve = fb._factor_spd(L[1:, 1:], Vs[1:])
     tick("factorization and probe")
     UV = np.ldexp(init, -ev)
     UV = UV - UV[0]

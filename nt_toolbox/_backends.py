@@ -1,7 +1,9 @@
 """Sparse backends behind one interface: ``factor(A, solver, ...) -> solve``.
 
-``solve(rhs)`` takes an (n, k) float64 array and returns ``A^-1 rhs``. The
-backends:
+``solve(rhs)`` takes an (n, k) array and returns ``A^-1 rhs``, of ``A``'s
+dtype: float64, or complex128 for a complex ``A`` (Hermitian positive
+definite for the Cholesky-type backends, as LSCM's ``A_f^H A_f``; see
+:func:`factor`). The backends:
 
 ``"pardiso"``
     Intel MKL PARDISO (``pypardiso`` finds and loads MKL; called through
@@ -142,13 +144,14 @@ def factor(A, solver, *, spd, order=None, tol=1e-10, maxiter=None):
 
     Parameters
     ----------
-    A : (n, n) CSR matrix
-        Sorted indices; symmetric when ``spd``.
+    A : (n, n) CSR matrix, float64 or complex128
+        Sorted indices; symmetric (Hermitian when complex) when ``spd``.
     solver : str
         One of :data:`SOLVERS` (installed).
     spd : bool
-        Whether ``A`` may be symmetric positive definite: a Cholesky-type
-        factorization then (PARDISO falls back to its LU when it is not).
+        Whether ``A`` may be symmetric (Hermitian) positive definite: a
+        Cholesky-type factorization then (PARDISO falls back to its LU when
+        it is not).
     order : (n,) int array, optional
         Fill-reducing order for the direct backends (ignored by ``"amg"``
         and by SuperLU's pivoting LU).
@@ -159,7 +162,7 @@ def factor(A, solver, *, spd, order=None, tol=1e-10, maxiter=None):
     Returns
     -------
     solve : callable
-        ``solve(rhs)`` for an (n, k) array, k >= 0.
+        ``solve(rhs)`` for an (n, k) array, k >= 0, of ``A``'s dtype.
 
     Raises
     ------
@@ -167,7 +170,25 @@ def factor(A, solver, *, spd, order=None, tol=1e-10, maxiter=None):
         CHOLMOD (``"cholmod"`` or ``"cvxopt"``) met a non-positive pivot.
     Singular
         The factorization is exactly singular.
+
+    Notes
+    -----
+    A complex ``A`` is factored as it is by both CHOLMODs, SuperLU and
+    PARDISO (complex Hermitian ``mtype`` 4, complex LU 13): a complex
+    Cholesky of n unknowns takes about half the flops and memory of the
+    real one of 2n. AMG, and SuperLU's float32 path (from
+    :data:`SINGLE_MIN` real unknowns), have no complex arithmetic: they
+    factor the real form ``[[Re A, -Im A], [Im A, Re A]]`` of ``A``
+    (:func:`_real_form`, symmetric positive definite when ``A`` is
+    Hermitian positive definite), and the solve goes through it, complex in
+    and complex out.
     """
+    if A.dtype.kind == "c" and (
+            solver == "amg" or solver == "superlu" and order is not None
+            and 2 * A.shape[0] >= SINGLE_MIN):
+        real = factor(_real_form(A), solver, spd=spd, order=_real_order(order), tol=tol,
+                      maxiter=maxiter)
+        return _complex_solve(real, A.shape[0])
     if solver == "amg":
         return _factor_amg(A, tol, maxiter or max(1000, 10 * int(np.sqrt(A.shape[0]))))
     if solver == "cholmod":
@@ -181,6 +202,54 @@ def factor(A, solver, *, spd, order=None, tol=1e-10, maxiter=None):
             pass  # the failed Cholesky is freed before the LU
         return _factor_pardiso(A, False, order).solve
     return _factor_superlu(A, spd, order, single=order is not None and A.shape[0] >= SINGLE_MIN)
+
+
+def _real_form(H):
+    """The real matrix ``[[Re H, -Im H], [Im H, Re H]]`` of a complex (m, m)
+    CSR matrix with sorted indices, as CSR with sorted indices: each row of
+    ``H`` gives a row of the top half, its columns then the same plus
+    ``m``, and one of the bottom half (no sort needed).
+
+    With ``z = u + i v``, ``H z = b`` is ``Q [u; v] = [Re b; Im b]`` for
+    this ``Q``, and ``z^H H z = [u; v]^T Q [u; v]`` for a Hermitian ``H``.
+    """
+    m = H.shape[0]
+    p, j, h = H.indptr, H.indices, H.data
+    nnz = len(j)
+    count = np.diff(p)
+    row = np.repeat(np.arange(m), count)
+    first = 2 * p[:-1][row] + (np.arange(nnz) - p[:-1][row])  # Re part's place in the top row
+    second = first + count[row]  # -Im part's place
+    indices = np.empty(4 * nnz, dtype=j.dtype)
+    data = np.empty(4 * nnz)
+    indices[first], indices[second] = j, j + m
+    indices[2 * nnz + first], indices[2 * nnz + second] = j, j + m
+    data[first], data[second] = h.real, -h.imag
+    data[2 * nnz + first], data[2 * nnz + second] = h.imag, h.real
+    indptr = np.concatenate([2 * p[:-1], 2 * nnz + 2 * p])
+    Q = sp.csr_array((data, indices, indptr), shape=(2 * m, 2 * m))
+    Q.has_sorted_indices = True
+    return Q
+
+
+def _real_order(order):
+    """An order of the real form's unknowns ``[u; v]`` from one of the
+    complex ``z = u + i v``: ``u_i`` and ``v_i`` one after the other, so that
+    the real form's factor is the complex one's with 2 x 2 blocks."""
+    return None if order is None else np.column_stack([order, order + len(order)]).ravel()
+
+
+def _complex_solve(solve, n):
+    """The solve of a complex (n, n) matrix from ``solve``, its real form's
+    (:func:`_real_form`): ``[Re x; Im x] = Q^-1 [Re b; Im b]``."""
+    def complex_solve(rhs):
+        rhs = np.asarray(rhs)
+        if rhs.ndim != 2 or rhs.shape[0] != n:
+            raise ValueError(f"rhs must have shape ({n}, k); got {rhs.shape}")
+        x = np.asarray(solve(np.concatenate([rhs.real, rhs.imag])))
+        return x[:n] + 1j * x[n:]
+
+    return complex_solve
 
 
 def is_symmetric(A, rtol=1e-12):
@@ -226,16 +295,20 @@ def _permuted(A, order):
 def _reordered(solve, order):
     """``solve`` for ``A[order][:, order]``, turned into a solve for ``A``."""
     def unpermuted(rhs):
-        out = np.empty_like(rhs)
-        out[order] = np.asarray(solve(np.asfortranarray(rhs[order]))).reshape(rhs.shape)
+        x = np.asarray(solve(np.asfortranarray(rhs[order])))  # of the factor's dtype
+        out = np.empty(rhs.shape, dtype=x.dtype)
+        out[order] = x.reshape(rhs.shape)
         return out
 
     return unpermuted
 
 
-def _splu_spd(C, dtype=np.float64):
-    """SuperLU of a symmetric positive definite CSC block, in its given order."""
-    return spla.splu(C.astype(dtype, copy=False), permc_spec="NATURAL",
+def _splu_spd(C, dtype=None):
+    """SuperLU of a symmetric (Hermitian) positive definite CSC block, in
+    its given order (in ``dtype`` when given)."""
+    if dtype is not None:
+        C = C.astype(dtype, copy=False)
+    return spla.splu(C, permc_spec="NATURAL",
                      diag_pivot_thresh=0.0, options={"SymmetricMode": True})
 
 
@@ -308,23 +381,30 @@ class _MixedPrecision:
         return self.lu64.solve(rhs)
 
 
+def _transposed_csc(A):
+    """The CSC matrix whose arrays are those of the CSR ``A``: ``A^T``, which
+    is ``A`` when symmetric; for a Hermitian ``A``, ``conj(A)``, hence the
+    conjugated values (a copy of the values only)."""
+    data = A.data.conj() if A.dtype.kind == "c" else A.data
+    return sp.csc_matrix((data, A.indices, A.indptr), shape=A.shape)
+
+
 def _factor_superlu(A, spd, order=None, single=False):
     """SuperLU: with ``order``, a symmetric-mode LU in that order (in float32
     and refined when ``single``); without, its own order (minimum degree or
     COLAMD, see :data:`SUPERLU_MMD_MAX`; COLAMD for the pivoting LU)."""
     try:
         if spd and order is not None:
-            P = _permuted(A, order)  # symmetric: its CSR arrays are its CSC
-            C = sp.csc_matrix((P.data, P.indices, P.indptr), shape=P.shape)
+            C = _transposed_csc(_permuted(A, order))
             if single:
                 try:
                     return _reordered(_MixedPrecision(C), order)
                 except RuntimeError:  # a zero pivot in float32: try float64
                     pass
             return _reordered(_splu_spd(C).solve, order)
-        if spd:  # symmetric: its CSR arrays are its CSC
+        if spd:
             lu = spla.splu(
-                sp.csc_matrix((A.data, A.indices, A.indptr), shape=A.shape),
+                _transposed_csc(A),
                 permc_spec="MMD_AT_PLUS_A" if A.shape[0] < SUPERLU_MMD_MAX else "COLAMD",
                 diag_pivot_thresh=0.0,
                 options={"SymmetricMode": True},
@@ -338,14 +418,15 @@ def _factor_superlu(A, spd, order=None, single=False):
 
 def _factor_cholmod(A, order=None):
     cholmod = module("cholmod")
+    # (scikit-sparse factors complex Hermitian matrices as they are, and
+    # returns a complex D, real in exact arithmetic)
     if order is not None:
-        P = _permuted(A, order)  # symmetric: its CSR arrays are its CSC
-        P = sp.csc_matrix((P.data, P.indices, P.indptr), shape=P.shape)
+        P = _transposed_csc(_permuted(A, order))
         try:
             factor = cholmod.cholesky(P, ordering_method="natural")
         except cholmod.CholmodNotPositiveDefiniteError:
             raise NotPositiveDefinite from None
-        if not (factor.D().min() > 0):
+        if not (np.real(factor.D()).min() > 0):
             raise NotPositiveDefinite
         return _reordered(factor, order)
     A = A.tocsc()
@@ -359,8 +440,7 @@ def _factor_cholmod(A, order=None):
             factor = cholmod.cholesky(A)
     except cholmod.CholmodNotPositiveDefiniteError:
         raise NotPositiveDefinite from None
-    d = factor.D()
-    if not (d.min() > 0):
+    if not (np.real(factor.D()).min() > 0):
         raise NotPositiveDefinite
     return factor
 
@@ -396,7 +476,8 @@ class _CvxoptCholesky:
     ``P``: the given ``order`` alone (``nmethods = 1``: by default CHOLMOD
     also runs AMD and keeps the order of less fill, which costs more than
     it saves) or AMD's. CHOLMOD reads one triangle: the lower one is passed,
-    as triplets, half the entries to convert.
+    as triplets, half the entries to convert. A complex Hermitian ``A`` is
+    factored as it is (typecode ``'z'``, ``P A P^T = L L^H``).
     """
 
     def __init__(self, A, order=None):
@@ -404,12 +485,17 @@ class _CvxoptCholesky:
         from cvxopt import matrix, spmatrix
 
         n = self.n = A.shape[0]
+        self.dtype = np.complex128 if A.dtype.kind == "c" else np.float64
         self._solve, self._matrix = cholmod.solve, matrix
         # A symmetric CSR's upper triangle, (row i, column j >= i), is its
-        # lower one with the indices swapped: column i, rows j >= i.
+        # lower one with the indices swapped: column i, rows j >= i (and the
+        # values conjugated when Hermitian: a_ji = conj(a_ij)).
         rows = np.repeat(np.arange(n, dtype=np.int64), np.diff(A.indptr))
         keep = A.indices >= rows
-        M = spmatrix(A.data[keep], A.indices[keep].astype(np.int64), rows[keep], (n, n))
+        values = A.data[keep]
+        if self.dtype == np.complex128:
+            np.conjugate(values, out=values)
+        M = spmatrix(values, A.indices[keep].astype(np.int64), rows[keep], (n, n))
         options, given = {"supernodal": 2}, {}
         if order is not None:
             options["nmethods"] = 1
@@ -422,11 +508,11 @@ class _CvxoptCholesky:
 
     def __call__(self, rhs):
         """``A^-1 rhs`` for an (n, k) array, all columns in one call."""
-        rhs = np.asarray(rhs, dtype=np.float64)
+        rhs = np.asarray(rhs, dtype=self.dtype)
         if rhs.ndim != 2 or rhs.shape[0] != self.n:
             raise ValueError(f"rhs must have shape ({self.n}, k); got {rhs.shape}")
         if rhs.shape[1] == 0:
-            return np.empty(rhs.shape)
+            return np.empty(rhs.shape, dtype=self.dtype)
         X = self._matrix(rhs)  # a copy, in column order, which CHOLMOD overwrites
         _cvxopt_call({}, self._solve, self._factor, X)
         return np.array(X)
@@ -526,8 +612,9 @@ class _Pardiso:
     several threads take turns: PARDISO's handle is not safe to share.
     A factorization cannot be copied or pickled.
 
-    ``M``: the upper triangle (``mtype`` 2, symmetric positive definite) or
-    the whole matrix (11, real general LU), canonical CSR.
+    ``M``: the upper triangle (``mtype`` 2, real symmetric positive
+    definite; 4, complex Hermitian positive definite) or the whole matrix
+    (11, real general LU; 13, complex general LU), canonical CSR.
     """
 
     def __init__(self, M, mtype, order=None):
@@ -541,7 +628,7 @@ class _Pardiso:
         # (needed only when pivots are perturbed, which MKL then still does).
         # iparm(24) stays 0: its two-level factorization crashes once
         # SuiteSparse's CHOLMOD is loaded in the process.
-        spd = mtype == 2
+        spd = mtype in (2, 4)
         settings = {1: 1, 2: 2, 8: 0, 10: 8 if spd else 13, 11: 0 if spd else 1,
                     13: 0 if spd else 1}
         perm = np.zeros(0, dtype=np.int32)
@@ -550,7 +637,8 @@ class _Pardiso:
             perm = (order + 1).astype(np.int32)
         for key, value in settings.items():
             iparm[key - 1] = value
-        data = np.ascontiguousarray(M.data, dtype=np.float64)
+        self.dtype = np.complex128 if mtype in (4, 13) else np.float64
+        data = np.ascontiguousarray(M.data, dtype=self.dtype)
         ia = (M.indptr + 1).astype(np.int32)
         ja = (M.indices + 1).astype(np.int32)
         self.n = M.shape[0]
@@ -567,18 +655,18 @@ class _Pardiso:
 
     def solve(self, rhs):
         """``A^-1 rhs`` for an (n, k) array (any k, 0 included)."""
-        rhs = np.asarray(rhs, dtype=np.float64)
+        rhs = np.asarray(rhs, dtype=self.dtype)
         if rhs.ndim != 2 or rhs.shape[0] != self.n:  # MKL would read past the end
             raise ValueError(
                 f"rhs must have shape ({self.n}, k); got {rhs.shape}"
             )
         if rhs.shape[1] == 0:
-            return np.empty(rhs.shape)
+            return np.empty(rhs.shape, dtype=self.dtype)
         if rhs.shape[1] > 2:
             return self._solve(np.asfortranarray(rhs))
         # one or two columns: one at a time, PARDISO's multi-column solve is
         # slower for so few (benchmarks/README.md)
-        out = np.empty(rhs.shape, order="F")
+        out = np.empty(rhs.shape, dtype=self.dtype, order="F")
         for c in range(rhs.shape[1]):
             out[:, c] = self._solve(np.ascontiguousarray(rhs[:, c]))
         return out
@@ -602,6 +690,8 @@ class _Pardiso:
 def _factor_pardiso(A, spd, order=None):
     M = _upper(A) if spd else sp.csr_matrix(A)
     M.sort_indices()
+    if A.dtype.kind == "c":
+        return _Pardiso(M, 4 if spd else 13, order)
     return _Pardiso(M, 2 if spd else 11, order)
 
 

@@ -37,11 +37,22 @@ class IllConditionedWarning(UserWarning):
     than the solver's rounding (see :class:`HarmonicSolver`, Notes)."""
 
 
+def _random(A, seed):
+    """A seeded random (n, 1) vector, complex (both parts random) when ``A``
+    is: a complex solve is probed in its real and imaginary parts."""
+    rng = np.random.default_rng(seed)
+    x = rng.standard_normal((A.shape[0], 1))
+    if A.dtype.kind == "c":
+        x = x + 1j * rng.standard_normal((A.shape[0], 1))
+    return x
+
+
 def probe_error(A, solve):
-    """``|solve(A x) - x|_inf / |x|_inf`` for a random ``x`` (seeded)."""
+    """``|solve(A x) - x|_inf / |x|_inf`` for a random ``x`` (seeded; complex
+    for a complex ``A``)."""
     if A.shape[0] == 0:
         return 0.0
-    x = np.random.default_rng(0).standard_normal((A.shape[0], 1))
+    x = _random(A, 0)
     y = np.asarray(solve(A @ x)).reshape(x.shape)
     return float(np.abs(y - x).max() / np.abs(x).max())
 
@@ -49,7 +60,7 @@ def probe_error(A, solve):
 def condition_bound(A, solve):
     """``|A|_inf |A^-1 b|_inf / |b|_inf`` for a random ``b``: a lower bound
     on the condition number (inf when the solve is not finite)."""
-    b = np.random.default_rng(1).standard_normal((A.shape[0], 1))
+    b = _random(A, 1)
     y = np.asarray(solve(b))
     bound = float(np.abs(A).sum(axis=1).max() * np.abs(y).max() / np.abs(b).max())
     return bound if np.isfinite(bound) else np.inf

@@ -401,10 +401,11 @@ class _Surface:
 
 
 def _factor(Q):
-    """A solve of the sparse symmetric positive definite ``Q`` (canonical
-    CSR) by the first installed direct backend that ``solver="auto"`` tries
-    for its size, as the harmonic map and :func:`lscm` choose theirs; None
-    when the factorization finds it singular or not positive definite."""
+    """A solve of the sparse Hermitian (or real symmetric) positive definite
+    ``Q`` (canonical CSR) by the first installed direct backend that
+    ``solver="auto"`` tries for its size, as the harmonic map and
+    :func:`lscm` choose theirs; None when the factorization finds it
+    singular or not positive definite."""
     candidates = _backends.auto_candidates(Q.shape[0], True)
     solver = next(s for s in candidates if s != "amg" and _backends.module(s) is not None)
     try:
@@ -423,12 +424,10 @@ def _lscm_solve(w, Fc, n, pins, pin_uv):
     ``sum_f |sum_j z_j w_fj|^2`` with ``z = u + i v`` (Lévy et al. 2002, eq. 5:
     the Cauchy-Riemann residual of each face), the Hermitian form
     ``z^H H z`` with ``H_lj = conj(w_l) w_j`` summed over the faces. Its
-    minimum with ``z_p`` pinned solves ``H_ff z_f = -H_fp z_p``, in the real
-    unknowns ``[u_f; v_f]`` the symmetric positive definite system of
-    matrix ``[[Re H_ff, -Im H_ff], [Im H_ff, Re H_ff]]``, solved by one
-    factorization (:func:`lscm` refines that solution against long thin
-    meshes; a chart whose map is off is rejected by the fold, crossing and
-    stretch tests that follow).
+    minimum with ``z_p`` pinned solves ``H_ff z_f = -H_fp z_p``, Hermitian
+    positive definite, solved by one complex Cholesky (:func:`lscm` refines
+    that solution against long thin meshes; a chart whose map is off is
+    rejected by the fold, crossing and stretch tests that follow).
     """
     z = np.zeros(n, dtype=complex)
     z[pins] = pin_uv[:, 0] + 1j * pin_uv[:, 1]
@@ -449,38 +448,13 @@ def _lscm_solve(w, Fc, n, pins, pin_uv):
         rhs = -(np.bincount(rows[pinned], known.real, minlength=m) + 1j * np.bincount(rows[pinned], known.imag, minlength=m))
         Hff = sp.csr_array((H[inner], (rows[inner], C[inner])), shape=(m, m))
         Hff.sum_duplicates()
-        solve = _factor(_real_form(Hff))
+        solve = _factor(Hff)
         if solve is None:
             return None
-        x = np.asarray(solve(np.concatenate([rhs.real, rhs.imag])[:, None])).ravel()
-        z[free] = x[:m] + 1j * x[m:]
+        z[free] = np.asarray(solve(rhs[:, None])).ravel()
         if not np.all(np.isfinite(z)):
             return None
     return np.column_stack([z.real, z.imag])
-
-
-def _real_form(H):
-    """The real matrix ``[[Re H, -Im H], [Im H, Re H]]`` of a complex (m, m)
-    CSR matrix with sorted indices, as CSR with sorted indices: each row of
-    ``H`` gives a row of the top half, its columns then the same plus
-    ``m``, and one of the bottom half (no sort needed)."""
-    m = H.shape[0]
-    p, j, h = H.indptr, H.indices, H.data
-    nnz = len(j)
-    count = np.diff(p)
-    row = np.repeat(np.arange(m), count)
-    first = 2 * p[:-1][row] + (np.arange(nnz) - p[:-1][row])  # Re part's place in the top row
-    second = first + count[row]  # -Im part's place
-    indices = np.empty(4 * nnz, dtype=j.dtype)
-    data = np.empty(4 * nnz)
-    indices[first], indices[second] = j, j + m
-    indices[2 * nnz + first], indices[2 * nnz + second] = j, j + m
-    data[first], data[second] = h.real, -h.imag
-    data[2 * nnz + first], data[2 * nnz + second] = h.imag, h.real
-    indptr = np.concatenate([2 * p[:-1], 2 * nnz + 2 * p])
-    Q = sp.csr_array((data, indices, indptr), shape=(2 * m, 2 * m))
-    Q.has_sorted_indices = True
-    return Q
 
 
 def _far_pair(X, B):

@@ -141,19 +141,60 @@ def _require_boundary(F):
         )
 
 
-def _lscm_matrix(V, F):
-    """Real (2m, 2n) matrix A with ||A [u; v]||^2 the LSCM energy.
+def _lscm_weights(V, F):
+    """The (m, 3) complex weights of the LSCM energy, per face ``f`` and corner ``k``:
 
-    Per face, the complex residual ``sum_k (u_k + i v_k) E_k / (2 sqrt(A))``
-    (``E_k`` the complex edge opposite corner ``k`` in the face's frame) is
-    the Cauchy-Riemann defect ``grad v - R90 grad u`` scaled by the square
-    root of the area: its squared norm summed over faces is the LSCM energy.
+    ``w_fk = e_k / (2 sqrt(A_f))``
+
+    with ``e_k = x_{k+2} - x_{k+1}`` the edge opposite corner ``k`` in the
+    face's isometric frame (:func:`_local_frames`) as a complex number and
+    ``A_f`` the face's area. With ``z = u + i v``, the face's residual
+    ``sum_k z_{F[f, k]} w_fk`` is its Cauchy-Riemann defect
+    ``grad v - R90 grad u`` scaled by the square root of its area, and the
+    LSCM energy is ``sum_f |sum_k z_{F[f, k]} w_fk|^2`` (Lévy et al. 2002:
+    their matrix ``M``, ``W_j / sqrt(d_T)`` with ``d_T`` twice the area,
+    divided by sqrt 2; the conformal energy of Desbrun et al. 2002, eq. 7).
+    Raises ValueError for faces of zero area.
     """
-    n, m = len(V), len(F)
     X, area = _local_frames(V, F)
     E = X[:, [2, 0, 1]] - X[:, [1, 2, 0]]  # edge opposite corner k: x_{k+2} - x_{k+1}
-    s = 1.0 / (2.0 * np.sqrt(area))[:, None]
-    Er, Ei = E[..., 0] * s, E[..., 1] * s  # (m, 3)
+    return (E[..., 0] + 1j * E[..., 1]) / (2.0 * np.sqrt(area))[:, None]
+
+
+def _lscm_system(w, F, n, pins, z_pins):
+    """The LSCM energy with the vertices ``pins`` at ``z_pins`` as the complex
+    least-squares problem ``min |A_f z_f - b|^2`` in the free vertices' ``z_f``.
+
+    ``A`` is the complex (m, n) matrix of the energy ``|A z|^2``,
+    ``A[f, F[f, k]] = w_fk`` (:func:`_lscm_weights`, ``w`` (m, 3)); ``A_f``
+    its columns of the free vertices and ``b = -A_p z_p``, the pinned
+    columns times their positions. Returns ``A_f`` ((m, k) CSR), ``b``
+    (m,) and ``free`` (k,), the vertex of each unknown.
+    """
+    free_mask = np.ones(n, dtype=bool)
+    free_mask[pins] = False
+    free = np.flatnonzero(free_mask)
+    index = np.full(n, -1, dtype=np.int64)  # the unknown of each free vertex
+    index[free] = np.arange(len(free))
+    col = index[F]
+    keep = col >= 0
+    indptr = np.zeros(len(F) + 1, dtype=np.int64)
+    np.cumsum(np.count_nonzero(keep, axis=1), out=indptr[1:])
+    A = sp.csr_array((w[keep], col[keep], indptr), shape=(len(F), len(free)))
+    z = np.zeros(n, dtype=complex)  # the pins' positions, 0 at the free vertices
+    z[pins] = z_pins
+    return A, -np.sum(w * z[F], axis=1), free
+
+
+def _lscm_matrix(V, F):
+    """Real (2m, 2n) matrix A with ||A [u; v]||^2 the LSCM energy: the real
+    form of the complex matrix of :func:`_lscm_system`, row ``f`` the real
+    part of face ``f``'s residual ``sum_k (u_k + i v_k) w_fk``
+    (:func:`_lscm_weights`), row ``m + f`` its imaginary part.
+    """
+    n, m = len(V), len(F)
+    w = _lscm_weights(V, F)
+    Er, Ei = w.real, w.imag  # (m, 3)
     f = np.repeat(np.arange(m), 3)
     cols = F.ravel()
     # Re = sum u Er - v Ei ; Im = sum u Ei + v Er
@@ -198,8 +239,10 @@ def _require_connected(F):
 
 
 def _factor_spd(A, X):
-    """Factor a sparse symmetric positive definite matrix: its solver and its
-    probe error (:func:`nt_toolbox._conditioning.probe_error`).
+    """Factor a sparse symmetric (or complex Hermitian) positive definite
+    matrix: its solver (the caller probes it with
+    :func:`nt_toolbox._conditioning.probe_error` where it needs to know how
+    many digits are left).
 
     ``X``: a position for each unknown, for the geometric nested-dissection
     order (:func:`nt_toolbox._ordering.geometric_ordering`); the backend is
@@ -218,14 +261,13 @@ def _factor_spd(A, X):
     candidates = _backends.auto_candidates(A.shape[0], True, order is not None)
     for solver in (s for s in candidates if s != "amg" and _backends.module(s) is not None):
         try:
-            solve = _backends.factor(A, solver, spd=True, order=order)
+            return _backends.factor(A, solver, spd=True, order=order)
         except _backends.NotPositiveDefinite:
             continue
         except _backends.Singular as exc:
             raise ValueError(
                 f"the system is singular ({exc}); are the pinned vertices distinct?"
             ) from None
-        return solve, probe_error(A, solve)
     raise AssertionError("SuperLU is always a candidate")  # pragma: no cover
 
 
@@ -290,15 +332,18 @@ def lscm(V, F, *, pins=None, pin_uv=None):
 
     Notes
     -----
-    One sparse factorization: the energy is ``||A x||^2`` with a real
-    ``(2m, 2n)`` matrix ``A``, and ``A^T A = [[L, 0], [0, L]] / 2 - 2 M``
-    (the cotangent Laplacian and the signed-area form of the boundary, as
-    libigl's ``lscm_hessian``); the pinned columns go to the right-hand side
-    and the normal equations ``Q_ff x_f = -Q_fp x_p`` (symmetric positive
-    definite when the mesh is connected) are factored once, in the
-    geometric nested-dissection order, by the harmonic map's backends
-    (CHOLMOD through cvxopt when installed, PARDISO first from 250,000
-    unknowns, else SuperLU). The
+    One sparse factorization: with ``z = u + i v`` the energy is
+    ``||A z||^2`` with a complex ``(m, n)`` matrix ``A``, one row per face
+    (``A[f, F[f, k]] = e_k / (2 sqrt(area_f))``, ``e_k`` the edge opposite
+    corner ``k`` in the face's plane as a complex number). The pinned
+    columns go to the right-hand side and the normal equations
+    ``H_ff z_f = -H_fp z_p``, ``H = A^H A`` (Hermitian positive definite
+    when the mesh is connected; its real form is libigl's ``lscm_hessian``
+    ``[[L, 0], [0, L]] / 2 - 2 M``, the cotangent Laplacian and the
+    signed-area form of the boundary) are factored once, as a complex
+    Cholesky of ``n - k`` unknowns, in the geometric nested-dissection
+    order, by the harmonic map's backends (CHOLMOD through cvxopt when
+    installed, PARDISO first from 250,000 unknowns, else SuperLU). The
     normal equations square the condition number of ``A_f``, so their
     solution is refined (up to twelve steps while the corrections shrink,
     each one more solve; one or two on ordinary meshes) on the
@@ -399,28 +444,47 @@ def _lscm(V, F, *, pins=None, pin_uv=None):
     # moved back. Solved at 1e6 from the origin, a map 5e-3 across lost
     # 3.4e-5 of its size (a thousand ulps of the offset).
     c = pin_uv[0].copy()
-    A = _lscm_matrix(V, F)
-    fixed = np.concatenate([pins, pins + n])
-    free_mask = np.ones(2 * n, dtype=bool)
-    free_mask[fixed] = False
-    free = np.flatnonzero(free_mask)
-    x = np.zeros(2 * n)
-    x[fixed] = np.concatenate([pin_uv[:, 0] - c[0], pin_uv[:, 1] - c[1]])
-    # The pinned columns go to the right-hand side: Q_ff x_f = -Q_fp x_p.
-    Q = _lscm_hessian(V, F)
-    solve, probe = _factor_spd(Q[free][:, free], V[free % n])  # u_i and v_i at vertex i
-    x[free], estimate = _refined_least_squares(A, -(A @ x), solve, free)
+    # With z = u + i v the energy is |A z|^2 (Lévy et al. 2002), A complex
+    # (m, n); the pinned columns go to the right-hand side, and the normal
+    # equations H_ff z_f = -H_fp z_p, H = A^H A, are Hermitian positive
+    # definite on a connected mesh: one complex Cholesky of n - k unknowns
+    # (half the flops of the real system of 2 (n - k), whose matrix is
+    # libigl's lscm_hessian, see _lscm_reference).
+    z_pins = (pin_uv[:, 0] - c[0]) + 1j * (pin_uv[:, 1] - c[1])
+    A, b, free = _lscm_system(_lscm_weights(V, F), F, n, pins, z_pins)
+    H = (A.conj().T @ A).tocsr()  # H_ff
+    solve = _factor_spd(H, V[free])
+    z, estimate = _refined_least_squares(A, b, solve)
     if not estimate <= 1e-8:  # the refinement did not reach 8 digits: the probe says why
-        check_probe(max(probe, estimate), "least-squares system", _CAUSES)
-    UV = np.column_stack([x[:n] + c[0], x[n:] + c[1]])
+        check_probe(max(probe_error(H, solve), estimate), "least-squares system", _CAUSES)
+    UV = np.empty((n, 2))
+    UV[free, 0] = z.real + c[0]
+    UV[free, 1] = z.imag + c[1]
     UV[pins] = pin_uv  # exactly, not (p - c) + c
     return np.ldexp(UV, out)
 
 
-def _refined_least_squares(A, b, solve, free, steps=12):
-    """``argmin |A_f x - b|`` (``A_f`` the columns ``free`` of ``A``) from the
-    normal equations, whose factorization ``solve`` is, refined on the
-    least-squares residual ``A_f^T (b - A_f x)``.
+def _lscm_reference(V, F, pins, pin_uv):
+    """:func:`lscm` with the given pins in the plain real formulas, the
+    reference of :func:`_lscm` (the tests hold the two together): ``[u; v]``
+    minimises ``[u; v]^T Q [u; v]`` with the pins fixed, ``Q`` libigl's
+    ``lscm_hessian`` (:func:`_lscm_hessian`), from the normal equations
+    ``Q_ff x_f = -Q_fp x_p`` solved by SciPy's ``spsolve`` (no scaling, no
+    refinement: for well-conditioned meshes)."""
+    n = len(V)
+    Q = _lscm_hessian(V, F)
+    fixed = np.concatenate([pins, pins + n])
+    free = np.setdiff1d(np.arange(2 * n), fixed)
+    x = np.zeros(2 * n)
+    x[fixed] = np.concatenate([pin_uv[:, 0], pin_uv[:, 1]])
+    x[free] = spla.spsolve(sp.csc_array(Q[free][:, free]), -(Q[free][:, fixed] @ x[fixed]))
+    return np.column_stack([x[:n], x[n:]])
+
+
+def _refined_least_squares(A, b, solve, steps=12):
+    """``argmin |A x - b|`` (real or complex) from the normal equations
+    ``A^H A x = A^H b``, whose factorization ``solve`` is, refined on the
+    least-squares residual ``A^H (b - A x)``.
 
     The normal equations square the condition number: one solve reproduces
     a long planar strip (10,001 x 3 vertices) to 5e-4 of its size, three
@@ -428,16 +492,16 @@ def _refined_least_squares(A, b, solve, free, steps=12):
     shrink (beyond the normal equations' reach, 40,001 x 2, they grow). Returns ``x`` and the size
     of the last correction relative to ``x``, an estimate of its error.
     """
-    def correction(r):  # Q_ff^-1 (A^T r)_f
-        return solve((A.T @ r)[free][:, None])[:, 0]
+    AH = A.conj().T
 
-    y = np.zeros(A.shape[1])
+    def correction(r):  # (A^H A)^-1 A^H r
+        return solve((AH @ r)[:, None])[:, 0]
+
     x = correction(b)
     last = np.inf
     estimate = 0.0
     for _ in range(steps):
-        y[free] = x
-        dx = correction(b - A @ y)
+        dx = correction(b - A @ x)
         size = float(np.abs(dx).max()) if dx.size else 0.0
         top = float(np.abs(x).max()) if x.size else 0.0
         estimate = size / top if top > 0 else (0.0 if size == 0 else np.inf)
@@ -776,8 +840,9 @@ def _arap(V, F, *, init="lscm", iterations=100, tol=1e-6, return_energies=False)
     # Global step: L UV = b, with vertex 0 pinned. L is the cotangent
     # Laplacian (the tour's weights, cot a + cot b), positive semi-definite.
     L = _laplacian(_cotangent_weights(V, F))
-    solve, probe = _factor_spd(L[1:, 1:], V[1:])
-    check_probe(probe, "Laplacian of the global step", _CAUSES)
+    L = L[1:, 1:]
+    solve = _factor_spd(L, V[1:])
+    check_probe(probe_error(L, solve), "Laplacian of the global step", _CAUSES)
     # The energy does not change under translations: the map is moved to put
     # vertex 0 at the origin and moved back (an initial map at 1e6 from the
     # origin lost a thousand ulps of the offset in the right-hand side).
