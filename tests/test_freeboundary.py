@@ -628,6 +628,64 @@ def test_lscm_hessian_is_the_normal_matrix_of_the_energy():
     assert x @ (M @ x) == pytest.approx(area, rel=1e-12)
 
 
+def test_complex_hermitian_is_the_lscm_hessian():
+    """H = A^H A of the complex (m, n) matrix of the energy |A z|^2 has for
+    real form [[Re H, -Im H], [Im H, Re H]] libigl's lscm_hessian
+    [[L, 0], [0, L]] / 2 - 2 M (Desbrun et al. 2002, eq. 7), on a disk and
+    on a mesh with holes; its pinned columns give b = -A_p z_p."""
+    from nt_toolbox._backends import _real_form
+    from nt_toolbox.freeboundary import _lscm_hessian, _lscm_system, _lscm_weights
+
+    for V, F in (nt.load_mesh("nefertiti"), _grid_with_a_hole()):
+        n = len(V)
+        w = _lscm_weights(V, F)
+        A, b, free = _lscm_system(w, F, n, np.zeros(0, dtype=np.int64), np.zeros(0))
+        assert A.shape == (len(F), n) and free.tolist() == list(range(n)) and not b.any()
+        H = sp.csr_array((A.conj().T @ A).tocsr())
+        H.sort_indices()
+        Q = _lscm_hessian(V, F).toarray()
+        assert np.abs(_real_form(H).toarray() - Q).max() <= 1e-12 * np.abs(Q).max()
+        # with pins: the free columns, and the pinned ones moved to b
+        pins = np.array([3, 40])
+        z_pins = np.array([0.5 - 1j, 2 + 0.25j])
+        Af, bf, freef = _lscm_system(w, F, n, pins, z_pins)
+        z = np.zeros(n, dtype=complex)
+        z[pins] = z_pins
+        np.testing.assert_array_equal(freef, np.setdiff1d(np.arange(n), pins))
+        np.testing.assert_allclose(Af.toarray(), A.toarray()[:, freef], rtol=0, atol=0)
+        np.testing.assert_allclose(bf, -(A @ z), rtol=0, atol=1e-15 * np.abs(A.data).max())
+
+
+@pytest.mark.parametrize("given", [False, True])
+def test_lscm_solves_one_complex_system_equal_to_the_real_reference(given, monkeypatch):
+    """lscm factors one complex Hermitian block of the n - k free vertices
+    (not the real one of 2 (n - k)), and its map is the plain real path's
+    (_lscm_reference: libigl's lscm_hessian, spsolve) to rounding, with two
+    pins and with three."""
+    from nt_toolbox import _backends
+    from nt_toolbox.freeboundary import _farthest_boundary_pair, _lscm_reference
+
+    blocks = []
+    factor = _backends.factor
+    monkeypatch.setattr(_backends, "factor",
+                        lambda A, solver, **kw: blocks.append((A.shape, A.dtype)) or factor(A, solver, **kw))
+    for V, F in (nt.load_mesh("nefertiti"), _grid_with_a_hole()):
+        if given:
+            pins = np.array([3, 120 % len(V), 250 % len(V)])
+            pin_uv = np.array([[0.0, 0], [1, 0.2], [0.3, 1]])
+        else:
+            pins, d = _farthest_boundary_pair(V, F)
+            pin_uv = np.array([[0.0, 0.0], [d, 0.0]])
+        blocks.clear()
+        UV = nt.lscm(V, F, pins=pins, pin_uv=pin_uv)
+        k = len(V) - len(pins)
+        assert blocks == [((k, k), np.complex128)]
+        ref = _lscm_reference(V, F, pins, pin_uv)
+        scale = np.ptp(pin_uv, axis=0).max()
+        assert np.abs(UV - ref).max() <= 1e-11 * scale
+        np.testing.assert_array_equal(UV[pins], pin_uv)
+
+
 def test_closest_rotations_match_the_svd():
     """The closed form (S_00 + S_11, S_10 - S_01) normalised against the
     rotation of the SVD with its sign fixed (the polar decomposition)."""

@@ -988,3 +988,97 @@ def test_superlu_own_orders_match_the_reference(monkeypatch, mmd_max):
     Z = nt.map_to_circle(V, B)
     UV = nt.harmonic_map(L, B, Z, solver="superlu", ordering="solver")
     np.testing.assert_allclose(UV, nt_solve._reference_harmonic_map(L, B, Z), rtol=0, atol=1e-12)
+
+
+# -- complex Hermitian positive definite blocks (LSCM's A_f^H A_f) --
+
+def _hermitian_block(n=40, seed=0):
+    """A small sparse Hermitian positive definite matrix B^H B + I (canonical
+    CSR), a dense copy, and a complex right-hand side of three columns."""
+    rng = np.random.default_rng(seed)
+    B = sp.random_array((n, n), density=0.1, rng=rng) + 1j * sp.random_array((n, n), density=0.1, rng=rng)
+    H = sp.csr_array(B.conj().T @ B + sp.eye_array(n))
+    H.sort_indices()
+    b = rng.standard_normal((n, 3)) + 1j * rng.standard_normal((n, 3))
+    return H, H.toarray(), b
+
+
+@pytest.mark.parametrize("solver", nt.SOLVERS)
+def test_complex_hermitian_factorization_matches_a_dense_solve(solver):
+    """Every backend factors a complex Hermitian positive definite block,
+    in its own order and in a given one, complex in and complex out (AMG
+    through the real form); the probe reads the complex solve."""
+    require(solver)
+    from nt_toolbox._conditioning import probe_error
+
+    H, D, b = _hermitian_block()
+    assert np.abs(D - D.conj().T).max() == 0 and np.abs(D.imag).max() > 0.1
+    ref = np.linalg.solve(D, b)
+    atol = ATOL[solver] * np.abs(ref).max()
+    for order in (None, np.random.default_rng(1).permutation(H.shape[0])):
+        solve = _backends.factor(H, solver, spd=True, order=order)
+        for k in (0, 1, 3):
+            x = solve(b[:, :k])
+            assert x.shape == (H.shape[0], k) and x.dtype == np.complex128
+            np.testing.assert_allclose(x, ref[:, :k], rtol=0, atol=atol)
+        assert probe_error(H, solve) < 1e-8
+        # a real right-hand side is a complex one with no imaginary part
+        np.testing.assert_allclose(solve(b.real), np.linalg.solve(D, b.real), rtol=0, atol=atol)
+
+
+def test_complex_blocks_without_complex_arithmetic_go_through_the_real_form(monkeypatch):
+    """SuperLU's float32 path has no complex arithmetic: from SINGLE_MIN
+    real unknowns (2n for n complex ones) the block is factored in its real
+    form [[Re H, -Im H], [Im H, Re H]] with the order [u_0, v_0, u_1, ...],
+    and the solve is still complex in and out; below, the complex LU."""
+    H, D, b = _hermitian_block()
+    n = H.shape[0]
+    ref = np.linalg.solve(D, b)
+    seen = []
+    mixed = _backends._MixedPrecision
+    monkeypatch.setattr(_backends, "_MixedPrecision",
+                        lambda C: seen.append((C.shape, C.dtype)) or mixed(C))
+    order = np.random.default_rng(2).permutation(n)
+    x = _backends.factor(H, "superlu", spd=True, order=order)(b)
+    assert not seen  # n complex unknowns: 2n < SINGLE_MIN
+    np.testing.assert_allclose(x, ref, rtol=0, atol=1e-12 * np.abs(ref).max())
+    monkeypatch.setattr(_backends, "SINGLE_MIN", 2 * n)
+    x = _backends.factor(H, "superlu", spd=True, order=order)(b)
+    assert seen == [((2 * n, 2 * n), np.float64)]
+    assert x.dtype == np.complex128
+    np.testing.assert_allclose(x, ref, rtol=0, atol=1e-12 * np.abs(ref).max())
+    assert _backends._real_order(np.array([2, 0, 1])).tolist() == [2, 5, 0, 3, 1, 4]
+    with pytest.raises(ValueError, match=rf"rhs must have shape \({n}, k\)"):
+        _backends._complex_solve(lambda r: r, n)(b[:5])
+
+
+def test_real_form_of_a_hermitian_matrix():
+    """Q = [[Re H, -Im H], [Im H, Re H]] acts on [Re z; Im z] as H on z, and
+    z^H H z = [u; v]^T Q [u; v]; Q is symmetric, its indices sorted."""
+    H, D, b = _hermitian_block(seed=3)
+    n = H.shape[0]
+    Q = _backends._real_form(H)
+    Qd = Q.toarray()
+    np.testing.assert_array_equal(Qd, np.block([[D.real, -D.imag], [D.imag, D.real]]))
+    assert Q.has_sorted_indices and Q.has_canonical_format and _backends.is_symmetric(Q)
+    z = b[:, 0]
+    x = np.concatenate([z.real, z.imag])
+    Hz = D @ z
+    np.testing.assert_allclose(Qd @ x, np.concatenate([Hz.real, Hz.imag]), rtol=1e-14, atol=1e-13)
+    assert x @ Qd @ x == pytest.approx((z.conj() @ Hz).real, rel=1e-13)
+    assert Q.shape == (2 * n, 2 * n)
+
+
+def test_complex_blocks_that_are_not_positive_definite():
+    """-H: CHOLMOD through cvxopt stops at the first pivot; PARDISO's
+    complex Hermitian Cholesky hands over to its complex LU, which solves it."""
+    H, D, b = _hermitian_block(seed=4)
+    M = sp.csr_array(-H)
+    if "cvxopt" in nt.available_solvers():
+        with pytest.raises(_backends.NotPositiveDefinite):
+            _backends.factor(M, "cvxopt", spd=True)
+    if "pardiso" in nt.available_solvers():
+        x = _backends.factor(M, "pardiso", spd=True)(b)
+        np.testing.assert_allclose(x, np.linalg.solve(-D, b), rtol=0, atol=1e-10)
+    x = _backends.factor(M, "superlu", spd=False)(b)
+    np.testing.assert_allclose(x, np.linalg.solve(-D, b), rtol=0, atol=1e-10)
