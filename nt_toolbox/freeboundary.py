@@ -157,8 +157,16 @@ def _lscm_weights(V, F):
     Raises ValueError for faces of zero area.
     """
     X, area = _local_frames(V, F)
-    E = X[:, [2, 0, 1]] - X[:, [1, 2, 0]]  # edge opposite corner k: x_{k+2} - x_{k+1}
-    return (E[..., 0] + 1j * E[..., 1]) / (2.0 * np.sqrt(area))[:, None]
+    # corner 0 at the origin, corner 1 at x1 (real), corner 2 at x2: the
+    # edges x2 - x1, 0 - x2, x1 - 0
+    x1 = X[:, 1, 0]
+    x2 = X[:, 2, 0] + 1j * X[:, 2, 1]
+    w = np.empty((len(F), 3), dtype=complex)
+    np.subtract(x2, x1, out=w[:, 0])
+    np.negative(x2, out=w[:, 1])
+    w[:, 2] = x1
+    w *= (0.5 / np.sqrt(area))[:, None]
+    return w
 
 
 def _lscm_system(w, F, n, pins, z_pins):
@@ -346,8 +354,9 @@ def lscm(V, F, *, pins=None, pin_uv=None):
     installed, PARDISO first from 250,000 unknowns, else SuperLU). The
     normal equations square the condition number of ``A_f``, so their
     solution is refined (up to twelve steps while the corrections shrink,
-    each one more solve; one or two on ordinary meshes) on the
-    least-squares residual ``A_f^T (b - A_f x_f)``: a planar strip of
+    until one is below 1e-10 of the map, each one more solve; one on
+    ordinary meshes) on the
+    least-squares residual ``A_f^H (b - A_f z_f)``: a planar strip of
     10,001 x 3 vertices is then reproduced to 1e-11 of its size, instead of
     5e-4. Beyond that reach (40,001 x 2; 20,001 x 2 already with PARDISO)
     the error says so. The map is
@@ -481,7 +490,7 @@ def _lscm_reference(V, F, pins, pin_uv):
     return np.column_stack([x[:n], x[n:]])
 
 
-def _refined_least_squares(A, b, solve, steps=12):
+def _refined_least_squares(A, b, solve, steps=12, tol=1e-10):
     """``argmin |A x - b|`` (real or complex) from the normal equations
     ``A^H A x = A^H b``, whose factorization ``solve`` is, refined on the
     least-squares residual ``A^H (b - A x)``.
@@ -489,8 +498,12 @@ def _refined_least_squares(A, b, solve, steps=12):
     The normal equations square the condition number: one solve reproduces
     a long planar strip (10,001 x 3 vertices) to 5e-4 of its size, three
     refinement steps to 7e-12. A step is kept only while the corrections
-    shrink (beyond the normal equations' reach, 40,001 x 2, they grow). Returns ``x`` and the size
-    of the last correction relative to ``x``, an estimate of its error.
+    shrink (beyond the normal equations' reach, 40,001 x 2, they grow), and
+    one below ``tol`` of ``x`` ends the refinement: the error it leaves is
+    that correction times the steps' contraction factor (below 1/2, and
+    about the first solve's relative error, 1e-11, on ordinary meshes).
+    Returns ``x`` and the size of the last correction relative to ``x``, an
+    estimate of its error.
     """
     AH = A.conj().T
 
@@ -508,7 +521,7 @@ def _refined_least_squares(A, b, solve, steps=12):
         if not size < 0.5 * last:
             break
         x += dx
-        if size <= 1e-14 * top:
+        if size <= tol * top:
             break
         last = size
     return x, estimate
