@@ -113,19 +113,24 @@ def double_areas(P):
     Pass unit-size corners (:func:`to_unit`): the products of coordinates
     of 1e-200 would underflow.
     """
-    e1 = P[:, 1] - P[:, 0]
-    e2 = P[:, 2] - P[:, 0]
+    return _double_areas(P, P[:, 1] - P[:, 0], P[:, 2] - P[:, 0])
+
+
+def _double_areas(P, e1, e2):
+    """:func:`double_areas` given ``e1 = p1 - p0`` and ``e2 = p2 - p0``."""
     if P.shape[2] == 3:
         double_area = np.linalg.norm(np.cross(e1, e2), axis=1)  # |face_normals(P)|
     else:
         double_area = e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0]
-    return double_area, np.abs(double_area) <= ZERO_AREA_RTOL * longest_squared_edges(P)
+    return double_area, np.abs(double_area) <= ZERO_AREA_RTOL * longest_squared_edges(P, e1, e2)
 
 
-def longest_squared_edges(P):
-    """(m,) squared length of the longest edge of each face of ``P`` (m, 3, d)."""
-    e1 = P[:, 1] - P[:, 0]
-    e2 = P[:, 2] - P[:, 0]
+def longest_squared_edges(P, e1=None, e2=None):
+    """(m,) squared length of the longest edge of each face of ``P`` (m, 3, d)
+    (``e1 = p1 - p0`` and ``e2 = p2 - p0`` when the caller has them)."""
+    if e1 is None:
+        e1 = P[:, 1] - P[:, 0]
+        e2 = P[:, 2] - P[:, 0]
     return np.max([np.einsum("ij,ij->i", e, e) for e in (e1, e2, P[:, 2] - P[:, 1])], axis=0)
 
 
@@ -146,7 +151,7 @@ def face_frames(P):
     """
     e1 = P[:, 1] - P[:, 0]
     e2 = P[:, 2] - P[:, 0]
-    double_area, degenerate = double_areas(P)
+    double_area, degenerate = _double_areas(P, e1, e2)
     l1 = np.linalg.norm(e1, axis=1)
     safe = np.where(l1 > 0, l1, 1.0)
     X = np.zeros((len(P), 3, 2))

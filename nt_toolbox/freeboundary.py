@@ -461,9 +461,11 @@ def _lscm(V, F, *, pins=None, pin_uv=None):
     # libigl's lscm_hessian, see _lscm_reference).
     z_pins = (pin_uv[:, 0] - c[0]) + 1j * (pin_uv[:, 1] - c[1])
     A, b, free = _lscm_system(_lscm_weights(V, F), F, n, pins, z_pins)
-    H = (A.conj().T @ A).tocsr()  # H_ff
+    AH = A.T.tocsr()  # A^H as CSR (new arrays: conjugated in place), for fast products
+    np.conjugate(AH.data, out=AH.data)
+    H = AH @ A  # H_ff
     solve = _factor_spd(H, V[free])
-    z, estimate = _refined_least_squares(A, b, solve)
+    z, estimate = _refined_least_squares(A, AH, b, solve)
     if not estimate <= 1e-8:  # the refinement did not reach 8 digits: the probe says why
         check_probe(max(probe_error(H, solve), estimate), "least-squares system", _CAUSES)
     UV = np.empty((n, 2))
@@ -490,10 +492,10 @@ def _lscm_reference(V, F, pins, pin_uv):
     return np.column_stack([x[:n], x[n:]])
 
 
-def _refined_least_squares(A, b, solve, steps=12, tol=1e-10):
-    """``argmin |A x - b|`` (real or complex) from the normal equations
-    ``A^H A x = A^H b``, whose factorization ``solve`` is, refined on the
-    least-squares residual ``A^H (b - A x)``.
+def _refined_least_squares(A, AH, b, solve, steps=12, tol=1e-10):
+    """``argmin |A x - b|`` (real or complex; ``AH`` is ``A^H``) from the
+    normal equations ``A^H A x = A^H b``, whose factorization ``solve`` is,
+    refined on the least-squares residual ``A^H (b - A x)``.
 
     The normal equations square the condition number: one solve reproduces
     a long planar strip (10,001 x 3 vertices) to 5e-4 of its size, three
@@ -505,8 +507,6 @@ def _refined_least_squares(A, b, solve, steps=12, tol=1e-10):
     Returns ``x`` and the size of the last correction relative to ``x``, an
     estimate of its error.
     """
-    AH = A.conj().T
-
     def correction(r):  # (A^H A)^-1 A^H r
         return solve((AH @ r)[:, None])[:, 0]
 
