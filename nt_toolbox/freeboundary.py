@@ -191,7 +191,10 @@ def _lscm_system(w, F, n, pins, z_pins):
     A = sp.csr_array((w[keep], col[keep], indptr), shape=(len(F), len(free)))
     z = np.zeros(n, dtype=complex)  # the pins' positions, 0 at the free vertices
     z[pins] = z_pins
-    return A, -np.sum(w * z[F], axis=1), free
+    b = np.zeros(len(F), dtype=complex)
+    touched = np.flatnonzero(~keep.all(axis=1))  # the faces at a pin
+    b[touched] = -np.sum(w[touched] * z[F[touched]], axis=1)
+    return A, b, free
 
 
 def _lscm_matrix(V, F):

@@ -403,8 +403,9 @@ def _loops_and_euler(F):
 def _pieces(F):
     """Number of connected pieces of the faces (vertices in no face ignored)."""
     n = int(F.max()) + 1
-    E = np.concatenate([F[:, [0, 1]], F[:, [1, 2]]])
-    G = sp.coo_array((np.ones(len(E), dtype=np.int8), (E[:, 0], E[:, 1])), shape=(n, n))
+    # the edges (F[f, 0], F[f, 1]) and (F[f, 1], F[f, 2]) of each face, as a
+    # float64 CSR graph: the kind connected_components works on, unconverted
+    G = sp.csr_matrix((np.ones(2 * len(F)), (F[:, :2].T.ravel(), F[:, 1:].T.ravel())), shape=(n, n))
     ncomp, labels = connected_components(G, directed=False)
     return int(len(np.unique(labels[F[:, 0]])))
 
