@@ -29,6 +29,7 @@ import nt_toolbox as nt  # noqa: E402
 from bench_harmonic import mesh  # noqa: E402
 from nt_toolbox import _backends  # noqa: E402
 from nt_toolbox import freeboundary as fb  # noqa: E402
+from nt_toolbox._conditioning import probe_error  # noqa: E402
 from nt_toolbox._geometry import to_unit  # noqa: E402
 from nt_toolbox.operators import _cotangent_weights, _laplacian  # noqa: E402
 
@@ -53,7 +54,9 @@ def steps(V, F, init):
     tick("edge vectors")
     L = _laplacian(_cotangent_weights(Vs, F))
     tick("Laplacian")
-    solve = fb._factor_spd(L[1:, 1:], Vs[1:])
+    L = L[1:, 1:]
+    solve = fb._factor_spd(L, Vs[1:])
+    probe_error(L, solve)  # as _arap
     tick("factorization and probe")
     UV = np.ldexp(init, -ev)
     UV = UV - UV[0]
