@@ -184,8 +184,8 @@ def factor(A, solver, *, spd, order=None, tol=1e-10, maxiter=None):
     and complex out.
     """
     if A.dtype.kind == "c" and (
-            solver == "amg" or solver == "superlu" and order is not None
-            and 2 * A.shape[0] >= SINGLE_MIN):
+            solver == "amg"
+            or (solver == "superlu" and order is not None and 2 * A.shape[0] >= SINGLE_MIN)):
         real = factor(_real_form(A), solver, spd=spd, order=_real_order(order), tol=tol,
                       maxiter=maxiter)
         return _complex_solve(real, A.shape[0])
