@@ -667,8 +667,11 @@ def test_lscm_solves_one_complex_system_equal_to_the_real_reference(given, monke
 
     blocks = []
     factor = _backends.factor
-    monkeypatch.setattr(_backends, "factor",
-                        lambda A, solver, **kw: blocks.append((A.shape, A.dtype)) or factor(A, solver, **kw))
+    def recorded(A, solver, **kw):
+        blocks.append((A.shape, A.dtype))
+        return factor(A, solver, **kw)
+
+    monkeypatch.setattr(_backends, "factor", recorded)
     for V, F in (nt.load_mesh("nefertiti"), _grid_with_a_hole()):
         if given:
             pins = np.array([3, 120 % len(V), 250 % len(V)])

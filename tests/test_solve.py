@@ -996,7 +996,8 @@ def _hermitian_block(n=40, seed=0):
     """A small sparse Hermitian positive definite matrix B^H B + I (canonical
     CSR), a dense copy, and a complex right-hand side of three columns."""
     rng = np.random.default_rng(seed)
-    B = sp.random_array((n, n), density=0.1, rng=rng) + 1j * sp.random_array((n, n), density=0.1, rng=rng)
+    B = sp.random_array((n, n), density=0.1, rng=rng)
+    B = B + 1j * sp.random_array((n, n), density=0.1, rng=rng)
     H = sp.csr_array(B.conj().T @ B + sp.eye_array(n))
     H.sort_indices()
     b = rng.standard_normal((n, 3)) + 1j * rng.standard_normal((n, 3))
