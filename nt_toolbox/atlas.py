@@ -1043,6 +1043,8 @@ def _raster(P, B, d):
     col = c0[e] + np.arange(len(e)) - np.repeat(np.cumsum(count) - count, count)
     xa, xb = np.maximum(a[e, 0], col - d), np.minimum(b[e, 0], col + 1 + d)
     ya, yb = a[e, 1] + slope[e] * (xa - a[e, 0]), a[e, 1] + slope[e] * (xb - a[e, 0])
+    vertical = dx[e] == 0  # (slope 0 above): a vertical edge spans its own two heights
+    ya, yb = np.where(vertical, a[e, 1], ya), np.where(vertical, b[e, 1], yb)
     lo, hi = np.minimum(ya, yb), np.maximum(ya, yb)
     # the centre lines x = c + 1/2 inside the chart: the edges crossing it
     # (half-open in x, so that a vertex on the line counts once or twice as

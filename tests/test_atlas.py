@@ -373,6 +373,16 @@ def test_raster_is_exact_and_conservative():
         assert gap.max() <= d + 0.1
 
 
+
+def test_raster_marks_the_cells_along_a_vertical_edge():
+    """A boundary edge with dx = 0 (the minimum-area rotation puts hull
+    edges on the box, so vertical edges are common) spans its own two
+    heights: a thin chart between two centre lines is marked all along."""
+    P = np.array([[0.3, 0.0], [0.5, 0.0], [0.5, 6.0], [0.3, 6.0]])
+    B = np.array([[0, 1], [1, 2], [2, 3], [3, 0]])
+    M = _raster(P, B, 0.0)
+    assert M.shape == (7, 1) and M.all()
+
 def _write_off(path, V, F):
     nt.write_mesh(path, V, F)
     return str(path)
