@@ -20,7 +20,9 @@ cut short, or a run stopped while it replaced the files, are done again
 Processes
 ---------
 ``jobs`` worker processes, started from a forkserver that has imported the
-package once, each do one mesh at a time. A worker whose peak resident
+package once, each do one mesh at a time, the largest files first (so that
+the meshes left for the end, when some workers have nothing more to do,
+are small ones). A worker whose peak resident
 memory has passed :data:`RECYCLE_MB` ends after its mesh, and a new one
 takes its place, so the memory of a large mesh goes back to the system
 before the next one starts; a worker that dies (killed, out of memory)
@@ -31,8 +33,12 @@ process.
 
 Dask
 ----
-With ``client``, the meshes go to the cluster's workers, as many at a
-time as there are workers. Dask's nanny starts its workers with
+With ``client``, the meshes go to the cluster's workers, the largest files
+first, two per worker at a time: one that it runs and one queued behind it,
+which it starts as soon as the first ends, without waiting for this
+process to hear of it and send another. A worker of one thread runs one
+task at a time, and a queued task holds only the path of its mesh, so each
+mesh still has its worker's memory to itself. Dask's nanny starts its workers with
 ``MALLOC_TRIM_THRESHOLD_=65536`` (its ``distributed.nanny.pre-spawn-environ``):
 a malloc parameter set explicitly stops glibc from raising its threshold
 for memory mapping (128 KiB) to the size of the blocks freed, so that
@@ -79,6 +85,7 @@ SUMMARY = "summary.csv"
 SCHEDULER_TIMEOUT = 5.0  # seconds to reach a Dask scheduler before failing
 STOP_GRACE = 10.0  # seconds a process gets to clean up after an interrupt
 RECYCLE_MB = 1024  # a pool process whose peak memory passed this ends after its mesh
+QUEUED_PER_WORKER = 1  # meshes waiting on each Dask worker behind the one it runs
 #: The Dask configuration of the workers of a batch (module docstring): for
 #: ``dask.config.set`` before the workers start.
 DASK_CONFIG = {
@@ -172,6 +179,7 @@ class _Task:
     manifest: str
     is_file: bool
     input_sha256: str | None = None
+    input_bytes: int = 0  # the size of the mesh file: what the pool and Dask order by
 
     def absolute(self):
         """The same task with absolute paths, for a Dask worker (which runs in
@@ -351,17 +359,21 @@ def _check_tasks(tasks, base):
         cli._check_outputs(cli._output_files(args), ids)
 
 
-def _input_digest(task):
-    """SHA-256 of the mesh file, or None when it cannot be read now (the run
-    then fails with the reader's own message)."""
+def _with_input(task):
+    """The task with the SHA-256 and the size of its mesh file; None and 0
+    when it cannot be read now (the run then fails with the reader's own
+    message)."""
     try:
         if task.is_file:
-            return _sha256(task.spec)
-        from .datasets import mesh_path
+            path = task.spec
+        else:
+            from .datasets import mesh_path
 
-        return _sha256(mesh_path(task.spec))
+            path = mesh_path(task.spec)
+        return dataclasses.replace(task, input_sha256=_sha256(path),
+                                   input_bytes=os.path.getsize(path))
     except (OSError, ValueError, RuntimeError):
-        return None
+        return task
 
 
 # --------------------------------------------------------------------------
@@ -671,20 +683,27 @@ def _connect(client):
                               f"{SCHEDULER_TIMEOUT:g} s" + (f" ({text[0]})" if text else "")) from None
 
 
-def _run_dask(tasks, base, digest, done, client):
-    """At most one mesh per worker at a time (dask would queue more on a
-    worker of several threads, whose memory they would share)."""
+def _run_dask(tasks, work, done, client, *, method):
+    """``work(task)`` on the cluster's workers: at most QUEUED_PER_WORKER + 1
+    meshes per worker given at a time, so that a worker that ends a mesh
+    starts the next one at once, without waiting for this process to hear
+    of it and send another; the scheduler places them (the least busy
+    worker first; work stealing moves a queued mesh to a worker left idle).
+    A one-thread worker runs one task at a time, and a queued task holds
+    only the mesh's path, so that each mesh still has the worker's memory
+    to itself. A failure of the cluster (a worker that died) makes an error
+    record of ``method``."""
     from dask.distributed import as_completed
 
-    base = dict(base, texture=_absolute_texture(base["texture"]))
-    pending, futures = [t.absolute() for t in reversed(tasks)], {}
+    pending, futures = list(reversed(tasks)), {}
     finished = as_completed(loop=client.loop)
 
     def submit():
-        """As many meshes running as there are workers (they may come and go)."""
-        while pending and len(futures) < max(1, len(client.nthreads())):
+        """The meshes given out follow the workers (they may come and go)."""
+        limit = (QUEUED_PER_WORKER + 1) * max(1, len(client.nthreads()))
+        while pending and len(futures) < limit:
             task = pending.pop()
-            future = client.submit(_process, task, base, digest, pure=False,
+            future = client.submit(work, task, pure=False,
                                    key=f"nt-param-{task.index}-{os.urandom(4).hex()}")
             futures[future] = task
             finished.add(future)
@@ -693,16 +712,17 @@ def _run_dask(tasks, base, digest, done, client):
         submit()
         for future in finished:
             task = futures.pop(future)
+            submit()  # before the result's round trip: the worker's queue is refilled first
             try:
                 record = future.result()
             except Exception as exc:  # the worker died (KilledWorker), ...
                 record = BatchRecord(input=task.input, output=task.output, status="error",
-                                     method=base["method"],
+                                     method=method,
                                      message=f"on the Dask cluster: {cli._error_message(exc)}")
             done(task, record)
-            submit()
     except BaseException:
-        # what runs goes on to its end on the workers, and writes complete files
+        # what runs goes on to its end on the workers, and writes complete files;
+        # what is queued never starts
         client.cancel(list(futures))
         raise
 
@@ -835,15 +855,18 @@ def parameterize_many(inputs, outdir, *, jobs=None, client=None, force=False, pr
         in input order.
     jobs : int, optional
         Meshes done at once, by as many worker processes, one mesh at a
-        time each (default: 1 for one mesh, else the number of cores). 1
-        runs them here, one after the other.
+        time each, the largest files first (default: 1 for one mesh, else
+        the number of cores). 1 runs them here, one after the other, in
+        input order.
     client : dask.distributed.Client or str, optional
         Run on this Dask cluster (or on the one whose scheduler is at this
         address, reached within 5 s) instead of here. Its workers must
         import nt_toolbox and see the input files, the texture and
         ``outdir`` at the same absolute paths; they write the files.
-        Workers started under :data:`DASK_CONFIG` do each mesh faster
-        (module docstring); the cluster is not reconfigured.
+        Each worker is given a mesh to run and the next one to queue, the
+        largest files first; start them with one thread each. Workers
+        started under :data:`DASK_CONFIG` do each mesh faster (module
+        docstring); the cluster is not reconfigured.
     force : bool, default False
         Redo the meshes that are up to date.
     progress : bool or text stream, default False
@@ -932,13 +955,18 @@ def _execute(tasks, base, outdir, *, jobs, client, force, stream, started):
     """Skip the tasks up to date, run the others, write summary.csv (also
     when interrupted: the interrupt is raised again after it)."""
     digest = _options_digest(base)
-    tasks = [dataclasses.replace(t, input_sha256=_input_digest(t)) for t in tasks]
+    tasks = [_with_input(t) for t in tasks]
     outdir.mkdir(parents=True, exist_ok=True)
     skipped = {} if force else {t.index: _up_to_date(t, digest) for t in tasks}
     todo = [t for t in tasks if skipped.get(t.index) is None]
     if jobs is None:
         jobs = 1 if len(tasks) == 1 else _cores()
     jobs = min(jobs, max(1, len(todo)))
+    if client is not None or jobs > 1:
+        # the largest files first (the time of a mesh grows with its size), so
+        # that the last meshes, those that one worker ends while the others
+        # have nothing left, are small ones
+        todo.sort(key=lambda t: -t.input_bytes)
     reporter = _Reporter(stream, len(tasks), single=len(tasks) == 1 and client is None
                          and jobs == 1)
     records = {}
@@ -953,7 +981,10 @@ def _execute(tasks, base, outdir, *, jobs, client, force, stream, started):
     interrupted, unfinished = False, _INTERRUPTED
     try:
         if client is not None:
-            _run_dask(todo, base, digest, done, client)
+            # a worker runs in a working directory of its own
+            far = dict(base, texture=_absolute_texture(base["texture"]))
+            work = functools.partial(_process, base=far, digest=digest)
+            _run_dask([t.absolute() for t in todo], work, done, client, method=base["method"])
         elif jobs == 1:
             _run_here(todo, base, digest, done, reporter.steps)
         else:

@@ -398,6 +398,67 @@ def test_a_killed_dask_worker_does_not_stop_the_batch(tmp_path, cluster):
     assert not list(out.rglob("*.tmp"))
 
 
+def _observed(task):
+    """A task that reports what its Dask worker holds while it runs: the
+    tasks running there, and those queued behind them."""
+    from dask.distributed import get_worker
+
+    time.sleep(0.3)
+    state = get_worker().state
+    return len(state.executing), len(state.ready)
+
+
+def test_each_dask_worker_runs_one_mesh_with_the_next_one_queued(cluster):
+    """Two meshes per worker given at a time: each worker runs one, and the
+    next waits on the worker itself, not in this process."""
+    from dask.distributed import Client
+
+    tasks = [batch._Task(index=i, input=f"m{i}", spec="", folder="", stem="", output=f"m{i}",
+                         manifest="", is_file=False) for i in range(8)]
+    seen = {}
+    with Client(cluster) as client:
+        _idle(client)
+        batch._run_dask(tasks, _observed, lambda t, r: seen.__setitem__(t.index, r), client,
+                        method="harmonic")
+    assert sorted(seen) == list(range(8))
+    assert [running for running, _ in seen.values()] == [1] * 8
+    queued = [seen[i][1] for i in range(8)]
+    # the first four are given together: one runs on each worker, one waits behind it
+    assert queued[:2] == [1, 1] and set(queued) <= {0, 1}, queued
+
+
+@pytest.mark.parametrize("how", ["here", "pool", "dask"])
+def test_the_pool_and_dask_start_with_the_largest_files(tmp_path, monkeypatch, how):
+    """So that the meshes left for the end, when a worker has nothing more
+    to do, are small; this process does them in input order. The records
+    are in input order."""
+    src = tmp_path / "in"
+    src.mkdir()
+    for name, k in [("a", 4), ("b", 7), ("c", 5), ("d", 7)]:
+        write_grid(src / f"{name}.off", k)
+    given = []
+    runner = {"here": "_run_here", "pool": "_run_pool", "dask": "_run_dask"}[how]
+
+    def in_order(tasks, work_or_base, *args, **kwargs):
+        given.extend(Path(t.spec).stem for t in tasks)
+        if how == "here":
+            return real(tasks, work_or_base, *args, **kwargs)
+        done = args[0]
+        for t in tasks:  # the work of a pool process or a Dask worker, done here
+            done(t, work_or_base(t))
+
+    class Cluster:  # what parameterize_many checks of a Client (its runner is replaced)
+        submit = nthreads = cancel = None
+
+    real = getattr(batch, runner)
+    monkeypatch.setattr(batch, runner, in_order)
+    kwargs = {"client": Cluster()} if how == "dask" else {"jobs": 1 if how == "here" else 2}
+    records = nt.parameterize_many(src, tmp_path / "out", **kwargs)
+    assert given == (["a", "b", "c", "d"] if how == "here" else ["b", "d", "c", "a"])
+    assert [(r.output, r.status, r.vertices) for r in records] == [
+        ("a", "ok", 16), ("b", "ok", 49), ("c", "ok", 25), ("d", "ok", 49)]
+
+
 @pytest.mark.parametrize("recycle_mb, workers", [(batch.RECYCLE_MB, 2), (0, 4)])
 def test_workers_do_one_mesh_at_a_time_and_are_replaced_past_the_memory_limit(
         tmp_path, monkeypatch, recycle_mb, workers):
