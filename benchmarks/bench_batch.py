@@ -25,7 +25,9 @@ a fresh OUTDIR, with the command's default options:
 With ``--repeat R`` each configuration runs R times, one after the other
 (each into a fresh OUTDIR, the clusters started once), and its best time
 is kept. Printed: the wall time, meshes per second, the sum of the per-mesh
-times, and the speed-up of the best times over ``jobs=1`` in the same run,
+times, the workers' idle time (workers x wall time - that sum: the hand-offs
+between meshes, the tail when one worker has nothing left, and the work
+outside the meshes, such as hashing the inputs), and the speed-up of the best times over ``jobs=1`` in the same run,
 plus the load average before and after (a loaded machine makes the
 speed-ups meaningless).
 
@@ -82,24 +84,25 @@ def collection(folder, count, max_faces, seed=0):
     return faces
 
 
-def timed(label, inputs, outdir, **kwargs):
+def timed(label, workers, inputs, outdir, **kwargs):
     start = time.perf_counter()
     records = nt.parameterize_many(inputs, outdir, **kwargs)
     seconds = time.perf_counter() - start
     statuses = {s: sum(r.status == s for r in records) for s in ("ok", "error", "skipped")}
     busy = sum(r.seconds or 0 for r in records)
     print(f"  {label:>16}: {seconds:7.2f} s wall, {len(records) / seconds:5.2f} meshes/s, "
-          f"sum of per-mesh times {busy:7.2f} s  ({statuses['ok']} ok, {statuses['error']} "
-          f"error, {statuses['skipped']} skipped)", flush=True)
+          f"sum of per-mesh times {busy:7.2f} s, idle {workers * seconds - busy:5.2f} s  "
+          f"({statuses['ok']} ok, {statuses['error']} error, {statuses['skipped']} skipped)",
+          flush=True)
     return seconds, records
 
 
-def best(label, repeat, inputs, outdir, expected=None, **kwargs):
+def best(label, workers, repeat, inputs, outdir, expected=None, **kwargs):
     """The best wall time of ``repeat`` runs, each into a fresh folder under
     ``outdir``; every run must give the statuses ``expected``."""
     times = []
     for i in range(repeat):
-        seconds, records = timed(label, inputs, Path(outdir) / str(i), **kwargs)
+        seconds, records = timed(label, workers, inputs, Path(outdir) / str(i), **kwargs)
         statuses = [r.status for r in records]
         assert expected is None or statuses == expected, (label, statuses)
         expected = statuses
@@ -147,16 +150,17 @@ def main(argv=None):
         faces = collection(src, args.count, args.max_faces)
         print(f"{len(faces)} meshes, {min(faces)} to {max(faces)} faces, {sum(faces)} in all")
         n, r, results = args.workers, args.repeat, {}
-        results["jobs=1"], expected = best("jobs=1", r, [src], Path(tmp) / "one", jobs=1)
-        results[f"jobs={n}"], _ = best(f"jobs={n}", r, [src], Path(tmp) / "pool", expected,
+        results["jobs=1"], expected = best("jobs=1", 1, r, [src], Path(tmp) / "one", jobs=1)
+        results[f"jobs={n}"], _ = best(f"jobs={n}", n, r, [src], Path(tmp) / "pool", expected,
                                        jobs=n)
         clusters = [] if args.no_dask else [(f"dask:{n}", nt.batch.DASK_CONFIG)]
         if args.dask_defaults:
             clusters.append((f"dask-defaults:{n}", {}))
         for label, config in clusters:
             with dask_cluster(n, config) as cluster:
-                results[label], _ = best(label, r, [src], Path(tmp) / label.replace(":", "-"),
-                                         expected, client=cluster.scheduler_address)
+                results[label], _ = best(label, n, r, [src],
+                                         Path(tmp) / label.replace(":", "-"), expected,
+                                         client=cluster.scheduler_address)
         print(f"speed-up over jobs=1 (same run, best of {r}):")
         for label, seconds in results.items():
             print(f"  {label:>16}: {seconds:7.2f} s, {results['jobs=1'] / seconds:.2f}x")
