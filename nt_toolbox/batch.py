@@ -722,7 +722,7 @@ def _run_dask(tasks, work, done, client, *, method):
             done(task, record)
     except BaseException:
         # what runs goes on to its end on the workers, and writes complete files;
-        # what is queued never starts
+        # a queued mesh is dropped before it starts (or, started meanwhile, also runs on)
         client.cancel(list(futures))
         raise
 
