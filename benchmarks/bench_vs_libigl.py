@@ -4,7 +4,9 @@ Meshes: ``nefertiti-dense`` (4,565 vertices) refined by 1-to-4 midpoint
 subdivision (``--levels``: 0 to 4 for 4.5k to 1.15M vertices), and the tour's
 ``nefertiti`` (299 vertices) for the per-call overhead.
 
-Rows, each the best of ``--repeat`` runs (wall time, in this process):
+Rows, each the best of ``--repeat`` runs (wall time, in this process), ours
+and libigl's called in turns (on a machine whose load changes, both then
+meet the same moments of it):
 
 ``harmonic``  ``harmonic_map(laplacian(cotangent_weights(V, F)), B, Z)`` (no
               ``V``, as in the README) against ``igl.harmonic(V, F, B, Z, 1)``,
@@ -15,8 +17,7 @@ Rows, each the best of ``--repeat`` runs (wall time, in this process):
 ``arap``      ``nt.arap(V, F, init=U, iterations=k, tol=0)`` against libigl's
               ARAP (per-triangle energy, vertex 0 fixed, ``max_iter = k``)
               from the same initial map ``U`` (LSCM), up to ``--arap-max``
-              vertices, the two called in turns (the load at the end of
-              the row recorded);
+              vertices (the load at the end of the row recorded);
 ``pipeline``  on ``nefertiti``: weights, Laplacian, boundary loop, circle and
               harmonic map, each call's time (the per-call Python overhead)
               and their sum.
@@ -77,9 +78,9 @@ def harmonic_row(V, F, repeat):
 
     B = nt.boundary_loop(F)
     Z = nt.map_to_circle(V, B, spacing="arclength")
-    t_igl, ref = best(lambda: igl.harmonic(V, F, B.astype(np.int64), Z, 1), repeat)
-    t_nt, UV = best(lambda: nt.harmonic_map(nt.laplacian(nt.cotangent_weights(V, F)), B, Z),
-                    repeat)
+    (t_igl, ref), (t_nt, UV) = best_alternating(
+        lambda: igl.harmonic(V, F, B.astype(np.int64), Z, 1),
+        lambda: nt.harmonic_map(nt.laplacian(nt.cotangent_weights(V, F)), B, Z), repeat)
     return {"igl": t_igl, "nt": t_nt, "diff": float(np.abs(UV - ref).max())}
 
 
@@ -90,9 +91,10 @@ def lscm_row(V, F, repeat):
 
     pins, d = _farthest_boundary_pair(V, F)
     pin_uv = np.array([[0.0, 0.0], [d, 0.0]])
-    t_igl, ref = best(lambda: igl.lscm(V, F, pins.astype(np.int64), pin_uv), repeat)
+    (t_igl, ref), (t_nt, UV) = best_alternating(
+        lambda: igl.lscm(V, F, pins.astype(np.int64), pin_uv),
+        lambda: nt.lscm(V, F, pins=pins, pin_uv=pin_uv), repeat)
     ref = ref[0] if isinstance(ref, tuple) else ref
-    t_nt, UV = best(lambda: nt.lscm(V, F, pins=pins, pin_uv=pin_uv), repeat)
     return {"igl": t_igl, "nt": t_nt, "diff": float(np.abs(UV - ref).max() / d)}
 
 
