@@ -29,7 +29,7 @@ from scipy.spatial import ConvexHull
 from . import _backends
 from ._geometry import double_areas, face_frames, to_unit
 from ._validate import as_faces, as_vertices, read_only
-from .freeboundary import _best_rotations, _edge_data, _energy, _rotated
+from .freeboundary import _adjoint, _best_rotations, _edge_data, _energy, _lscm_system, _rotated
 from .topology import boundary_loops
 
 __all__ = ["Atlas", "atlas"]
@@ -447,35 +447,24 @@ def _lscm_solve(w, Fc, n, pins, pin_uv):
     the faces on the chart's vertices ``0 .. n-1``. The energy is
     ``sum_f |sum_j z_j w_fj|^2`` with ``z = u + i v`` (Lévy et al. 2002, eq. 5:
     the Cauchy-Riemann residual of each face), the Hermitian form
-    ``z^H H z`` with ``H_lj = conj(w_l) w_j`` summed over the faces. Its
-    minimum with ``z_p`` pinned solves ``H_ff z_f = -H_fp z_p``, Hermitian
-    positive definite, solved by one complex Cholesky (:func:`lscm` refines
+    ``z^H H z`` with ``H = A^H A`` (``A[f, Fc[f, j]] = w_fj``, the system of
+    :func:`nt_toolbox.freeboundary._lscm_system`). Its minimum with ``z_p``
+    pinned solves ``H_ff z_f = A_f^H b``, ``b = -A_p z_p``, Hermitian
+    positive definite, by one complex Cholesky (:func:`lscm` refines
     that solution against long thin meshes; a chart whose map is off is
     rejected by the fold, crossing and stretch tests that follow).
     """
     z = np.zeros(n, dtype=complex)
     z[pins] = pin_uv[:, 0] + 1j * pin_uv[:, 1]
-    free = np.ones(n, dtype=bool)
-    free[pins] = False
-    m = int(np.count_nonzero(free))
-    if m:
-        index = np.cumsum(free) - 1  # the unknown of each free vertex
-        index[~free] = -1
-        H = (np.conj(w)[:, :, None] * w[:, None, :]).ravel()  # H[f, l, j]
-        rows = index[np.repeat(Fc, 3, axis=1).ravel()]  # l
-        cols = np.tile(Fc, (1, 3)).ravel()  # j
-        inner = rows >= 0
-        C = index[cols]
-        pinned = inner & (C < 0)
-        inner &= C >= 0
-        known = H[pinned] * z[cols[pinned]]  # -H_fp z_p, a face's term at a time
-        rhs = -(np.bincount(rows[pinned], known.real, minlength=m) + 1j * np.bincount(rows[pinned], known.imag, minlength=m))
-        Hff = sp.csr_array((H[inner], (rows[inner], C[inner])), shape=(m, m))
-        Hff.sum_duplicates()
-        solve = _factor(Hff)
+    A, b, free = _lscm_system(w, Fc, n, pins, z[pins])
+    if len(free):
+        AH = _adjoint(A)
+        H = AH @ A  # H_ff
+        H.sort_indices()
+        solve = _factor(H)
         if solve is None:
             return None
-        z[free] = np.asarray(solve(rhs[:, None])).ravel()
+        z[free] = np.asarray(solve((AH @ b)[:, None])).ravel()
         if not np.all(np.isfinite(z)):
             return None
     return np.column_stack([z.real, z.imag])

@@ -197,6 +197,14 @@ def _lscm_system(w, F, n, pins, z_pins):
     return A, b, free
 
 
+
+def _adjoint(A):
+    """``A^H`` of a complex CSR matrix, as CSR (for fast products): the
+    transpose's new arrays, conjugated in place."""
+    AH = A.T.tocsr()
+    np.conjugate(AH.data, out=AH.data)
+    return AH
+
 def _lscm_matrix(V, F):
     """Real (2m, 2n) matrix A with ||A [u; v]||^2 the LSCM energy: the real
     form of the complex matrix of :func:`_lscm_system`, row ``f`` the real
@@ -464,8 +472,7 @@ def _lscm(V, F, *, pins=None, pin_uv=None):
     # libigl's lscm_hessian, see _lscm_reference).
     z_pins = (pin_uv[:, 0] - c[0]) + 1j * (pin_uv[:, 1] - c[1])
     A, b, free = _lscm_system(_lscm_weights(V, F), F, n, pins, z_pins)
-    AH = A.T.tocsr()  # A^H as CSR (new arrays: conjugated in place), for fast products
-    np.conjugate(AH.data, out=AH.data)
+    AH = _adjoint(A)
     H = AH @ A  # H_ff
     solve = _factor_spd(H, V[free])
     z, estimate = _refined_least_squares(A, AH, b, solve)
