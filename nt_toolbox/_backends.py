@@ -495,7 +495,11 @@ class _CvxoptCholesky:
         values = A.data[keep]
         if self.dtype == np.complex128:
             np.conjugate(values, out=values)
-        M = spmatrix(values, A.indices[keep].astype(np.int64), rows[keep], (n, n))
+        # The triplets go in as cvxopt matrices (each one copy, through the
+        # buffer protocol): NumPy arrays passed as they are take spmatrix's
+        # generic sequence path, twice as slow at 18k unknowns.
+        M = spmatrix(matrix(values), matrix(A.indices[keep].astype(np.int64)),
+                     matrix(rows[keep]), (n, n))
         options, given = {"supernodal": 2}, {}
         if order is not None:
             options["nmethods"] = 1

@@ -14,7 +14,7 @@ import scipy.sparse.linalg as spla
 
 from . import _backends
 from ._conditioning import check_probe, probe_error
-from ._geometry import corner_cotangents, face_frames
+from ._geometry import ZERO_AREA_RTOL, _cross_norm, corner_cotangents, face_frames
 from ._geometry import exponent as _exponent
 from ._geometry import to_unit as _to_unit
 from ._geometry import used_rows as _used_rows
@@ -155,18 +155,63 @@ def _lscm_weights(V, F):
     their matrix ``M``, ``W_j / sqrt(d_T)`` with ``d_T`` twice the area,
     divided by sqrt 2; the conformal energy of Desbrun et al. 2002, eq. 7).
     Raises ValueError for faces of zero area.
+
+    With ``e1 = p1 - p0``, ``e2 = p2 - p0`` in 3D, the frame's corners are
+    ``x1 = |e1|`` and ``x2 = (<e1, e2> + i |e1 x e2|) / |e1|``, and
+    ``1 / (2 sqrt(A_f)) = 1 / sqrt(2 |e1 x e2|)``. What the kernel
+    optimizes: memory traffic. The corners are gathered one coordinate at
+    a time into contiguous rows (``V.T`` taken at ``F.T``), with no
+    (m, 3, 3) array of corners or (m, 3, 2) array of frames;
+    :func:`_lscm_weights_reference` is the same weights from
+    :func:`_local_frames` in the plain formulas (the tests hold the two
+    together).
     """
+    m = len(F)
+    Vt = np.ascontiguousarray(V.T)
+    Ft = np.ascontiguousarray(F.T)
+    e1, e2, e3 = np.empty((3, 3, m))
+    for c in range(3):
+        p0 = Vt[c][Ft[0]]
+        np.subtract(Vt[c][Ft[1]], p0, out=e1[c])
+        np.subtract(Vt[c][Ft[2]], p0, out=e2[c])
+    np.subtract(e2, e1, out=e3)
+    q = np.einsum("cm,cm->m", e1, e1)  # |e1|^2
+    dot = np.einsum("cm,cm->m", e1, e2)  # <e1, e2>
+    double_area = _cross_norm(e1, e2, np.empty(m), np.empty(m), np.empty(m))  # |e1 x e2|
+    longest = np.maximum(np.maximum(q, np.einsum("cm,cm->m", e2, e2)),
+                         np.einsum("cm,cm->m", e3, e3))
+    _check_degenerate(double_area <= ZERO_AREA_RTOL * longest)  # as double_areas
+    # the frame's x1 = |e1| and x2 = (<e1, e2> + i |e1 x e2|) / |e1|, and
+    # 1 / (2 sqrt(A_f)), each rounded as _lscm_weights_reference rounds it:
+    # on a planar mesh of axis-aligned faces the weights are then exact,
+    # which the normal equations of a long strip need
+    l1 = np.sqrt(q)
+    s = 0.5 / np.sqrt(double_area / 2)
+    # w_f0 = (x2 - x1) s, w_f1 = -x2 s, w_f2 = x1 s, as (re, im) column pairs
+    w = np.empty((m, 3), dtype=complex)
+    parts = w.view(np.float64)
+    x2r = np.divide(dot, l1, out=dot)
+    np.multiply(np.subtract(x2r, l1, out=parts[:, 0]), s, out=parts[:, 0])
+    np.multiply(np.divide(double_area, l1, out=double_area), s, out=parts[:, 1])
+    np.multiply(x2r, s, out=parts[:, 2])
+    np.negative(parts[:, 2], out=parts[:, 2])
+    np.negative(parts[:, 1], out=parts[:, 3])
+    np.multiply(l1, s, out=parts[:, 4])
+    parts[:, 5] = 0.0
+    return w
+
+
+def _lscm_weights_reference(V, F):
+    """:func:`_lscm_weights` in the plain formulas: each face in its
+    isometric frame (:func:`_local_frames`), its edges as complex numbers,
+    divided by twice the square root of its area."""
     X, area = _local_frames(V, F)
     # corner 0 at the origin, corner 1 at x1 (real), corner 2 at x2: the
     # edges x2 - x1, 0 - x2, x1 - 0
     x1 = X[:, 1, 0]
     x2 = X[:, 2, 0] + 1j * X[:, 2, 1]
-    w = np.empty((len(F), 3), dtype=complex)
-    np.subtract(x2, x1, out=w[:, 0])
-    np.negative(x2, out=w[:, 1])
-    w[:, 2] = x1
-    w *= (0.5 / np.sqrt(area))[:, None]
-    return w
+    w = np.column_stack([x2 - x1, -x2, x1 + 0j])
+    return w * (0.5 / np.sqrt(area))[:, None]
 
 
 def _lscm_system(w, F, n, pins, z_pins):

@@ -37,19 +37,20 @@ def _edge_matrix(i, j, w, n):
     """Sum the entries ``w`` at ``(i, j)`` into an (n, n) canonical csr_array
     (32-bit indices when they fit).
 
-    What this optimizes: two counting sorts and one pass, instead of a sort
-    of each row. The COO of the transpose, marked as summed so that its
-    tocsr keeps the duplicates, gives the entries grouped by column; the
-    tocsr of its transpose groups them by row, with the columns sorted; then
-    sum_duplicates adds the repeated entries, in the order given. The mark
-    is cleared first, so that the sum never depends on what tocsr made of it.
+    What this optimizes: memory. SciPy's COO-to-CSR conversion groups the
+    entries by row (one counting sort), sorts each short row in place and
+    adds the repeated entries: the (6m,) index and value arrays are written
+    into fresh memory once, not twice as by two counting sorts (by column,
+    then by row), whose new pages cost more than the per-row sorts save. A
+    repeated entry's terms are added in the order of the row's sort: two
+    terms, as on a manifold mesh, give the same sum either way, so that
+    ``W[i, j] == W[j, i]`` exactly for symmetric ``w``.
     """
     idx = np.int32 if max(n, len(w)) < 2**31 else np.int64
-    T = sp.coo_array((w, (j.astype(idx, copy=False), i.astype(idx, copy=False))), shape=(n, n))
-    T.has_canonical_format = True
-    W = T.tocsr().T.tocsr()  # (sorted columns: the counting sort of csr_tocsc)
-    W.has_canonical_format = False
-    W.sum_duplicates()
+    W = sp.coo_array((w, (i.astype(idx, copy=False), j.astype(idx, copy=False))),
+                     shape=(n, n)).tocsr()
+    if not W.has_canonical_format:  # (tocsr sums the repeated entries itself)
+        W.sum_duplicates()
     return W
 
 

@@ -628,6 +628,26 @@ def test_lscm_hessian_is_the_normal_matrix_of_the_energy():
     assert x @ (M @ x) == pytest.approx(area, rel=1e-12)
 
 
+def test_lscm_weights_equal_their_plain_reference():
+    """The kernel of _lscm_weights (corners gathered coordinate by
+    coordinate) gives the weights of the face frames' plain formulas
+    (_lscm_weights_reference) to rounding, on a curved mesh and on a jittered
+    grid, and refuses a face of zero area as _local_frames does."""
+    from nt_toolbox.freeboundary import _lscm_weights, _lscm_weights_reference
+
+    for V, F in (nt.load_mesh("nefertiti"), _grid(), _grid_with_a_hole()):
+        w, ref = _lscm_weights(V, F), _lscm_weights_reference(V, F)
+        assert w.shape == (len(F), 3) and w.dtype == complex
+        assert np.abs(w - ref).max() <= 1e-14 * np.abs(ref).max()
+        # a translation costs no energy: each face's weights (its edges) sum to 0
+        np.testing.assert_allclose(w.sum(axis=1), 0, atol=1e-14 * np.abs(ref).max())
+    V, F = _grid()
+    V = V.copy()
+    V[F[5, 2]] = V[F[5, 0]] / 2 + V[F[5, 1]] / 2  # face 5 flat
+    with pytest.raises(ValueError, match="faces of zero area"):
+        _lscm_weights(V, F)
+
+
 def test_complex_hermitian_is_the_lscm_hessian():
     """H = A^H A of the complex (m, n) matrix of the energy |A z|^2 has for
     real form [[Re H, -Im H], [Im H, Re H]] libigl's lscm_hessian
