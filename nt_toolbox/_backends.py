@@ -481,25 +481,37 @@ class _CvxoptCholesky:
     """
 
     def __init__(self, A, order=None):
-        cholmod = module("cvxopt")
-        from cvxopt import matrix, spmatrix
-
-        n = self.n = A.shape[0]
-        self.dtype = np.complex128 if A.dtype.kind == "c" else np.float64
-        self._solve, self._matrix = cholmod.solve, matrix
+        n = A.shape[0]
         # A symmetric CSR's upper triangle, (row i, column j >= i), is its
         # lower one with the indices swapped: column i, rows j >= i (and the
         # values conjugated when Hermitian: a_ji = conj(a_ij)).
         rows = np.repeat(np.arange(n, dtype=np.int64), np.diff(A.indptr))
         keep = A.indices >= rows
         values = A.data[keep]
-        if self.dtype == np.complex128:
+        if A.dtype.kind == "c":
             np.conjugate(values, out=values)
+        self._factor_lower(values, A.indices[keep].astype(np.int64), rows[keep], n, order)
+
+    @classmethod
+    def of_lower(cls, values, rows, cols, n):
+        """The factorization of the symmetric real (n, n) matrix whose lower
+        triangle (``rows >= cols``, diagonal included) has these triplets
+        (int64 indices), in AMD's order."""
+        self = cls.__new__(cls)
+        self._factor_lower(values, rows, cols, n, None)
+        return self
+
+    def _factor_lower(self, values, rows, cols, n, order):
+        cholmod = module("cvxopt")
+        from cvxopt import matrix, spmatrix
+
+        self.n = n
+        self.dtype = np.complex128 if values.dtype.kind == "c" else np.float64
+        self._solve, self._matrix = cholmod.solve, matrix
         # The triplets go in as cvxopt matrices (each one copy, through the
         # buffer protocol): NumPy arrays passed as they are take spmatrix's
         # generic sequence path, twice as slow at 18k unknowns.
-        M = spmatrix(matrix(values), matrix(A.indices[keep].astype(np.int64)),
-                     matrix(rows[keep]), (n, n))
+        M = spmatrix(matrix(values), matrix(rows), matrix(cols), (n, n))
         options, given = {"supernodal": 2}, {}
         if order is not None:
             options["nmethods"] = 1

@@ -144,11 +144,14 @@ def _cotangent_weights(V, F, *, clamp=None):
     # W[i, j] = W[j, i] sums the cotangents of the half-edges (i, j) and
     # (j, i), cot(alpha_ij) + cot(beta_ij), one term on a boundary edge.
     # (An edge of three or more faces may round differently in the last bit.)
-    Fi = F.astype(np.int32 if n < 2**31 else np.int64, copy=False)
-    i = np.concatenate([Fi[:, 1], Fi[:, 2], Fi[:, 0]])
-    j = np.concatenate([Fi[:, 2], Fi[:, 0], Fi[:, 1]])
-    c = cot.reshape(-1)
-    W = _edge_matrix(np.concatenate([i, j]), np.concatenate([j, i]), np.concatenate([c, c]), n)
+    # The (6m,) entries are taken from the columns of F in one gather each:
+    # rows i then j of the half-edges (i, j) = (F[:, k+1], F[:, k+2]) for
+    # k = 0, 1, 2, and the same cotangents again for (j, i).
+    Ft = F.T.astype(np.int32 if n < 2**31 else np.int64)
+    i = Ft[[1, 2, 0, 2, 0, 1]].reshape(-1)
+    j = Ft[[2, 0, 1, 1, 2, 0]].reshape(-1)
+    c = np.concatenate([cot.reshape(-1), cot.reshape(-1)])
+    W = _edge_matrix(i, j, c, n)
     W.eliminate_zeros()  # an edge whose two opposite angles sum to pi
     return W
 

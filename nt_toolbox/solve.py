@@ -76,6 +76,46 @@ def _split(L, free, B):
     return blocks
 
 
+def _split_lower(L, free, B):
+    """The Dirichlet split of a symmetric CSR ``L`` with sorted indices as
+    cvxopt's CHOLMOD takes it, in one pass over its entries: the lower
+    triangle of ``L[I][:, I]`` as triplets ``(values, rows, cols)`` (int64,
+    ``rows >= cols``, in the numbering of the free vertices ``I``), and
+    ``L[I][:, B]`` as CSR. Row ``i`` of ``L`` above its diagonal is column
+    ``i`` of the lower triangle (``L`` is symmetric); no CSR block of
+    ``L[I][:, I]`` is made."""
+    n = L.shape[0]
+    rows = np.repeat(np.arange(n), np.diff(L.indptr))
+    cols = L.indices
+    in_I = free[rows]
+    to_I = np.cumsum(free) - 1  # a free vertex's index among the free ones
+    free_col = free[cols]
+    lower = in_I & free_col & (cols >= rows)
+    triplets = (L.data[lower], to_I[cols[lower]], to_I[rows[lower]])
+    to_B = np.empty(n, dtype=np.int64)
+    to_B[B] = np.arange(len(B))
+    fixed = in_I & ~free_col
+    indptr = np.zeros(int(to_I[-1]) + 2, dtype=np.int64)
+    np.cumsum(np.bincount(to_I[rows[fixed]], minlength=len(indptr) - 1), out=indptr[1:])
+    L_IB = sp.csr_array((L.data[fixed], to_B[cols[fixed]], indptr), shape=(len(indptr) - 1, len(B)))
+    return triplets, L_IB
+
+
+class _Interior:
+    """``L[I][:, I] @ x`` from ``L`` itself, for the probe of a block that
+    was factored from triplets (:func:`_split_lower`)."""
+
+    def __init__(self, L, I):
+        self.L, self.I = L, I
+        self.shape = (len(I), len(I))
+        self.dtype = L.dtype
+
+    def __matmul__(self, x):
+        X = np.zeros((self.L.shape[0],) + x.shape[1:])
+        X[self.I] = x
+        return (self.L @ X)[self.I]
+
+
 def _singular(detail):
     return ValueError(
         f"the interior block of L is singular or numerically singular ({detail}); "
@@ -292,8 +332,12 @@ class HarmonicSolver:
         self._n, self._B, self._interior, self._tol = n, B.copy(), I, tol
         self._solver, self._ordering, self._solve = solver, "solver", None
         self.ordering_seconds = self.factor_seconds = 0.0
+        if not L.has_sorted_indices:
+            L = L.sorted_indices()
+        if len(I) and self._factor_of_L(L, free, B, solver, V, ordering):
+            return
         # The Dirichlet split: L_II y_I = -L_IB z.
-        A, self._L_IB = _split(L if L.has_sorted_indices else L.sorted_indices(), free, B)
+        A, self._L_IB = _split(L, free, B)
         self._symmetric = _backends.is_symmetric(A)
         # The free rows' sums (0 up to rounding for any Laplacian D - W), for
         # the shift of Z towards the origin in solve().
@@ -315,6 +359,44 @@ class HarmonicSolver:
             ordering == "auto" and V is not None and len(I) >= _GEOMETRIC_MIN)
         self._solve = self._factor(A, solver, V[I] if geometric else None)
         self.factor_seconds = time.perf_counter() - start
+
+    def _factor_of_L(self, L, free, B, solver, V, ordering):
+        """The split and the factorization in one pass, when they are
+        cvxopt's CHOLMOD in AMD's order of a symmetric ``L`` whose free rows
+        have positive diagonals (the cotangent Laplacian's, which
+        ``solver="auto"`` sends there): the lower triangle of the interior
+        block goes from ``L`` straight to cvxopt's triplets
+        (:func:`_split_lower`). Returns False, having changed nothing that
+        :meth:`_setup` does not set again, in every other case, and when the
+        block is not positive definite or the probe finds it
+        ill-conditioned: :meth:`_setup`'s general path then factors (or
+        refuses) it and says why."""
+        I = self._interior
+        k = len(I)
+        if solver == "auto":
+            first = next(s for s in _backends.auto_candidates(k, True, False)
+                         if _backends.module(s) is not None)
+            if first != "cvxopt":
+                return False
+        elif solver != "cvxopt":
+            return False
+        if ordering == "geometric" or (ordering == "auto" and V is not None and k >= _GEOMETRIC_MIN):
+            return False
+        if not (np.all(L.diagonal()[I] > 0) and _backends.is_symmetric(L)):
+            return False
+        start = time.perf_counter()
+        (values, rows, cols), L_IB = _split_lower(L, free, B)
+        try:
+            solve = _backends._CvxoptCholesky.of_lower(values, rows, cols, k)
+        except _backends.NotPositiveDefinite:
+            return False
+        if not probe_error(_Interior(L, I), solve) <= PROBE_TOL:
+            return False
+        self._L_IB, self._symmetric, self._solver, self._solve = L_IB, True, "cvxopt", solve
+        # the free rows' sums, as in _setup (L's own: L_II 1 + L_IB 1)
+        self._row_sums = (L @ np.ones(L.shape[0]))[I]
+        self.factor_seconds = time.perf_counter() - start
+        return True
 
     # -- what was factored (read-only) ----------------------------------
 

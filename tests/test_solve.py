@@ -977,6 +977,53 @@ def test_split_equals_scipy_slicing():
     assert A.nnz == L[I][:, I].nnz  # the stored zero kept, as slicing keeps it
 
 
+def test_split_lower_equals_scipy_slicing():
+    """The one-pass split for cvxopt (the lower triangle of L[I][:, I] as
+    triplets, L[I][:, B] as CSR) against scipy's fancy indexing, with B in
+    any order."""
+    V, F = grid_mesh(9, jitter=0.3)
+    L = sp.csr_array(nt.laplacian(nt.cotangent_weights(V, F)))
+    B = np.random.default_rng(0).permutation(nt.boundary_loop(F))
+    free = np.ones(len(V), dtype=bool)
+    free[B] = False
+    I = np.flatnonzero(free)
+    (values, rows, cols), L_IB = nt_solve._split_lower(L, free, B)
+    assert rows.dtype == cols.dtype == np.int64 and np.all(rows >= cols)
+    lower = sp.coo_array((values, (rows, cols)), shape=(len(I), len(I))).toarray()
+    np.testing.assert_array_equal(lower, np.tril(L[I][:, I].toarray()))
+    np.testing.assert_array_equal(L_IB.toarray(), L[I][:, B].toarray())
+    x = np.random.default_rng(1).standard_normal((len(I), 1))
+    np.testing.assert_allclose(nt_solve._Interior(L, I) @ x, L[I][:, I] @ x, rtol=0, atol=1e-13)
+
+
+def test_cvxopt_from_the_laplacian_in_one_pass_equals_the_reference(monkeypatch):
+    """With cvxopt first in "auto", a symmetric L goes to CHOLMOD straight
+    from its own entries (_factor_of_L): the map is the plain reference's
+    (spsolve) and the general path's (_split, then _backends.factor) to
+    rounding, B in any order; the general path is not taken. An indefinite
+    block, or a geometric order, goes the general way."""
+    require("cvxopt")
+    V, F = grid_mesh(15, jitter=0.3)
+    L = nt.laplacian(nt.cotangent_weights(V, F))
+    B = np.random.default_rng(2).permutation(nt.boundary_loop(F))
+    Z = np.random.default_rng(3).standard_normal((len(B), 2)) + 1e3  # far from 0: the shift
+    ref = nt_solve._reference_harmonic_map(L, B, Z)
+    general = nt.harmonic_map(L, B, Z, solver="cvxopt", V=V, ordering="geometric")
+    split = nt_solve._split
+    monkeypatch.setattr(nt_solve, "_split", lambda *a: pytest.fail("the general path ran"))
+    assert _backends.auto_candidates(len(V) - len(B), True)[0] == "cvxopt"
+    for solver in ("auto", "cvxopt"):
+        S = nt.HarmonicSolver(L, B, solver=solver)
+        assert S.solver == "cvxopt" and S.symmetric and S.ordering == "solver"
+        Y = S.solve(Z)
+        np.testing.assert_array_equal(Y[B], Z)
+        for other in (ref, general):
+            np.testing.assert_allclose(Y, other, rtol=0, atol=1e-12 * np.abs(Z).max())
+    monkeypatch.setattr(nt_solve, "_split", split)
+    Lp = sp.csr_array(np.array([[1.0, -1, 0, 0], [-1, 1, 2, 0], [0, 2, 1, -1], [0, 0, -1, 1]]))
+    assert nt.HarmonicSolver(Lp, [0, 3]).solver != "cvxopt"  # indefinite: an LU
+
+
 @pytest.mark.parametrize("mmd_max", [0, 10**9])
 def test_superlu_own_orders_match_the_reference(monkeypatch, mmd_max):
     """SuperLU without a given order: COLAMD (mmd_max 0) and minimum degree
