@@ -302,6 +302,13 @@ def _require_connected(F):
         )
 
 
+#: From this many unknowns, LSCM's and ARAP's systems are factored in the
+#: geometric nested-dissection order; below, in the backend's own
+#: (benchmarks/README.md: LSCM 3% faster with AMD at 4,563 unknowns, 10%
+#: slower at 18,119).
+_GEOMETRIC_MIN = 8_000
+
+
 def _factor_spd(A, X):
     """Factor a sparse symmetric (or complex Hermitian) positive definite
     matrix: its solver (the caller probes it with
@@ -309,7 +316,10 @@ def _factor_spd(A, X):
     many digits are left).
 
     ``X``: a position for each unknown, for the geometric nested-dissection
-    order (:func:`nt_toolbox._ordering.geometric_ordering`); the backend is
+    order (:func:`nt_toolbox._ordering.geometric_ordering`) from
+    :data:`_GEOMETRIC_MIN` unknowns (below, the backend's own order, AMD for
+    cvxopt's CHOLMOD, costs less than the geometric one and its shorter
+    analysis together); the backend is
     the first installed direct one of :data:`nt_toolbox._backends.AUTO`, as
     for the harmonic map. The mesh has been checked (connected, no
     zero-area face, distinct pins), so the system is positive definite in
@@ -320,8 +330,10 @@ def _factor_spd(A, X):
     """
     A = sp.csr_array(A)
     A.sort_indices()
-    order = geometric_ordering(A.indptr, A.indices, X,
-                               max_separator=8 * int(np.sqrt(A.shape[0])) + 64)
+    order = None
+    if A.shape[0] >= _GEOMETRIC_MIN:
+        order = geometric_ordering(A.indptr, A.indices, X,
+                                   max_separator=8 * int(np.sqrt(A.shape[0])) + 64)
     candidates = _backends.auto_candidates(A.shape[0], True, order is not None)
     for solver in (s for s in candidates if s != "amg" and _backends.module(s) is not None):
         try:

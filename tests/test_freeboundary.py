@@ -676,19 +676,24 @@ def test_complex_hermitian_is_the_lscm_hessian():
         np.testing.assert_allclose(bf, -(A @ z), rtol=0, atol=1e-15 * np.abs(A.data).max())
 
 
+@pytest.mark.parametrize("geometric", [False, True])
 @pytest.mark.parametrize("given", [False, True])
-def test_lscm_solves_one_complex_system_equal_to_the_real_reference(given, monkeypatch):
+def test_lscm_solves_one_complex_system_equal_to_the_real_reference(given, geometric,
+                                                                    monkeypatch):
     """lscm factors one complex Hermitian block of the n - k free vertices
     (not the real one of 2 (n - k)), and its map is the plain real path's
     (_lscm_reference: libigl's lscm_hessian, spsolve) to rounding, with two
-    pins and with three."""
-    from nt_toolbox import _backends
+    pins and with three, in the backend's own order (these small meshes) and
+    in the geometric one (_GEOMETRIC_MIN lowered to 0)."""
+    from nt_toolbox import _backends, freeboundary
     from nt_toolbox.freeboundary import _farthest_boundary_pair, _lscm_reference
 
+    if geometric:
+        monkeypatch.setattr(freeboundary, "_GEOMETRIC_MIN", 0)
     blocks = []
     factor = _backends.factor
     def recorded(A, solver, **kw):
-        blocks.append((A.shape, A.dtype))
+        blocks.append((A.shape, A.dtype, kw["order"] is not None))
         return factor(A, solver, **kw)
 
     monkeypatch.setattr(_backends, "factor", recorded)
@@ -702,7 +707,7 @@ def test_lscm_solves_one_complex_system_equal_to_the_real_reference(given, monke
         blocks.clear()
         UV = nt.lscm(V, F, pins=pins, pin_uv=pin_uv)
         k = len(V) - len(pins)
-        assert blocks == [((k, k), np.complex128)]
+        assert blocks == [((k, k), np.complex128, geometric)]
         ref = _lscm_reference(V, F, pins, pin_uv)
         scale = np.ptp(pin_uv, axis=0).max()
         assert np.abs(UV - ref).max() <= 1e-11 * scale
