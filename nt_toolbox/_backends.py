@@ -204,6 +204,15 @@ def factor(A, solver, *, spd, order=None, tol=1e-10, maxiter=None):
     return _factor_superlu(A, spd, order, single=order is not None and A.shape[0] >= SINGLE_MIN)
 
 
+def factor_lower(values, rows, cols, n):
+    """cvxopt's CHOLMOD (``"cvxopt"``, in AMD's order) of the real symmetric
+    (n, n) matrix whose lower triangle, diagonal included, has the triplets
+    ``values`` at ``(rows, cols)``, ``rows >= cols`` (int64): the caller that
+    has the triangle skips the CSR matrix. Returns ``solve`` as
+    :func:`factor` does; raises :class:`NotPositiveDefinite` as it does."""
+    return _CvxoptCholesky.of_lower(values, rows, cols, n)
+
+
 def _real_form(H):
     """The real matrix ``[[Re H, -Im H], [Im H, Re H]]`` of a complex (m, m)
     CSR matrix with sorted indices, as CSR with sorted indices: each row of

@@ -387,7 +387,7 @@ class HarmonicSolver:
         start = time.perf_counter()
         (values, rows, cols), L_IB = _split_lower(L, free, B)
         try:
-            solve = _backends._CvxoptCholesky.of_lower(values, rows, cols, k)
+            solve = _backends.factor_lower(values, rows, cols, k)
         except _backends.NotPositiveDefinite:
             return False
         if not probe_error(_Interior(L, I), solve) <= PROBE_TOL:

@@ -996,6 +996,22 @@ def test_split_lower_equals_scipy_slicing():
     np.testing.assert_allclose(nt_solve._Interior(L, I) @ x, L[I][:, I] @ x, rtol=0, atol=1e-13)
 
 
+def test_factor_lower_equals_the_factor_of_the_whole_matrix():
+    """factor_lower, from the lower triangle's triplets, solves as factor
+    does from the CSR matrix; a negative definite triangle is refused."""
+    require("cvxopt")
+    A = _grid_graph(12)
+    n = A.shape[0]
+    T = sp.tril(A).tocoo()
+    rows, cols = T.row.astype(np.int64), T.col.astype(np.int64)
+    rhs = np.random.default_rng(0).standard_normal((n, 2))
+    x = _backends.factor_lower(T.data, rows, cols, n)(rhs)
+    np.testing.assert_allclose(x, _backends.factor(A, "cvxopt", spd=True)(rhs), rtol=0, atol=1e-13)
+    np.testing.assert_allclose(A @ x, rhs, rtol=0, atol=1e-12)
+    with pytest.raises(_backends.NotPositiveDefinite):
+        _backends.factor_lower(-T.data, rows, cols, n)
+
+
 def test_cvxopt_from_the_laplacian_in_one_pass_equals_the_reference(monkeypatch):
     """With cvxopt first in "auto", a symmetric L goes to CHOLMOD straight
     from its own entries (_factor_of_L): the map is the plain reference's
