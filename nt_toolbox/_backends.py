@@ -519,7 +519,7 @@ class _CvxoptCholesky:
         self._solve, self._matrix = cholmod.solve, matrix
         # The triplets go in as cvxopt matrices (each one copy, through the
         # buffer protocol): NumPy arrays passed as they are take spmatrix's
-        # generic sequence path, twice as slow at 18k unknowns.
+        # slower generic sequence path.
         M = spmatrix(matrix(values), matrix(rows), matrix(cols), (n, n))
         options, given = {"supernodal": 2}, {}
         if order is not None:

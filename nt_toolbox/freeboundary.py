@@ -303,9 +303,9 @@ def _require_connected(F):
 
 
 #: From this many unknowns, LSCM's and ARAP's systems are factored in the
-#: geometric nested-dissection order; below, in the backend's own
-#: (benchmarks/README.md: LSCM 3% faster with AMD at 4,563 unknowns, 10%
-#: slower at 18,119).
+#: geometric nested-dissection order; below, in the backend's own, whose
+#: analysis costs less there than the geometric order and the analysis with
+#: it (measured on both sides of the bound: benchmarks/README.md).
 _GEOMETRIC_MIN = 8_000
 
 
@@ -418,7 +418,8 @@ def lscm(V, F, *, pins=None, pin_uv=None):
     ``[[L, 0], [0, L]] / 2 - 2 M``, the cotangent Laplacian and the
     signed-area form of the boundary) are factored once, as a complex
     Cholesky of ``n - k`` unknowns, in the geometric nested-dissection
-    order, by the harmonic map's backends (CHOLMOD through cvxopt when
+    order from 8,000 unknowns (below, the backend's own: AMD for CHOLMOD),
+    by the harmonic map's backends (CHOLMOD through cvxopt when
     installed, PARDISO first from 250,000 unknowns, else SuperLU). The
     normal equations square the condition number of ``A_f``, so their
     solution is refined (up to twelve steps while the corrections shrink,
