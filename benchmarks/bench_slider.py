@@ -8,8 +8,10 @@ A step of ``ShiftExplorer.widget``'s slider is
                rasterized once: ``size`` x ``size`` pixels, 2x2 supersampled);
 ``encode``     the figure (the UV plot and the textured picture) as the JPEG
                frame the browser receives (the parts that a shift leaves
-               alone drawn once, the rest drawn over them); ``png`` is the
-               same as ``ShiftExplorer.png()``, the still picture.
+               alone drawn once, the rest drawn over them, the picture's
+               bytes written where the figure shows it pixel for pixel);
+               ``png`` is the same as ``ShiftExplorer.png()``, the still
+               picture.
 
 The baseline, in the same process, is the plain matplotlib way to get the
 picture: ``figure.savefig(format="png")`` of the same figure, which draws

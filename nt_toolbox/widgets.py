@@ -95,13 +95,18 @@ class ShiftExplorer:
         supersampled, composited onto the figure's colour when that is
         opaque).
     figsize : (float, float), optional
-        Size of the figure in inches.
+        Size of the figure in inches. By default, the size at which both
+        panels are ``size`` pixels square and the textured picture is shown
+        pixel for pixel; a given size lays the panels out in it, and the
+        picture is resampled to its axes.
     dpi : float, optional
-        Resolution of the figure.
+        Resolution of the figure (the size of its text against the panels').
 
     Attributes
     ----------
     figure : matplotlib Figure
+    title : str
+        The title of the parameterization's panel, as drawn.
     UV : (n, 2) array of the current shift.
     shift : int
         The current shift, in ``0 .. p - 1``.
@@ -118,7 +123,7 @@ class ShiftExplorer:
     """
 
     def __init__(self, V, F, B, solver, texture, *, landmarks=None, placement=map_to_square,
-                 size=360, figsize=(9.0, 4.2), dpi=85):
+                 size=360, figsize=None, dpi=85):
         from matplotlib.figure import Figure
 
         if not isinstance(solver, HarmonicSolver):
@@ -142,8 +147,15 @@ class ShiftExplorer:
         self._solver, self._texture = solver, np.array(texture)
         self._prepared = None
         self._landmarks = None if landmarks is None else _landmarks(landmarks, len(V)).copy()
-        self._placement, self.size = placement, size
-        # A bare Figure (not pyplot): no global state, nothing shown twice inline.
+        self._placement, self.size = placement, check_int(size, "size", at_least=2)
+        # A bare Figure (not pyplot): no global state, nothing shown twice
+        # inline. Without a figsize, a first guess that _fit_panels corrects,
+        # with room for the titles (a small picture's are wider than it).
+        if figsize is None:
+            figsize = (max(2 * self.size + 60, 640) / dpi, (self.size + 100) / dpi)
+            fit = True
+        else:
+            fit = False
         self.figure = Figure(figsize=figsize, dpi=dpi, layout="constrained")
         # The camera does not move: rasterize once, re-texture on every
         # shift. The picture is composited onto the figure's colour: opaque,
@@ -185,28 +197,122 @@ class ShiftExplorer:
         self._image = self._ax_tex.imshow(self._render())
         self._ax_tex.set_axis_off()
         self._ax_tex.set_title("texture mapped through it", fontsize=11)
-        self._title()
+        self._words, self._values = self._title_texts()
         # Laid out once: every shift draws the same artists in the same
         # places, so the constrained layout (text extents of every label, a
         # third of a draw) is not solved again at each step.
         self.figure.draw_without_rendering()
+        # the picture's box in Agg's buffer (rows from the top), when the
+        # figure shows it pixel for pixel on an opaque face (the picture is
+        # then opaque too): each step writes its RGBA bytes there instead of
+        # having matplotlib resample them
+        self._box = None
+        if fit:
+            box = self._fit_panels()
+            # one pixel per pixel: matplotlib's "nearest" copies the bytes
+            self._image.set_interpolation("nearest")
+            self._box = box if face[3] == 1 else None
         self.figure.set_layout_engine("none")
         self._background = None  # the figure without what a shift changes (see png)
 
+    def _fit_panels(self):
+        """Size the figure so that both axes are ``size`` pixels square, on
+        whole pixels; returns the picture's (row, column) slices in the
+        figure's pixels, rows from the top.
+
+        The constrained layout's margins (titles, legend) are in pixels
+        whatever the figure's size: the figure laid out grows by what the
+        axes lack (twice across: two panels) and is laid out again, until
+        they are ``size`` pixels to within rounding (the first growth does it
+        unless the guess was too narrow); each axes is then placed on the
+        whole pixels nearest its centre."""
+        fig, size = self.figure, self.size
+        width, height = fig.bbox.width, fig.bbox.height
+        for _ in range(4):
+            # square (equal aspect), the smaller of the two panels
+            side = min(ax.get_window_extent().height for ax in (self._ax_uv, self._ax_tex))
+            if abs(side - size) < 0.5:
+                break
+            width = int(np.ceil(width + 2 * (size - side)))
+            height = int(np.ceil(height + size - side))
+            fig.set_size_inches(_inches(width, fig.dpi), _inches(height, fig.dpi))
+            fig.draw_without_rendering()
+        width, height = int(fig.bbox.width), int(fig.bbox.height)
+        W, H = fig.bbox.width, fig.bbox.height
+        for ax in (self._ax_uv, self._ax_tex):
+            box = ax.get_window_extent()
+            x0 = int(np.clip(round((box.x0 + box.x1 - size) / 2), 0, width - size))
+            y0 = int(np.clip(round((box.y0 + box.y1 - size) / 2), 0, height - size))
+            ax.set_position([x0 / W, y0 / H, size / W, size / H])
+        # Agg's rows go down from the top of its height (int(H) == height)
+        return slice(height - y0 - size, height - y0), slice(x0, x0 + size)
+
     def _render(self):
+        """The textured picture as the bytes the figure shows, (size, size, 4)
+        uint8 RGBA, each channel ``round(255 x)`` of the render's."""
         # the texture prepared once (clipped float32 planes); each step only
         # interpolates the new UVs and samples it
         if self._prepared is None:
             self._prepared = _prepare_texture(self._texture)
-        return self._view._texture_through(self.texture_uv(), self._prepared, np.float32)
+        x = self._view._texture_through(self.texture_uv(), self._prepared, np.float32)
+        x *= np.float32(255)
+        x += np.float32(0.5)
+        return x.astype(np.uint8)  # x in [0.5, 255.5]: the cast truncates to the nearest
 
-    def _title(self):
+    def _title_lines(self):
+        """The lines of the parameterization's title, top first, each as
+        (the words a shift leaves alone, the value that follows them)."""
         name = getattr(self.placement, "__name__", "")
         kind = {"map_to_square": "square ", "map_to_circle": "circle "}.get(name, "")
-        text = f"{kind}parameterization, shift δ = {self.shift}"
+        lines = [(f"{kind}parameterization, shift δ = ", f"{self.shift}")]
         if self.landmarks is not None:
-            text += f"\neye line at {eye_angle(self.UV, self.landmarks):+.1f}°"
-        self._ax_uv.set_title(text, fontsize=11)
+            lines.append(("eye line at ", f"{eye_angle(self.UV, self.landmarks):+.1f}°"))
+        return lines
+
+    @property
+    def title(self):
+        """The title of the parameterization's panel, as drawn (the shift,
+        and the eye line's angle with ``landmarks``)."""
+        return "\n".join(words + value for words, value in self._title_lines())
+
+    def _title_texts(self):
+        """The title as two texts per line, its words right-aligned and its
+        value left-aligned at one point: the words are drawn once with the
+        rest of the figure, a shift draws only the values (the glyphs are
+        most of a title's drawing time). Each line is centred over the axes
+        as its first value has it, its baseline placed as those of an axes
+        title of the same lines; returns (words, values), lists of Text."""
+        from matplotlib import rcParams
+        from matplotlib.text import Text
+        from matplotlib.transforms import offset_copy
+
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+        fig, ax, size = self.figure, self._ax_uv, 11
+        # the canvas png() draws on (text extents do not depend on its size)
+        renderer = FigureCanvasAgg(fig).get_renderer()
+
+        def extent(text):
+            t = Text(text=text, fontsize=size)
+            t.set_figure(fig)
+            return t.get_window_extent(renderer)
+
+        def width(text):
+            return extent(text).width
+
+        # matplotlib's spacing of a text's lines: each line is as high
+        step = (extent("lp\nlp").height - extent("lp").height) * 72 / fig.dpi  # points
+        lines = self._title_lines()
+        words, values = [], []
+        for i, (w, v) in enumerate(lines):
+            # the last line where an axes title has its baseline, the others above
+            at = offset_copy(ax.transAxes, fig, x=(width(w) - width(v)) / 2 * 72 / fig.dpi,
+                             y=rcParams["axes.titlepad"] + (len(lines) - 1 - i) * step,
+                             units="points")
+            style = dict(transform=at, fontsize=size, va="baseline")
+            words.append(ax.text(0.5, 1.0, w, ha="right", **style))
+            values.append(ax.text(0.5, 1.0, v, ha="left", **style))
+        return words, values
 
     V = property(lambda self: read_only(self._V),
                  doc="(n, 3) vertex positions (a copy of the input).")
@@ -263,14 +369,15 @@ class ShiftExplorer:
             P = self.UV[np.append(self.landmarks, self.landmarks[0])]
             self._marks.set_data(P[:, 0], P[:, 1])
         self._image.set_data(self._render())
-        self._title()
+        for text, (_, value) in zip(self._values, self._title_lines()):
+            text.set_text(value)
         return self.figure
 
     def _changing(self):
         """The artists a shift changes: the mesh's edges, the marks, the
-        textured picture and the title of the parameterization."""
+        textured picture and the values in the title of the parameterization."""
         marks = [self._first] + ([self._marks] if self._marks is not None else [])
-        return [self._lines, *marks, self._image, self._ax_uv.title]
+        return [self._lines, *marks, self._image, *self._values]
 
     def png(self):
         """The current figure as PNG bytes, the pixels of
@@ -311,7 +418,12 @@ class ShiftExplorer:
         canvas.restore_region(self._background)
         renderer = canvas.get_renderer()
         for a in changing:
-            a.draw(renderer)
+            if a is self._image and self._box is not None:
+                # matplotlib's "nearest" at one pixel per pixel would give
+                # these bytes (png() has savefig's pixels): copied, not resampled
+                np.asarray(canvas.buffer_rgba())[self._box] = self._image.get_array()
+            else:
+                a.draw(renderer)
         # Agg's RGBA buffer read as RGBX, without a copy: JPEG writes the
         # three colours of it, PNG needs them converted to RGB first
         image = Image.frombuffer("RGBX", canvas.get_width_height(), canvas.buffer_rgba(), "raw",
@@ -380,6 +492,16 @@ class ShiftExplorer:
                                  "move the slider>")
         box.view = view
         return box
+
+
+def _inches(pixels, dpi):
+    """The size in inches that matplotlib makes ``pixels`` wide at ``dpi``:
+    ``pixels / dpi * dpi`` may round below the whole number, and Agg's
+    canvas would be one pixel short (it truncates)."""
+    x = pixels / dpi
+    while x * dpi < pixels:
+        x = np.nextafter(x, np.inf)
+    return x
 
 
 def _ipywidgets(who, works_without):

@@ -34,7 +34,7 @@ def test_update_reuses_the_factorization(explorer, monkeypatch):
     np.testing.assert_allclose(xy[:, :2], explorer.UV[edges])
     assert np.isnan(xy[:, 2]).all()
     assert not np.array_equal(before, explorer._image.get_array())
-    assert "δ = 7" in explorer._ax_uv.get_title()
+    assert "δ = 7" in explorer.title
 
 
 def test_widget_without_ipywidgets_says_what_to_install(explorer, monkeypatch):
@@ -99,9 +99,9 @@ def test_any_placement_is_framed_and_shifts_wrap(nefertiti):
     x0, x1 = ex._ax_uv.get_xlim()
     y0, y1 = ex._ax_uv.get_ylim()
     assert x0 < -1 < 1 < x1 and y0 < -1 < 1 < y1  # the whole unit circle shows
-    assert ex._ax_uv.get_title().startswith("circle parameterization")
+    assert ex.title.startswith("circle parameterization")
     ex.update(len(B) + 3)
-    assert ex.shift == 3 and "δ = 3" in ex._ax_uv.get_title()
+    assert ex.shift == 3 and "δ = 3" in ex.title
     np.testing.assert_allclose(ex.UV, solver.solve(nt.map_to_circle(V, B, shift=3)), atol=0)
     plt.close("all")
 
@@ -119,9 +119,11 @@ def test_circle_placement_textures_through_the_unit_square(nefertiti):
     lo = ex.UV[B].min(axis=0)
     span = (ex.UV[B].max(axis=0) - lo).max()
     np.testing.assert_allclose(lo, -1, atol=1e-2)  # the circle: [-1, 1]^2
-    np.testing.assert_allclose(ex._image.get_array(), view._render((ex.UV - lo) / span, tex, np.float32))
-    ex.update(9)
-    np.testing.assert_allclose(ex._image.get_array(), view._render((ex.UV - lo) / span, tex, np.float32))
+    for shift in (0, 9):
+        ex.update(shift)
+        # the render's colours to the nearest of 256 levels
+        expected = view._render((ex.UV - lo) / span, tex, np.float32)
+        np.testing.assert_allclose(ex._image.get_array() / 255, expected, atol=0.5 / 255 + 1e-6)
     plt.close("all")
 
 
@@ -317,6 +319,96 @@ def test_png_has_the_pixels_of_savefig(explorer):
     explorer.update(9)
     assert not np.array_equal(_pixels(explorer.png()), fast)  # the step shows
 
+
+
+def test_the_figure_shows_the_picture_pixel_for_pixel(explorer):
+    """The textured picture is drawn unresampled: its axes are size pixels
+    square on whole pixels, and both png() and savefig have its bytes there
+    (png() writes them into Agg's buffer, savefig resamples them at one
+    pixel per pixel)."""
+    import io
+
+    size = explorer.size
+    for ax in (explorer._ax_uv, explorer._ax_tex):
+        box = ax.get_window_extent()
+        np.testing.assert_allclose([box.width, box.height], size, atol=1e-9)
+        np.testing.assert_allclose([box.x0 % 1, box.y0 % 1], 0, atol=1e-9)
+    explorer.update(11)
+    picture = explorer._image.get_array()
+    assert picture.shape == (size, size, 4) and picture.dtype == np.uint8
+    assert explorer._image.get_interpolation() == "nearest"
+    buf = io.BytesIO()
+    explorer.figure.savefig(buf, format="png")
+    # the axes' box in the buffer's rows (from the top) and columns
+    width, height = explorer.figure.canvas.get_width_height()
+    box = explorer._ax_tex.get_window_extent()
+    rows, cols = explorer._box
+    assert (rows.start, rows.stop) == (height - round(box.y1), height - round(box.y0))
+    assert (cols.start, cols.stop) == (round(box.x0), round(box.x1))
+    for png in (explorer.png(), buf.getvalue()):
+        shown = _pixels(png)
+        assert shown.shape == (height, width, 3)
+        np.testing.assert_array_equal(shown[rows, cols], picture[..., :3])
+
+
+def test_a_given_figsize_resamples_the_picture(nefertiti):
+    """figsize given: the panels laid out in it, the picture resampled by
+    matplotlib (not written in the buffer); png() keeps savefig's pixels."""
+    import io
+
+    V, F = nefertiti
+    B = nt.boundary_loop(F)
+    solver = nt.HarmonicSolver(nt.laplacian(nt.cotangent_weights(V, F, clamp=1e-2)), B)
+    ex = nt.ShiftExplorer(V, F, B, solver, nt.checkerboard(64, 4), size=60, figsize=(6.0, 3.0),
+                          dpi=50)
+    assert ex._box is None and ex.figure.canvas.get_width_height() == (300, 150)
+    assert abs(ex._ax_tex.get_window_extent().width - 60) > 10
+    assert ex._image.get_interpolation() != "nearest"  # matplotlib's resampling
+    for shift in (3, 8):
+        ex.update(shift)
+        fast = _pixels(ex.png())
+    buf = io.BytesIO()
+    ex.figure.savefig(buf, format="png")
+    np.testing.assert_array_equal(fast, _pixels(buf.getvalue()))
+    plt.close("all")
+
+
+def test_title_draws_only_its_values_at_each_step(explorer):
+    """The title's words are drawn with the rest of the figure, once; a shift
+    changes only the texts of its values, which start where the words end."""
+    import io
+
+    assert [w.get_text() for w in explorer._words] == ["square parameterization, shift δ = ",
+                                                       "eye line at "]
+    explorer.update(12)
+    angle = nt.eye_angle(explorer.UV, explorer.landmarks)
+    assert [v.get_text() for v in explorer._values] == ["12", f"{angle:+.1f}°"]
+    assert explorer.title == f"square parameterization, shift δ = 12\neye line at {angle:+.1f}°"
+    changing = explorer._changing()
+    assert all(v in changing for v in explorer._values)
+    assert not any(w in changing for w in explorer._words)
+    explorer.png()
+    renderer = explorer.figure.canvas.get_renderer()
+    for w, v in zip(explorer._words, explorer._values):
+        a, b = w.get_window_extent(renderer), v.get_window_extent(renderer)
+        assert abs(a.x1 - b.x0) < 1e-6 and abs(a.y0 - b.y0) < 1e-6  # one line, no gap
+    # the two lines centred over the axes, to a digit's width
+    axes = explorer._ax_uv.get_window_extent()
+    for w, v in zip(explorer._words, explorer._values):
+        left, right = w.get_window_extent(renderer).x0, v.get_window_extent(renderer).x1
+        assert abs((left + right) / 2 - (axes.x0 + axes.x1) / 2) < 8
+    buf = io.BytesIO()
+    explorer.figure.savefig(buf, format="png")
+    np.testing.assert_array_equal(_pixels(explorer.png()), _pixels(buf.getvalue()))
+
+
+def test_inches_give_whole_pixels():
+    from nt_toolbox.widgets import _inches
+
+    for dpi in (72, 85, 96, 77.7):
+        for px in range(10, 400):
+            x = _inches(px, dpi)
+            assert int(x * dpi) == px and x * dpi - px < 1e-9
 
 
 def test_slider_frames_are_the_png_in_jpeg(explorer):
