@@ -454,14 +454,14 @@ class ShiftExplorer:
         Returns
         -------
         ipywidgets.VBox
-            With ``view3d=True``, its ``view`` attribute is the 3D view.
+            The slider, the 3D view with ``view3d=True`` (also its ``view``
+            attribute), and the figure: an ``ipywidgets.Image`` whose JPEG
+            frame each step replaces.
         """
         value = _shift(value, len(self.B), "value")
         view3d = check_bool(view3d, "view3d")
         widgets = _ipywidgets("ShiftExplorer.widget", "update(shift), figure and png() work "
                                                       "without it")
-        from IPython.display import Image, display
-
         view = None
         if view3d:
             view = _make_view(self.V, self.F, self.texture_uv(), self.texture, **view_options)
@@ -470,23 +470,24 @@ class ShiftExplorer:
                                    continuous_update=True,
                                    layout=widgets.Layout(width="60%"),
                                    style={"description_width": "initial"})
-        out = widgets.Output()
+        # The figure as an Image widget, its JPEG frame replaced at each
+        # step: one binary message (an Output widget sent it as base64 in
+        # JSON, the browser sent the whole output back as the Output's new
+        # state and the kernel echoed it, three times the frame's bytes
+        # through the kernel, the server and the page at every step).
+        # A JPEG: a quarter of a PNG's encoding time, a third of its bytes.
+        figure = widgets.Image(format="jpeg")
 
         def redraw(change=None):
             self._solve(slider.value)
             if view is not None:  # first: the 3D view does not wait for matplotlib
                 view.uv = self.texture_uv()
             self._draw()
-            with out:
-                out.clear_output(wait=True)
-                # A JPEG frame while the slider moves: a quarter of a PNG's
-                # encoding time, and a third of its bytes (the figure itself
-                # would be drawn twice: IPython's inline backend crops it)
-                display(Image(self._encoded("jpeg", quality=90), format="jpeg"))
+            figure.value = self._encoded("jpeg", quality=90)
 
         slider.observe(redraw, names="value")
         redraw()
-        children = [slider] + ([view] if view is not None else []) + [out]
+        children = [slider] + ([view] if view is not None else []) + [figure]
         box = _still_box(children, self.png,
                          lambda: f"<shift explorer at δ = {self.shift}: run the notebook to "
                                  "move the slider>")

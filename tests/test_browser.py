@@ -309,8 +309,10 @@ _WATCH_OUTPUT = """(el) => {
     for (const r of records)
       for (const n of r.addedNodes)
         if (n.nodeType === 1) window.__nt.images += n.matches('img') + n.querySelectorAll('img').length;
+    if (el.matches('img')) window.__nt.images += records.some(r => r.attributeName === 'src');
   });
-  window.__ntMutation.observe(el, {childList: true, subtree: true});
+  window.__ntMutation.observe(el, {childList: true, subtree: true, attributes: true,
+                                   attributeFilter: ['src']});
 }"""
 _UNWATCH_OUTPUT = """() => {
   window.__ntResize.disconnect();
@@ -319,25 +321,29 @@ _UNWATCH_OUTPUT = """() => {
 }"""
 
 
+# The slider's figure: an <img> (ipywidgets' Image, its src replaced at each
+# step), or an <img> inside ``el``.
+_FIGURE_IMG = "el.matches('img') ? el : el.querySelector('img')"
+
 # When the slider's figure shows a new picture: the first frame drawn after a
-# new <img> has loaded in the output (window.__ntFigure.t1, performance.now()),
-# and when that <img> came (t0).
+# new picture has loaded in the <img> (window.__ntFigure.t1, performance.now()),
+# and when its new src came (t0).
 _WATCH_NEW_FIGURE = """(el) => {
-  const before = (el.querySelector('img') || {}).src || null;
+  const figure = () => %s;
+  const before = (figure() || {}).src || null;
   window.__ntFigure = {t0: null, t1: null};
   const shown = () => requestAnimationFrame(() => {
     if (window.__ntFigure.t1 === null) window.__ntFigure.t1 = performance.now();
   });
   window.__ntFigureObs = new MutationObserver(() => {
-    const img = el.querySelector('img');
-    if (!img || img.src === before || img.dataset.ntWatched) return;
-    img.dataset.ntWatched = '1';
+    const img = figure();
+    if (!img || img.src === before || window.__ntFigure.t0 !== null) return;
     window.__ntFigure.t0 = performance.now();
     if (img.complete) shown(); else img.addEventListener('load', shown, {once: true});
   });
   window.__ntFigureObs.observe(el, {childList: true, subtree: true, attributes: true,
                                     attributeFilter: ['src']});
-}"""
+}""" % _FIGURE_IMG
 
 
 # How big the figure is drawn, next to the room the notebook gives it.
@@ -470,7 +476,7 @@ def test_run_all_cells_shows_no_error(notebook):
     assert not shown, "cells show errors or stderr output:\n\n" + "\n---\n".join(shown)
 
 
-_IMG_SRC = "el => { const img = el.querySelector('img'); return img ? img.src : null; }"
+_IMG_SRC = "el => { const img = %s; return img ? img.src : null; }" % _FIGURE_IMG
 
 
 def _wait_redrawn(page, output, before, seconds):
@@ -497,10 +503,10 @@ def shift_slider(notebook):
     labels = sliders.locator(".widget-label").all_inner_texts()
     slider = sliders.filter(has=page.locator(".widget-label", has_text=SLIDER_LABEL))
     assert slider.count() == 1, f"expected one slider labelled {SLIDER_LABEL.pattern!r}; found {labels}"
-    # The slider's cell holds the Output widget with the figure.
+    # The slider's cell holds the Image widget of the figure.
     cell = page.locator(".jp-CodeCell").filter(has=slider)
-    output = cell.locator(".widget-output").first
-    output.locator("img").first.wait_for(timeout=REDRAW_S * 1000)
+    output = cell.locator("img.widget-image").first
+    output.wait_for(timeout=REDRAW_S * 1000)
     return {"slider": slider, "handle": slider.locator(".noUi-handle"),
             "track": slider.locator(".noUi-target"), "readout": slider.locator(".widget-readout"),
             "widget": cell.locator(".jp-OutputArea-output").filter(has=slider), "output": output}
@@ -524,7 +530,7 @@ def _check_move(notebook, shift_slider, name, move):
     after_value = w["readout"].inner_text()
     screens.note(name, {"value": [before_value, after_value], "settled_after_s": seconds,
                         "figures_drawn": watched["images"], "output_heights": heights,
-                        "figure": w["output"].locator("img").first.evaluate(_IMAGE_SIZES)})
+                        "figure": w["output"].evaluate(_IMAGE_SIZES)})
 
     assert after_value != before_value, f"the slider's readout stayed at {before_value!r}"
     assert min(heights) > 0.5 * heights[-1], (
@@ -669,12 +675,15 @@ def test_3d_view_turns_when_dragged(notebook, view3d):
     _check_turns_when_dragged(page, screens, view3d, "view3d")
 
 
-def test_slider_step_changes_the_texture_not_the_silhouette(notebook, shift_slider, view3d):
-    page, screens = notebook
-    view, canvas = view3d["view"], view3d["canvas"]
-    _wait_idle(page, KERNEL_IDLE_S)
-    page.wait_for_timeout(500)
-    before = _canvas_pixels(canvas)
+#: Slider steps timed in the browser (one after another, each on an idle kernel).
+TIMED_STEPS = 5
+
+
+def _time_step(page, view, figure, handle):
+    """Press the right arrow on the slider's focused handle once; the times
+    (ms) from its keydown in the page to the new UVs in the 3D view, to the
+    frame drawn with them, to the figure's new JPEG frame in the page and to
+    the frame that shows it."""
     updates = int(view.evaluate("el => Number(el.dataset.uvUpdates || 0)"))
     # when the new picture is drawn: the frame after the new UVs arrived
     view.evaluate("""el => {
@@ -686,8 +695,7 @@ def test_slider_step_changes_the_texture_not_the_silhouette(notebook, shift_slid
       obs.observe(el, {attributes: true, attributeFilter: ['data-frames']});
       window.__ntViewObs = obs;
     }""" % updates)
-    shift_slider["output"].evaluate(_WATCH_NEW_FIGURE)
-    handle = shift_slider["handle"]
+    figure.evaluate(_WATCH_NEW_FIGURE)
     handle.focus()
     # the key press: when its keydown reaches the page, not when the test
     # asks for it (Playwright's round trips to the browser left out)
@@ -695,27 +703,45 @@ def test_slider_step_changes_the_texture_not_the_silhouette(notebook, shift_slid
                   "window.__ntView.t0 = performance.now(); }, {capture: true, once: true})")
     page.keyboard.press("ArrowRight")
     page.wait_for_function("() => window.__ntView.t1 !== null", timeout=REDRAW_S * 1000)
-    ms, arrived = page.evaluate(
-        "el => { window.__ntViewObs.disconnect(); const v = window.__ntView; "
-        "return [v.t1 - v.t0, Number(el.dataset.uvArrived) - v.t0]; }", view.element_handle())
     page.wait_for_function("() => window.__ntFigure.t1 !== null", timeout=REDRAW_S * 1000)
-    figure_ms, figure_came = page.evaluate(
-        "() => { window.__ntFigureObs.disconnect(); const f = window.__ntFigure; "
-        "return [f.t1 - window.__ntView.t0, f.t0 - window.__ntView.t0]; }")
-    print(f"\n3D view: key press -> new picture in {ms:.0f} ms (the new UVs arrived after "
-          f"{arrived:.0f} ms; JupyterLab, SwiftShader)")
-    print(f"figure below it: key press -> new picture in {figure_ms:.0f} ms (its JPEG frame "
-          f"came after {figure_came:.0f} ms: the kernel re-solves, re-textures, encodes)")
-    _wait_idle(page, KERNEL_IDLE_S)
-    page.wait_for_timeout(300)
-    after = _canvas_pixels(canvas)
-    screens.take(view, "view3d-after-step")
+    return page.evaluate("""el => {
+      window.__ntViewObs.disconnect();
+      window.__ntFigureObs.disconnect();
+      const v = window.__ntView, f = window.__ntFigure;
+      return {uvs: Number(el.dataset.uvArrived) - v.t0, view: v.t1 - v.t0,
+              frame: f.t0 - v.t0, figure: f.t1 - v.t0};
+    }""", view.element_handle())
+
+
+def test_slider_step_changes_the_texture_not_the_silhouette(notebook, shift_slider, view3d):
+    import numpy as np
+
+    page, screens = notebook
+    view, canvas = view3d["view"], view3d["canvas"]
+    steps = []
+    for k in range(TIMED_STEPS):
+        _wait_idle(page, KERNEL_IDLE_S)
+        page.wait_for_timeout(500)
+        if k == 0:
+            before = _canvas_pixels(canvas)
+        steps.append(_time_step(page, view, shift_slider["output"], shift_slider["handle"]))
+        if k == 0:
+            _wait_idle(page, KERNEL_IDLE_S)
+            page.wait_for_timeout(300)
+            after = _canvas_pixels(canvas)
+            screens.take(view, "view3d-after-step")
+    ms = {key: [round(step[key]) for step in steps] for key in steps[0]}
+    med = {key: float(np.median(t)) for key, t in ms.items()}
+    print(f"\n{TIMED_STEPS} slider steps (JupyterLab, SwiftShader), key press -> ... ms, "
+          "each step's and the median:")
+    print(f"3D view: new picture {ms['view']} ({med['view']:.0f}); the new UVs arrived "
+          f"after {ms['uvs']} ({med['uvs']:.0f})")
+    print(f"figure below it: new picture {ms['figure']} ({med['figure']:.0f}); its JPEG frame "
+          f"came after {ms['frame']} ({med['frame']:.0f}): the kernel re-solves, re-textures, "
+          "encodes")
     outline, texture = _step_changes(before, after)
-    screens.note("view3d slider step", {"key press to picture ms": round(ms, 1),
-                                        "key press to figure ms": round(figure_ms, 1),
-                                        "key press to figure's frame ms": round(figure_came, 1),
-                                        "key press to UVs ms": round(arrived, 1),
-                                        "outline changed": outline, "texture changed": texture})
+    screens.note("view3d slider steps", {"key press to ms": ms, "median ms": med,
+                                         "outline changed": outline, "texture changed": texture})
     assert texture > 0.05, f"a slider step changed {texture:.1%} of the surface's pixels"
     assert outline < 0.01, f"a slider step moved the outline ({outline:.2%} of its pixels)"
 

@@ -50,12 +50,17 @@ def test_widget_without_ipywidgets_says_what_to_install(explorer, monkeypatch):
 
 def test_widget_has_a_slider_over_all_shifts(explorer):
     box = explorer.widget(value=5)
-    slider, out = box.children
-    assert isinstance(slider, widgets.IntSlider) and isinstance(out, widgets.Output)
+    slider, figure = box.children
+    assert isinstance(slider, widgets.IntSlider) and isinstance(figure, widgets.Image)
     assert (slider.min, slider.max, slider.value) == (0, len(explorer.B) - 1, 5)
     assert explorer.shift == 5
+    frame = figure.value
     slider.value = 9
     assert explorer.shift == 9
+    # the figure's frame replaced: the png() figure at shift 9, as a JPEG
+    assert figure.format == "jpeg" and figure.value != frame and figure.value[:3] == b"\xff\xd8\xff"
+    a, b = _pixels(figure.value).astype(float), _pixels(explorer.png()).astype(float)
+    assert a.shape == b.shape and np.abs(a - b).mean() < 4
 
 
 def test_eye_angle_and_errors(nefertiti):
@@ -218,8 +223,8 @@ def test_eye_angle_of_coincident_eyes_is_an_error():
 def test_slider_sets_the_3d_views_uv_only(explorer, monkeypatch):
     pytest.importorskip("anywidget")
     box = explorer.widget(value=2, view3d=True, height=200)
-    slider, view, out = box.children
-    assert view is box.view and view.height == 200
+    slider, view, figure = box.children
+    assert view is box.view and view.height == 200 and isinstance(figure, widgets.Image)
     np.testing.assert_allclose(view.arrays()["uv"], explorer.texture_uv(), atol=1e-6)
     sent = []
     monkeypatch.setattr(view, "_send", lambda msg, buffers=None: sent.append(msg))
