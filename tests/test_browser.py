@@ -8,13 +8,14 @@ the Run menu, moves the shift slider with the keyboard, then drags it with the
 mouse, and checks that
 
 * no cell shows an error or anything on stderr,
-* the figure in the slider's output is redrawn (its PNG changes),
+* the figure below the slider is redrawn (its picture changes),
 * the output does not collapse while it is redrawn (no flicker),
 * the 3D view above the figure (nt.view3d, WebGL by SwiftShader: no GPU)
   draws the face, turns when dragged, and a slider step changes the texture
   on the surface but not its silhouette; the times from the key press to the
-  new picture, in the 3D view and in the figure below it, are printed and
-  kept in notes.json (measured, not asserted: the machine is shared).
+  new picture, in the 3D view and in the figure below it, over five steps,
+  are printed and kept in notes.json (measured, not asserted: the machine is
+  shared).
 
 The same 3D view is then checked in Notebook 7 (the ``notebook`` package: an
 application of its own built from JupyterLab's components, with its own page,
