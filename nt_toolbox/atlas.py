@@ -313,7 +313,7 @@ class _Grower:
         self.adj = adj.ravel().tolist()
         self.normal = normal.ravel().tolist()
         self.area = area.tolist()
-        self.centroid = centroid.ravel().tolist()
+        self.cx, self.cy, self.cz = centroid.T.tolist()
         # the stamps of the chart being grown (stamp == tag: in it), one more
         # face than there are, never stamped, for the missing neighbour -1
         self.vstamp = [-1] * n
@@ -324,7 +324,7 @@ class _Grower:
 
     def grow(self, faces, cos_max):
         """Charts covering ``faces`` (int array), as a list of int arrays."""
-        F, adj, normal, area, centroid = self.F, self.adj, self.normal, self.area, self.centroid
+        F, adj, normal, area, cx, cy, cz = self.F, self.adj, self.normal, self.area, self.cx, self.cy, self.cz
         vstamp, fstamp, queued, pool = self.vstamp, self.fstamp, self.queued, self.pool
         faces = faces.tolist()
         for f in faces:
@@ -351,22 +351,26 @@ class _Grower:
             tag = self.tag
             members = []
             nx = ny = nz = bound = 0.0  # the chart's normal, times the area; cos_max |N|
-            ox, oy, oz = centroid[3 * seed], centroid[3 * seed + 1], centroid[3 * seed + 2]
+            ox, oy, oz = cx[seed], cy[seed], cz[seed]
             heap = [(0.0, seed)]
             queued[seed] = tag
+            first = True  # (the seed joins without a test)
             while heap:
-                _, f = pop(heap)
+                f = pop(heap)[1]
                 queued[f] = -1
                 if not pool[f]:
                     continue
                 k = 3 * f
                 a, b, c = F[k], F[k + 1], F[k + 2]
+                g0, g1, g2 = adj[k], adj[k + 1], adj[k + 2]
                 mx, my, mz = normal[k], normal[k + 1], normal[k + 2]
-                if members:
+                if first:
+                    first = False
+                else:
                     if mx * nx + my * ny + mz * nz < bound:
                         frontier.append(f)
                         continue
-                    es = (fstamp[adj[k]] == tag) + (fstamp[adj[k + 1]] == tag) + (fstamp[adj[k + 2]] == tag)
+                    es = (fstamp[g0] == tag) + (fstamp[g1] == tag) + (fstamp[g2] == tag)
                     vs = (vstamp[a] == tag) + (vstamp[b] == tag) + (vstamp[c] == tag)
                     if not ((es == 1 and vs == 2) or (es == 2 and vs == 3)):
                         frontier.append(f)
@@ -378,14 +382,17 @@ class _Grower:
                 w = area[f]
                 nx, ny, nz = nx + mx * w, ny + my * w, nz + mz * w
                 bound = cos_max * (nx * nx + ny * ny + nz * nz) ** 0.5
-                for g in (adj[k], adj[k + 1], adj[k + 2]):
-                    # (a face waiting in the heap has its place: the distance
-                    # to the seed does not change)
-                    if pool[g] and queued[g] != tag:
-                        queued[g] = tag
-                        j = 3 * g
-                        push(heap, ((centroid[j] - ox) ** 2 + (centroid[j + 1] - oy) ** 2
-                                    + (centroid[j + 2] - oz) ** 2, g))
+                # (a face waiting in the heap has its place: the distance to
+                # the seed does not change)
+                if pool[g0] and queued[g0] != tag:
+                    queued[g0] = tag
+                    push(heap, ((cx[g0] - ox) ** 2 + (cy[g0] - oy) ** 2 + (cz[g0] - oz) ** 2, g0))
+                if pool[g1] and queued[g1] != tag:
+                    queued[g1] = tag
+                    push(heap, ((cx[g1] - ox) ** 2 + (cy[g1] - oy) ** 2 + (cz[g1] - oz) ** 2, g1))
+                if pool[g2] and queued[g2] != tag:
+                    queued[g2] = tag
+                    push(heap, ((cx[g2] - ox) ** 2 + (cy[g2] - oy) ** 2 + (cz[g2] - oz) ** 2, g2))
             charts.append(np.array(members, dtype=np.int64))
         return charts
 
@@ -709,10 +716,30 @@ def _glue(S, keep, other, *, max_stretch):
     n = len(S.V)
     E = np.concatenate([keep.boundary, other.boundary])
     key, twin = E[:, 0] * n + E[:, 1], E[:, 1] * n + E[:, 0]
-    E = E[~_member(twin, key)]
-    if len(_segment_crossings(UVu, np.searchsorted(union, E))):
+    outer = ~_member(twin, key)
+    E = E[outer]
+    # only a new or moved edge can cross: keep's boundary crossed nowhere,
+    # and its edges off the solved vertices are where they were
+    El = np.searchsorted(union, E)
+    moved = np.zeros(len(union), dtype=bool)
+    moved[np.searchsorted(union, verts[~pinned])] = True
+    new = (np.arange(len(outer)) >= len(keep.boundary))[outer] | moved[El].any(axis=1)
+    if len(_segment_crossings(UVu, El[_near(UVu, El, new)])):
         return None
     return _Chart(np.concatenate([keep.faces, other.faces]), union, UVu, a_u, b_u, A_u, E)
+
+
+def _near(P, S, moving):
+    """The segments ``S`` of points ``P`` that are ``moving`` (mask) or whose
+    bounding box meets that of all the moving ones: every segment that can
+    cross or touch a moving one (:func:`_segment_crossings` tests the boxes
+    of a pair first)."""
+    if not moving.any():
+        return moving
+    a, b = P[S[:, 0]], P[S[:, 1]]
+    lo, hi = np.minimum(a, b), np.maximum(a, b)
+    box_lo, box_hi = lo[moving].min(axis=0), hi[moving].max(axis=0)
+    return moving | np.all((lo <= box_hi) & (hi >= box_lo), axis=1)
 
 
 def _relax(S, ch, *, iterations):

@@ -11,7 +11,8 @@ from scipy.spatial.distance import pdist
 
 import nt_toolbox as nt
 from nt_toolbox.atlas import (_Surface, _arap, _face_adjacency, _flatten, _flatten_all, _is_disk, _lscm_solve,
-                              _member, _one_path, _pack, _pack_grid, _raster, _segment_crossings, _stretch_terms)
+                              _member, _near, _one_path, _pack, _pack_grid, _raster, _segment_crossings,
+                              _stretch_terms)
 
 from _meshes import double_torus, grid_disk
 from _meshes import tetrahedron as _tetrahedron_faces
@@ -243,6 +244,25 @@ def test_segment_crossings_against_brute_force():
             if o(c, d, a) * o(c, d, b) <= 0 and o(a, b, c) * o(a, b, d) <= 0:
                 want.add((i, j))
     assert got == want and want
+
+
+def test_near_keeps_every_segment_that_meets_a_moving_one():
+    """The segments _glue tests for crossings: every one that crosses or
+    touches a moving segment (here one only touches it, at the corner of
+    the moving segments' box), and not one far away."""
+    rng = np.random.default_rng(3)
+    P = np.vstack([rng.random((60, 2)), [[2, 2], [3, 3], [3, 3], [3, 4], [10, 10], [11, 11]]])
+    S = rng.integers(0, 60, (80, 2))
+    S = np.vstack([S[S[:, 0] != S[:, 1]], [[60, 61], [62, 63], [64, 65]]])
+    moving = rng.random(len(S)) < 0.2
+    moving[-3:] = [True, False, False]
+    near = _near(P, S, moving)
+    crossing = _segment_crossings(P, S)
+    meets = crossing[moving[crossing].any(axis=1)]
+    assert [len(S) - 3, len(S) - 2] in meets.tolist() and len(meets) > 1
+    assert near[meets].all() and near[moving].all()
+    assert not near[-1]
+    assert not _near(P, S, np.zeros(len(S), dtype=bool)).any()
 
 
 def test_member_is_isin():
