@@ -44,9 +44,12 @@ a malloc parameter set explicitly stops glibc from raising its threshold
 for memory mapping (128 KiB) to the size of the blocks freed, so that
 every larger array of a mesh is mapped, touched in a page at a time, and
 unmapped when it is freed, and a mesh takes longer (benchmarks/README.md).
-:data:`DASK_CONFIG` leaves the variable unset, as in a pool's workers, and
+:data:`DASK_CONFIG` leaves the variable unset, as in a pool's workers,
 turns off the workers' sampling profiler (a thread that takes the GIL every
-10 ms). It applies to the workers started under it: ``with
+10 ms), and checks the health of each event loop (the scheduler's, the
+nannies', the workers') every second rather than every 20 ms: on a machine
+where the cluster shares the cores with its workers, what the cluster does
+besides the meshes is taken from them. It applies to the workers started under it: ``with
 dask.config.set(DASK_CONFIG):`` around the whole life of a ``LocalCluster``
 (a nanny that restarts its worker reads it again), or the same keys in the
 Dask YAML configuration where ``dask worker`` starts (docs/cli.md). A
@@ -93,6 +96,9 @@ DASK_CONFIG = {
     "distributed.nanny.pre-spawn-environ.MALLOC_TRIM_THRESHOLD_": None,
     # its thread takes the GIL every 10 ms from the mesh's Python code
     "distributed.worker.profile.enabled": False,
+    # a check that the event loop is not blocked, for a log line and a metric:
+    # every 20 ms it is most of the CPU that an idle cluster takes
+    "distributed.admin.tick.interval": "1s",
 }
 # what the thread pools of BLAS, OpenMP and MKL read when they are loaded
 _THREAD_VARIABLES = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
@@ -121,6 +127,12 @@ class BatchRecord:
     seconds : float or None
         Time of the mesh's run (for a skipped mesh, of the run that made its
         files).
+    cpu_seconds : float or None
+        CPU time of the process that ran the mesh, over its run (all its
+        threads; None for a skipped mesh or a process that died). Below
+        ``seconds`` when the mesh waited for a core that other processes
+        held; the same work taking more of it means the core itself was
+        slower (shared caches, or a virtual machine's host).
     vertices, faces : int or None
         Sizes of the mesh (None when it could not be read).
     method : str
@@ -142,6 +154,7 @@ class BatchRecord:
     output: str
     status: str
     seconds: float | None = None
+    cpu_seconds: float | None = None
     vertices: int | None = None
     faces: int | None = None
     method: str = ""
@@ -419,7 +432,7 @@ def _write_manifest(task, digest, record):
 def _process(task, base, digest, progress=None):
     """Do one mesh: its files, then its manifest. Returns its BatchRecord;
     a failure is an error record (an interrupt is not caught)."""
-    start = time.perf_counter()
+    start, start_cpu = time.perf_counter(), time.process_time()
     args = argparse.Namespace(**base, mesh=task.spec, output=task.folder, name=task.stem)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
@@ -428,13 +441,15 @@ def _process(task, base, digest, progress=None):
                 report = cli._run(args, progress or cli._Progress(True, None))
         except Exception as exc:
             return BatchRecord(input=task.input, output=task.output, status="error",
-                               seconds=time.perf_counter() - start, method=base["method"],
+                               seconds=time.perf_counter() - start,
+                               cpu_seconds=time.process_time() - start_cpu, method=base["method"],
                                message=cli._error_message(exc),
                                warnings=_warning_lines(caught))
     lines = _warning_lines(caught)
     measures = report.get("distortion") or {}  # none for a closed remesh
     record = BatchRecord(input=task.input, output=task.output, status="ok",
-                         seconds=time.perf_counter() - start, vertices=report["vertices"],
+                         seconds=time.perf_counter() - start,
+                         cpu_seconds=time.process_time() - start_cpu, vertices=report["vertices"],
                          faces=report["faces"], method=base["method"],
                          flipped=measures.get("flipped"),
                          conformal_mean=measures.get("conformal", {}).get("mean"),

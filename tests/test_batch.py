@@ -125,6 +125,32 @@ def check_batch(tmp_path, collection, out, rows):
     assert "truncated.off, line 2: header announces" in messages["truncated"]
 
 
+def test_cpu_seconds_is_the_cpu_time_of_the_mesh_not_its_waits(tmp_path, monkeypatch):
+    """A mesh that waits 0.3 s and computes for 0.2 s of CPU: ``seconds``
+    counts both, ``cpu_seconds`` the computing only, for an error too; a
+    skipped mesh has none (summary.csv has no such column)."""
+    def run_one(args, progress):
+        time.sleep(0.3)
+        end = time.process_time() + 0.2
+        while time.process_time() < end:
+            pass
+        if Path(args.mesh).stem == "bad":
+            raise ValueError("a bad mesh")
+        return {"vertices": 25, "faces": 32, "files": {}, "distortion": None}
+
+    monkeypatch.setattr(batch.cli, "_run", run_one)
+    for name in ("good", "bad"):
+        write_grid(tmp_path / f"{name}.off")
+    meshes, out = [tmp_path / "good.off", tmp_path / "bad.off"], tmp_path / "out"
+    records = nt.parameterize_many(meshes, out, jobs=1)
+    assert [r.status for r in records] == ["ok", "error"]
+    for r in records:
+        assert r.seconds >= 0.5 and 0.2 <= r.cpu_seconds < 0.45, r
+    again = nt.parameterize_many(meshes, out, jobs=1)
+    assert again[0].status == "skipped" and again[0].cpu_seconds is None
+    assert "cpu_seconds" not in (out / "summary.csv").read_text().splitlines()[0]
+
+
 def test_a_batch_on_the_local_pool(tmp_path, collection):
     out = tmp_path / "out"
     code, err = run([collection / "a", collection / "b", "-o", out, "--jobs", "2"])
@@ -528,11 +554,20 @@ def _malloc_variables():
     return {k: v for k, v in os.environ.items() if k.startswith("MALLOC_")}
 
 
+def _worker_tick_ms(dask_worker):
+    return dask_worker.periodic_callbacks["tick"].callback_time
+
+
+def _scheduler_tick_ms(dask_scheduler):
+    return dask_scheduler.periodic_callbacks["tick"].callback_time
+
+
 def test_dask_workers_run_one_thread_each(cluster):
     """What the docs say of Dask: its nanny starts each worker with
     OMP/OPENBLAS/MKL_NUM_THREADS=1 (``distributed.nanny.pre-spawn-environ``);
     under DASK_CONFIG, without MALLOC_TRIM_THRESHOLD_ (glibc's own malloc
-    thresholds) and without the sampling profiler."""
+    thresholds), without the sampling profiler, and with the event loops'
+    health check every second (Dask's default: 20 ms)."""
     pytest.importorskip("threadpoolctl")
     from dask.distributed import Client
 
@@ -544,6 +579,8 @@ def test_dask_workers_run_one_thread_each(cluster):
         # samples client.profile() returns)
         client.submit(time.sleep, 1.1, pure=False).result()
         assert client.profile()["count"] == 0
+        assert list(client.run(_worker_tick_ms).values()) == [1000, 1000]
+        assert client.run_on_scheduler(_scheduler_tick_ms) == 1000
 
 
 def _has(module):
