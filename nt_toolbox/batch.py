@@ -22,11 +22,12 @@ Processes
 ``jobs`` worker processes, started from a forkserver that has imported the
 package once, each do one mesh at a time, the largest files first (so that
 the meshes left for the end, when some workers have nothing more to do,
-are small ones). A worker whose peak resident
+are small ones), with the next one queued in its pipe, as on Dask (below).
+A worker whose peak resident
 memory has passed :data:`RECYCLE_MB` ends after its mesh, and a new one
-takes its place, so the memory of a large mesh goes back to the system
-before the next one starts; a worker that dies (killed, out of memory)
-makes one error row rather than stopping the batch. Each worker's BLAS and
+takes its place (and the mesh queued on it), so the memory of a large mesh
+goes back to the system before the next one starts; a worker that dies
+(killed, out of memory) makes one error row rather than stopping the batch. Each worker's BLAS and
 solver threads are limited to its share of the cores (cores // jobs, at
 least one). ``jobs=1`` runs the meshes one after the other in the calling
 process.
@@ -57,6 +58,7 @@ cluster that is running already is used as it is.
 """
 
 import argparse
+import collections
 import contextlib
 import csv
 import dataclasses
@@ -88,7 +90,7 @@ SUMMARY = "summary.csv"
 SCHEDULER_TIMEOUT = 5.0  # seconds to reach a Dask scheduler before failing
 STOP_GRACE = 10.0  # seconds a process gets to clean up after an interrupt
 RECYCLE_MB = 1024  # a pool process whose peak memory passed this ends after its mesh
-QUEUED_PER_WORKER = 1  # meshes waiting on each Dask worker behind the one it runs
+QUEUED_PER_WORKER = 1  # meshes waiting on each worker (pool or Dask) behind the one it runs
 #: The Dask configuration of the workers of a batch (module docstring): for
 #: ``dask.config.set`` before the workers start.
 DASK_CONFIG = {
@@ -555,7 +557,8 @@ def _terminated(signum, frame):
 
 
 class _Worker:
-    """A pool process and the mesh it is doing (``task``, None when idle)."""
+    """A pool process and the meshes given to it (``tasks``: the one it
+    does, then those queued in its pipe, which it has not read)."""
 
     def __init__(self, ctx, work, threads, method):
         self.conn, theirs = ctx.Pipe()
@@ -563,19 +566,20 @@ class _Worker:
                                    args=(theirs, os.getcwd(), work, threads, RECYCLE_MB))
         self.process.start()
         theirs.close()
-        self.task, self.closed, self.method = None, False, method
+        self.tasks, self.closed, self.method = collections.deque(), False, method
 
     def give(self, task):
-        self.task = task
+        self.tasks.append(task)
         self.conn.send(task)
 
     def poll(self):
-        """``(task, record)`` once the mesh is done, or its process died
-        (then closed, as after its last mesh); None while it works."""
+        """``(task, record)`` once its mesh is done, or its process died
+        (then closed, as after its last mesh); None while it works. The
+        meshes queued on a closed worker were not started: ``tasks``."""
         try:
             if self.conn.poll():
                 record, retire = self.conn.recv()
-                task, self.task = self.task, None
+                task = self.tasks.popleft()
                 if retire:
                     self.close()
                 return task, record
@@ -585,7 +589,7 @@ class _Worker:
             if self.process.is_alive():
                 return None
         self.close()
-        task, self.task = self.task, None
+        task = self.tasks.popleft()
         code = self.process.exitcode
         how = f"killed by signal {signal.Signals(-code).name}" if code < 0 else f"exit status {code}"
         hint = " (out of memory?)" if code == -signal.SIGKILL else ""
@@ -604,26 +608,39 @@ class _Worker:
 
 
 def _run_pool(tasks, work, done, jobs, *, method):
-    """``jobs`` worker processes, fed one mesh at a time, each with its
-    share of the cores for its BLAS and solver threads (at least one);
-    ``work(task)`` makes a task's record, and a process that dies makes an
-    error record of ``method``."""
+    """``jobs`` worker processes, each with its share of the cores for its
+    BLAS and solver threads (at least one), doing one mesh at a time with
+    the next one queued in its pipe (QUEUED_PER_WORKER), so that it starts
+    that one as soon as it ends the first, without waiting for this process
+    to hear of it; while fewer meshes are left than workers, they go only
+    to a worker with nothing to do, so that the last ones are not queued
+    behind a long mesh while another worker waits. ``work(task)`` makes a
+    task's record; a process that dies makes an error record of
+    ``method``, and the meshes queued on it go back to the others."""
     from multiprocessing.connection import wait
 
     ctx = _context()
     threads = max(1, _cores() // jobs)
     pending, workers = list(reversed(tasks)), []
+
+    def feed(w):
+        while pending and (not w.tasks or (len(w.tasks) <= QUEUED_PER_WORKER
+                                           and len(pending) >= jobs)):
+            w.give(pending.pop())
+
     try:
         while pending or workers:
-            for w in [w for w in workers if w.task is None]:
+            for w in [w for w in workers if not w.tasks]:
                 if pending:
-                    w.give(pending.pop())
+                    feed(w)
                 else:
                     w.stop()
                     workers.remove(w)
+            for w in workers:
+                feed(w)
             while pending and len(workers) < jobs:
                 workers.append(_Worker(ctx, work, threads, method))
-                workers[-1].give(pending.pop())
+                feed(workers[-1])
             if not workers:
                 break
             wait([h for w in workers for h in (w.conn, w.process.sentinel)])
@@ -632,6 +649,7 @@ def _run_pool(tasks, work, done, jobs, *, method):
                 if finished is not None:
                     done(*finished)
                 if w.closed:
+                    pending.extend(reversed(w.tasks))  # the next to give, in their order
                     workers.remove(w)
     except BaseException:
         for task, record in _stop(workers):
@@ -655,8 +673,8 @@ def _stop(workers):
                 w.process.kill()
                 w.process.join()
             with contextlib.suppress(EOFError, OSError, pickle.UnpicklingError):
-                if w.task is not None and w.conn.poll():
-                    finished.append((w.task, w.conn.recv()[0]))
+                if w.tasks and w.conn.poll():  # (a queued mesh was not started)
+                    finished.append((w.tasks[0], w.conn.recv()[0]))
             w.conn.close()
     return finished
 

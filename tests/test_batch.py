@@ -509,6 +509,52 @@ def test_workers_do_one_mesh_at_a_time_and_are_replaced_past_the_memory_limit(
     assert len(set(started)) == workers
 
 
+def _slow(task):
+    """A pool task that takes 0.2 s, or kills its own process."""
+    if getattr(task, "input", None) == "die":
+        os.kill(os.getpid(), signal.SIGKILL)
+    time.sleep(0.2)
+    return os.getpid(), getattr(task, "input", task)
+
+
+def test_each_pool_worker_has_the_next_mesh_queued_but_the_last_ones(monkeypatch):
+    """As on Dask: each worker is given the mesh after its own, so that it
+    does not wait for this process between two; no more than one waits, and
+    with fewer left than workers a mesh goes to a worker with nothing to do.
+    Each worker does its meshes in the order given."""
+    given = []
+    real = batch._Worker.give
+
+    def give(self, task):
+        real(self, task)
+        given.append((self.process.pid, task, len(self.tasks)))
+
+    monkeypatch.setattr(batch._Worker, "give", give)
+    records = {}
+    batch._run_pool(list(range(7)), _slow, lambda t, r: records.__setitem__(t, r), 2,
+                    method="harmonic")
+    assert sorted(records) == list(range(7)) and [r[1] for r in records.values()] == list(
+        records)
+    assert [q for _, _, q in given[:4]] == [1, 2, 1, 2]  # two workers, each with one queued
+    assert max(q for _, _, q in given) == 2 and given[-1][2] == 1
+    for pid in {p for p, _, _ in given}:
+        assert [t for p, t, _ in given if p == pid] == [t for t, r in sorted(
+            records.items(), key=lambda kv: kv[0]) if r[0] == pid]
+
+
+def test_the_mesh_queued_on_a_pool_worker_that_dies_goes_to_another():
+    tasks = [batch._Task(index=i, input=name, spec="", folder="", stem="", output=name,
+                         manifest="", is_file=False)
+             for i, name in enumerate(["die", "a", "b", "c"])]
+    records = {}  # "die" and "a" go to the first worker, "a" queued behind "die"
+    batch._run_pool(tasks, _slow, lambda t, r: records.__setitem__(t.input, r), 2,
+                    method="harmonic")
+    assert records["die"].status == "error" and records["die"].message == (
+        "its process died: killed by signal SIGKILL (out of memory?)")
+    assert sorted(records) == ["a", "b", "c", "die"]
+    assert {records[t][1] for t in "abc"} == set("abc")
+
+
 def _threads(task):
     """A task that reports the threads of the BLAS, OpenMP and MKL of the
     process that runs it, MKL loaded now (after the limit) as by PARDISO's
