@@ -11,7 +11,9 @@ rows, after the work.)
 Each configuration runs ``nt.parameterize_many`` over the whole folder into
 a fresh OUTDIR, with the command's default options:
 
-``jobs=1``      the meshes one after the other in this process (the baseline)
+``jobs=1``      the meshes one after the other in this process (the baseline;
+                what ``nt-param FOLDER --jobs 1`` runs, and the default for
+                a single mesh)
 ``jobs=N``      a pool of N processes, one per mesh at a time (``--jobs``)
 ``dask:N``      a ``LocalCluster(n_workers=N, threads_per_worker=1)`` started
                 under ``nt_toolbox.batch.DASK_CONFIG``, as docs/cli.md says to
@@ -19,17 +21,30 @@ a fresh OUTDIR, with the command's default options:
                 time is printed apart)
 ``dask-defaults:N``  (``--dask-defaults``) the same cluster with Dask's own
                 configuration (its nanny's ``MALLOC_TRIM_THRESHOLD_=65536``,
-                the workers' profiler); last, since that nanny leaves the
-                variable in this process's environment
+                the workers' profiler); after all the others, since that
+                nanny leaves the variable in this process's environment
 
-With ``--repeat R`` each configuration runs R times, one after the other
-(each into a fresh OUTDIR, the clusters started once), and its best time
-is kept. Printed: the wall time, meshes per second, the sum of the per-mesh
-times, the workers' idle time (workers x wall time - that sum: the hand-offs
-between meshes, the tail when one worker has nothing left, and the work
-outside the meshes, such as hashing the inputs), and the speed-up of the best times over ``jobs=1`` in the same run,
-plus the load average before and after (a loaded machine makes the
-speed-ups meaningless).
+With ``--repeat R`` the configurations run in R rounds, each round one run
+of each in turn (``jobs=1``, ``jobs=N``, ``dask:N``; each into a fresh
+OUTDIR, the cluster started once), so that a change of the host's load
+falls on all of them alike; the best time of each is kept. Every process
+imports the package of this checkout: PYTHONPATH is set to it (a
+forkserver of Python 3.11 does not take the caller's ``sys.path``), and
+checked.
+
+Printed for each run: the wall time, meshes per second, the sums of the
+per-mesh times and of their CPU times (``BatchRecord.cpu_seconds``: below
+the wall time when the mesh waited for a core that another process held;
+above the same sum for ``jobs=1`` when the same work ran slower), the
+workers' idle time (workers x wall time - the sum of the per-mesh times:
+the hand-offs between meshes, the tail when one worker has nothing left,
+and the work outside the meshes, such as hashing the inputs), and the
+machine's own ceiling just before and just after the run: how much more a
+pure-Python loop (no file, no BLAS, no large array) gets done in N
+processes at once than in one, over 0.5 s each. On a machine to itself
+that is N; other processes, or virtual CPUs that share a core of the host,
+make it less, and no batch of N workers can beat it. Then the speed-up of
+the best times over ``jobs=1``, and the load average before and after.
 
 Usage::
 
@@ -40,7 +55,9 @@ Usage::
 
 import argparse
 import contextlib
+import multiprocessing
 import os
+import subprocess
 import sys
 import tempfile
 import time
@@ -49,8 +66,12 @@ from pathlib import Path
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.dirname(HERE))
+ROOT = os.path.dirname(HERE)
+sys.path.insert(0, ROOT)
 sys.path.insert(0, HERE)
+# the pool's forkserver and Dask's workers read PYTHONPATH, not this sys.path
+os.environ["PYTHONPATH"] = os.pathsep.join([ROOT] + [p for p in os.environ.get(
+    "PYTHONPATH", "").split(os.pathsep) if p])
 
 import nt_toolbox as nt  # noqa: E402
 from bench_harmonic import subdivide  # noqa: E402
@@ -84,30 +105,56 @@ def collection(folder, count, max_faces, seed=0):
     return faces
 
 
-def timed(label, workers, inputs, outdir, **kwargs):
+def _loop(until):
+    """Rounds of a pure-Python loop done between now and ``until`` (a
+    time.time()), from ``until - CEILING_SECONDS`` on."""
+    while time.time() < until - CEILING_SECONDS:
+        time.sleep(0.001)
+    rounds = 0
+    while time.time() < until:
+        s = 0
+        for i in range(20_000):
+            s += i * i
+        rounds += 1
+    return rounds
+
+
+CEILING_SECONDS = 0.5
+
+
+def ceiling(pool, n):
+    """How much more work ``n`` processes of ``pool`` do at once than one,
+    on a pure-Python loop over CEILING_SECONDS (the best case for a batch)."""
+    def together(k):
+        until = time.time() + 0.2 + CEILING_SECONDS  # all start at the same instant
+        return sum(pool.map(_loop, [until] * k, chunksize=1))
+
+    return together(n) / together(1)
+
+
+def package_of_workers():
+    """Where a fresh process (a pool's or a Dask worker's) imports nt_toolbox from."""
+    code = "import nt_toolbox; print(nt_toolbox.__file__)"
+    return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          check=True, cwd=tempfile.gettempdir()).stdout.strip()
+
+
+def timed(label, workers, inputs, outdir, pool, **kwargs):
+    before = ceiling(pool, workers)
     start = time.perf_counter()
     records = nt.parameterize_many(inputs, outdir, **kwargs)
     seconds = time.perf_counter() - start
+    after = ceiling(pool, workers)
     statuses = {s: sum(r.status == s for r in records) for s in ("ok", "error", "skipped")}
     busy = sum(r.seconds or 0 for r in records)
-    print(f"  {label:>16}: {seconds:7.2f} s wall, {len(records) / seconds:5.2f} meshes/s, "
-          f"sum of per-mesh times {busy:7.2f} s, idle {workers * seconds - busy:5.2f} s  "
+    cpu = sum(getattr(r, "cpu_seconds", None) or 0 for r in records)  # (an older package: 0)
+    print(f"  {label:>16}: {seconds:6.2f} s wall, {len(records) / seconds:5.2f} meshes/s, "
+          f"per-mesh sums {busy:6.2f} s, CPU {cpu:6.2f} s, "
+          f"idle {workers * seconds - busy:5.2f} s, "
+          f"ceiling {before:.2f}x, {after:.2f}x  "
           f"({statuses['ok']} ok, {statuses['error']} error, {statuses['skipped']} skipped)",
           flush=True)
-    return seconds, records
-
-
-def best(label, workers, repeat, inputs, outdir, expected=None, **kwargs):
-    """The best wall time of ``repeat`` runs, each into a fresh folder under
-    ``outdir``; every run must give the statuses ``expected``."""
-    times = []
-    for i in range(repeat):
-        seconds, records = timed(label, workers, inputs, Path(outdir) / str(i), **kwargs)
-        statuses = [r.status for r in records]
-        assert expected is None or statuses == expected, (label, statuses)
-        expected = statuses
-        times.append(seconds)
-    return min(times), expected
+    return seconds, [r.status for r in records]
 
 
 @contextlib.contextmanager
@@ -140,30 +187,51 @@ def main(argv=None):
     p.add_argument("--dask-defaults", action="store_true",
                    help="also time a LocalCluster with Dask's default configuration")
     p.add_argument("--repeat", type=int, default=1,
-                   help="runs of each configuration, the best kept (default 1)")
+                   help="rounds of the configurations, the best of each kept (default 1)")
     args = p.parse_args(argv)
 
     print(f"{os.cpu_count()} cores; {loadavg()}")
-    with tempfile.TemporaryDirectory(prefix="bench-batch-") as tmp:
+    found = package_of_workers()
+    assert os.path.dirname(found) == os.path.dirname(nt.__file__), (found, nt.__file__)
+    print(f"nt_toolbox from {os.path.dirname(nt.__file__)} here and in the workers")
+    n, r, times, expected = args.workers, args.repeat, {}, None
+    with tempfile.TemporaryDirectory(prefix="bench-batch-") as tmp, \
+            contextlib.ExitStack() as stack:
         src = Path(tmp) / "meshes"
         src.mkdir()
         faces = collection(src, args.count, args.max_faces)
         print(f"{len(faces)} meshes, {min(faces)} to {max(faces)} faces, {sum(faces)} in all")
-        n, r, results = args.workers, args.repeat, {}
-        results["jobs=1"], expected = best("jobs=1", 1, r, [src], Path(tmp) / "one", jobs=1)
-        results[f"jobs={n}"], _ = best(f"jobs={n}", n, r, [src], Path(tmp) / "pool", expected,
-                                       jobs=n)
-        clusters = [] if args.no_dask else [(f"dask:{n}", nt.batch.DASK_CONFIG)]
+        # spawned, not forked, from a process that may run Dask's threads
+        pool = stack.enter_context(multiprocessing.get_context("spawn").Pool(n))
+        configurations = [("jobs=1", 1, {"jobs": 1}), (f"jobs={n}", n, {"jobs": n})]
+        if not args.no_dask:
+            cluster = stack.enter_context(dask_cluster(n, nt.batch.DASK_CONFIG))
+            configurations.append((f"dask:{n}", n, {"client": cluster.scheduler_address}))
+        rounds = [configurations] * r
         if args.dask_defaults:
-            clusters.append((f"dask-defaults:{n}", {}))
-        for label, config in clusters:
-            with dask_cluster(n, config) as cluster:
-                results[label], _ = best(label, n, r, [src],
-                                         Path(tmp) / label.replace(":", "-"), expected,
-                                         client=cluster.scheduler_address)
-        print(f"speed-up over jobs=1 (same run, best of {r}):")
-        for label, seconds in results.items():
-            print(f"  {label:>16}: {seconds:7.2f} s, {results['jobs=1'] / seconds:.2f}x")
+            rounds.append(None)  # the cluster of Dask's defaults, after the others
+
+        def run(label, workers, kwargs, i):
+            nonlocal expected
+            seconds, statuses = timed(label, workers, [src], Path(tmp) / label.replace(
+                ":", "-").replace("=", "-") / str(i), pool, **kwargs)
+            assert expected is None or statuses == expected, (label, statuses)
+            expected = statuses
+            times.setdefault(label, []).append(seconds)
+
+        for i, configs in enumerate(rounds):
+            if configs is None:
+                with dask_cluster(n, {}) as defaults:
+                    for j in range(r):
+                        run(f"dask-defaults:{n}", n, {"client": defaults.scheduler_address}, j)
+                continue
+            print(f"round {i + 1} of {r}:")
+            for label, workers, kwargs in configs:
+                run(label, workers, kwargs, i)
+        print(f"speed-up over jobs=1 (best of {r} each):")
+        one = min(times["jobs=1"])
+        for label, seconds in times.items():
+            print(f"  {label:>16}: {min(seconds):7.2f} s, {one / min(seconds):.2f}x")
     print(loadavg())
 
 
