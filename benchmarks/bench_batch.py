@@ -21,12 +21,15 @@ a fresh OUTDIR, with the command's default options:
                 time is printed apart)
 ``dask-defaults:N``  (``--dask-defaults``) the same cluster with Dask's own
                 configuration (its nanny's ``MALLOC_TRIM_THRESHOLD_=65536``,
-                the workers' profiler); after all the others, since that
-                nanny leaves the variable in this process's environment
+                the workers' profiler, the event loops' 20 ms tick)
+
+Each cluster runs in a process of its own, started before the first round:
+a LocalCluster's scheduler and nannies are threads of the process that
+starts it, and would share this one (and its GIL) with ``jobs=1``.
 
 With ``--repeat R`` the configurations run in R rounds, each round one run
-of each in turn (``jobs=1``, ``jobs=N``, ``dask:N``; each into a fresh
-OUTDIR, the cluster started once), so that a change of the host's load
+of each in turn (``jobs=1``, ``jobs=N``, ``dask:N``, ...; each into a fresh
+OUTDIR, the clusters started once), so that a change of the host's load
 falls on all of them alike; the best time of each is kept. Every process
 imports the package of this checkout: PYTHONPATH is set to it (a
 forkserver of Python 3.11 does not take the caller's ``sys.path``), and
@@ -55,6 +58,7 @@ Usage::
 
 import argparse
 import contextlib
+import json
 import multiprocessing
 import os
 import subprocess
@@ -157,19 +161,37 @@ def timed(label, workers, inputs, outdir, pool, **kwargs):
     return seconds, [r.status for r in records]
 
 
+_CLUSTER = """
+import json, sys
+import dask
+from dask.distributed import LocalCluster
+with dask.config.set(json.loads(sys.argv[2])), LocalCluster(
+        n_workers=int(sys.argv[1]), threads_per_worker=1, processes=True,
+        dashboard_address=":0") as cluster:
+    print(cluster.scheduler_address, flush=True)
+    sys.stdin.read()  # until the benchmark closes it
+"""
+
+
 @contextlib.contextmanager
 def dask_cluster(n, config):
-    """A LocalCluster of ``n`` one-thread workers, under ``config`` for as long
-    as it runs (a nanny that restarts its worker reads the configuration
-    then)."""
-    import dask
-    from dask.distributed import LocalCluster
-
+    """The scheduler address of a LocalCluster of ``n`` one-thread workers,
+    under ``config`` for as long as it runs (a nanny that restarts its
+    worker reads the configuration then), in a process of its own: its
+    scheduler and nannies (threads of the process that starts it) must not
+    share this process, and its GIL, with the meshes of ``jobs=1``, nor
+    their environment variables with it."""
     start = time.perf_counter()
-    with dask.config.set(config), LocalCluster(n_workers=n, threads_per_worker=1,
-                                               processes=True, dashboard_address=":0") as cluster:
+    proc = subprocess.Popen([sys.executable, "-c", _CLUSTER, str(n), json.dumps(config)],
+                            stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
+    try:
+        address = proc.stdout.readline().strip()
+        assert address, "the LocalCluster did not start"
         print(f"  (LocalCluster of {n} workers started in {time.perf_counter() - start:.1f} s)")
-        yield cluster
+        yield address
+    finally:
+        proc.stdin.close()
+        proc.wait(timeout=120)
 
 
 def loadavg():
@@ -201,15 +223,15 @@ def main(argv=None):
         src.mkdir()
         faces = collection(src, args.count, args.max_faces)
         print(f"{len(faces)} meshes, {min(faces)} to {max(faces)} faces, {sum(faces)} in all")
-        # spawned, not forked, from a process that may run Dask's threads
+        # spawned: the forkserver is the pool's, and a fork would copy the locks of threads
         pool = stack.enter_context(multiprocessing.get_context("spawn").Pool(n))
         configurations = [("jobs=1", 1, {"jobs": 1}), (f"jobs={n}", n, {"jobs": n})]
         if not args.no_dask:
-            cluster = stack.enter_context(dask_cluster(n, nt.batch.DASK_CONFIG))
-            configurations.append((f"dask:{n}", n, {"client": cluster.scheduler_address}))
-        rounds = [configurations] * r
+            address = stack.enter_context(dask_cluster(n, nt.batch.DASK_CONFIG))
+            configurations.append((f"dask:{n}", n, {"client": address}))
         if args.dask_defaults:
-            rounds.append(None)  # the cluster of Dask's defaults, after the others
+            address = stack.enter_context(dask_cluster(n, {}))
+            configurations.append((f"dask-defaults:{n}", n, {"client": address}))
 
         def run(label, workers, kwargs, i):
             nonlocal expected
@@ -219,14 +241,9 @@ def main(argv=None):
             expected = statuses
             times.setdefault(label, []).append(seconds)
 
-        for i, configs in enumerate(rounds):
-            if configs is None:
-                with dask_cluster(n, {}) as defaults:
-                    for j in range(r):
-                        run(f"dask-defaults:{n}", n, {"client": defaults.scheduler_address}, j)
-                continue
+        for i in range(r):
             print(f"round {i + 1} of {r}:")
-            for label, workers, kwargs in configs:
+            for label, workers, kwargs in configurations:
                 run(label, workers, kwargs, i)
         print(f"speed-up over jobs=1 (best of {r} each):")
         one = min(times["jobs=1"])
