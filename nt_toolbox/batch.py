@@ -23,14 +23,13 @@ Processes
 package once, each do one mesh at a time, the largest files first (so that
 the meshes left for the end, when some workers have nothing more to do,
 are small ones), with the next one queued in its pipe, as on Dask (below).
-A worker whose peak resident
-memory has passed :data:`RECYCLE_MB` ends after its mesh, and a new one
-takes its place (and the mesh queued on it), so the memory of a large mesh
-goes back to the system before the next one starts; a worker that dies
-(killed, out of memory) makes one error row rather than stopping the batch. Each worker's BLAS and
-solver threads are limited to its share of the cores (cores // jobs, at
-least one). ``jobs=1`` runs the meshes one after the other in the calling
-process.
+A worker whose peak resident memory has passed :data:`RECYCLE_MB` ends
+after its mesh, and a new one takes its place (and the mesh queued on it),
+so the memory of a large mesh goes back to the system before the next one
+starts; a worker that dies (killed, out of memory) makes one error row
+rather than stopping the batch. Each worker's BLAS and solver threads are
+limited to its share of the cores (cores // jobs, at least one).
+``jobs=1`` runs the meshes one after the other in the calling process.
 
 Dask
 ----
@@ -50,11 +49,11 @@ turns off the workers' sampling profiler (a thread that takes the GIL every
 10 ms), and checks the health of each event loop (the scheduler's, the
 nannies', the workers') every second rather than every 20 ms: on a machine
 where the cluster shares the cores with its workers, what the cluster does
-besides the meshes is taken from them. It applies to the workers started under it: ``with
-dask.config.set(DASK_CONFIG):`` around the whole life of a ``LocalCluster``
-(a nanny that restarts its worker reads it again), or the same keys in the
-Dask YAML configuration where ``dask worker`` starts (docs/cli.md). A
-cluster that is running already is used as it is.
+besides the meshes is taken from them. It applies to the workers started
+under it: ``with dask.config.set(DASK_CONFIG):`` around the whole life of
+a ``LocalCluster`` (a nanny that restarts its worker reads it again), or
+the same keys in the Dask YAML configuration where ``dask worker`` starts
+(docs/cli.md). A cluster that is running already is used as it is.
 """
 
 import argparse
