@@ -22,14 +22,14 @@ Processes
 ``jobs`` worker processes, started from a forkserver that has imported the
 package once, each do one mesh at a time, the largest files first (so that
 the meshes left for the end, when some workers have nothing more to do,
-are small ones). A worker whose peak resident
-memory has passed :data:`RECYCLE_MB` ends after its mesh, and a new one
-takes its place, so the memory of a large mesh goes back to the system
-before the next one starts; a worker that dies (killed, out of memory)
-makes one error row rather than stopping the batch. Each worker's BLAS and
-solver threads are limited to its share of the cores (cores // jobs, at
-least one). ``jobs=1`` runs the meshes one after the other in the calling
-process.
+are small ones), with the next one queued in its pipe, as on Dask (below).
+A worker whose peak resident memory has passed :data:`RECYCLE_MB` ends
+after its mesh, and a new one takes its place (and the mesh queued on it),
+so the memory of a large mesh goes back to the system before the next one
+starts; a worker that dies (killed, out of memory) makes one error row
+rather than stopping the batch. Each worker's BLAS and solver threads are
+limited to its share of the cores (cores // jobs, at least one).
+``jobs=1`` runs the meshes one after the other in the calling process.
 
 Dask
 ----
@@ -44,16 +44,20 @@ a malloc parameter set explicitly stops glibc from raising its threshold
 for memory mapping (128 KiB) to the size of the blocks freed, so that
 every larger array of a mesh is mapped, touched in a page at a time, and
 unmapped when it is freed, and a mesh takes longer (benchmarks/README.md).
-:data:`DASK_CONFIG` leaves the variable unset, as in a pool's workers, and
+:data:`DASK_CONFIG` leaves the variable unset, as in a pool's workers,
 turns off the workers' sampling profiler (a thread that takes the GIL every
-10 ms). It applies to the workers started under it: ``with
-dask.config.set(DASK_CONFIG):`` around the whole life of a ``LocalCluster``
-(a nanny that restarts its worker reads it again), or the same keys in the
-Dask YAML configuration where ``dask worker`` starts (docs/cli.md). A
-cluster that is running already is used as it is.
+10 ms), and checks the health of each event loop (the scheduler's, the
+nannies', the workers') every second rather than every 20 ms: on a machine
+where the cluster shares the cores with its workers, what the cluster does
+besides the meshes is taken from them. It applies to the workers started
+under it: ``with dask.config.set(DASK_CONFIG):`` around the whole life of
+a ``LocalCluster`` (a nanny that restarts its worker reads it again), or
+the same keys in the Dask YAML configuration where ``dask worker`` starts
+(docs/cli.md). A cluster that is running already is used as it is.
 """
 
 import argparse
+import collections
 import contextlib
 import csv
 import dataclasses
@@ -85,7 +89,7 @@ SUMMARY = "summary.csv"
 SCHEDULER_TIMEOUT = 5.0  # seconds to reach a Dask scheduler before failing
 STOP_GRACE = 10.0  # seconds a process gets to clean up after an interrupt
 RECYCLE_MB = 1024  # a pool process whose peak memory passed this ends after its mesh
-QUEUED_PER_WORKER = 1  # meshes waiting on each Dask worker behind the one it runs
+QUEUED_PER_WORKER = 1  # meshes waiting on each worker (pool or Dask) behind the one it runs
 #: The Dask configuration of the workers of a batch (module docstring): for
 #: ``dask.config.set`` before the workers start.
 DASK_CONFIG = {
@@ -93,6 +97,9 @@ DASK_CONFIG = {
     "distributed.nanny.pre-spawn-environ.MALLOC_TRIM_THRESHOLD_": None,
     # its thread takes the GIL every 10 ms from the mesh's Python code
     "distributed.worker.profile.enabled": False,
+    # a check that the event loop is not blocked, for a log line and a metric:
+    # every 20 ms it is most of the CPU that an idle cluster takes
+    "distributed.admin.tick.interval": "1s",
 }
 # what the thread pools of BLAS, OpenMP and MKL read when they are loaded
 _THREAD_VARIABLES = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
@@ -121,6 +128,12 @@ class BatchRecord:
     seconds : float or None
         Time of the mesh's run (for a skipped mesh, of the run that made its
         files).
+    cpu_seconds : float or None
+        CPU time of the process that ran the mesh, over its run (all its
+        threads; None for a skipped mesh or a process that died). Below
+        ``seconds`` when the mesh waited for a core that other processes
+        held; the same work taking more of it means the core itself was
+        slower (shared caches, or a virtual machine's host).
     vertices, faces : int or None
         Sizes of the mesh (None when it could not be read).
     method : str
@@ -142,6 +155,7 @@ class BatchRecord:
     output: str
     status: str
     seconds: float | None = None
+    cpu_seconds: float | None = None
     vertices: int | None = None
     faces: int | None = None
     method: str = ""
@@ -419,7 +433,7 @@ def _write_manifest(task, digest, record):
 def _process(task, base, digest, progress=None):
     """Do one mesh: its files, then its manifest. Returns its BatchRecord;
     a failure is an error record (an interrupt is not caught)."""
-    start = time.perf_counter()
+    start, start_cpu = time.perf_counter(), time.process_time()
     args = argparse.Namespace(**base, mesh=task.spec, output=task.folder, name=task.stem)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
@@ -428,13 +442,15 @@ def _process(task, base, digest, progress=None):
                 report = cli._run(args, progress or cli._Progress(True, None))
         except Exception as exc:
             return BatchRecord(input=task.input, output=task.output, status="error",
-                               seconds=time.perf_counter() - start, method=base["method"],
+                               seconds=time.perf_counter() - start,
+                               cpu_seconds=time.process_time() - start_cpu, method=base["method"],
                                message=cli._error_message(exc),
                                warnings=_warning_lines(caught))
     lines = _warning_lines(caught)
     measures = report.get("distortion") or {}  # none for a closed remesh
     record = BatchRecord(input=task.input, output=task.output, status="ok",
-                         seconds=time.perf_counter() - start, vertices=report["vertices"],
+                         seconds=time.perf_counter() - start,
+                         cpu_seconds=time.process_time() - start_cpu, vertices=report["vertices"],
                          faces=report["faces"], method=base["method"],
                          flipped=measures.get("flipped"),
                          conformal_mean=measures.get("conformal", {}).get("mean"),
@@ -540,7 +556,8 @@ def _terminated(signum, frame):
 
 
 class _Worker:
-    """A pool process and the mesh it is doing (``task``, None when idle)."""
+    """A pool process and the meshes given to it (``tasks``: the one it
+    does, then those queued in its pipe, which it has not read)."""
 
     def __init__(self, ctx, work, threads, method):
         self.conn, theirs = ctx.Pipe()
@@ -548,19 +565,20 @@ class _Worker:
                                    args=(theirs, os.getcwd(), work, threads, RECYCLE_MB))
         self.process.start()
         theirs.close()
-        self.task, self.closed, self.method = None, False, method
+        self.tasks, self.closed, self.method = collections.deque(), False, method
 
     def give(self, task):
-        self.task = task
+        self.tasks.append(task)
         self.conn.send(task)
 
     def poll(self):
-        """``(task, record)`` once the mesh is done, or its process died
-        (then closed, as after its last mesh); None while it works."""
+        """``(task, record)`` once its mesh is done, or its process died
+        (then closed, as after its last mesh); None while it works. The
+        meshes queued on a closed worker were not started: ``tasks``."""
         try:
             if self.conn.poll():
                 record, retire = self.conn.recv()
-                task, self.task = self.task, None
+                task = self.tasks.popleft()
                 if retire:
                     self.close()
                 return task, record
@@ -570,7 +588,7 @@ class _Worker:
             if self.process.is_alive():
                 return None
         self.close()
-        task, self.task = self.task, None
+        task = self.tasks.popleft()
         code = self.process.exitcode
         how = f"killed by signal {signal.Signals(-code).name}" if code < 0 else f"exit status {code}"
         hint = " (out of memory?)" if code == -signal.SIGKILL else ""
@@ -589,26 +607,39 @@ class _Worker:
 
 
 def _run_pool(tasks, work, done, jobs, *, method):
-    """``jobs`` worker processes, fed one mesh at a time, each with its
-    share of the cores for its BLAS and solver threads (at least one);
-    ``work(task)`` makes a task's record, and a process that dies makes an
-    error record of ``method``."""
+    """``jobs`` worker processes, each with its share of the cores for its
+    BLAS and solver threads (at least one), doing one mesh at a time with
+    the next one queued in its pipe (QUEUED_PER_WORKER), so that it starts
+    that one as soon as it ends the first, without waiting for this process
+    to hear of it; while fewer meshes are left than workers, they go only
+    to a worker with nothing to do, so that the last ones are not queued
+    behind a long mesh while another worker waits. ``work(task)`` makes a
+    task's record; a process that dies makes an error record of
+    ``method``, and the meshes queued on it go back to the others."""
     from multiprocessing.connection import wait
 
     ctx = _context()
     threads = max(1, _cores() // jobs)
     pending, workers = list(reversed(tasks)), []
+
+    def feed(w):
+        while pending and (not w.tasks or (len(w.tasks) <= QUEUED_PER_WORKER
+                                           and len(pending) >= jobs)):
+            w.give(pending.pop())
+
     try:
         while pending or workers:
-            for w in [w for w in workers if w.task is None]:
+            for w in [w for w in workers if not w.tasks]:
                 if pending:
-                    w.give(pending.pop())
+                    feed(w)
                 else:
                     w.stop()
                     workers.remove(w)
+            for w in workers:
+                feed(w)
             while pending and len(workers) < jobs:
                 workers.append(_Worker(ctx, work, threads, method))
-                workers[-1].give(pending.pop())
+                feed(workers[-1])
             if not workers:
                 break
             wait([h for w in workers for h in (w.conn, w.process.sentinel)])
@@ -617,6 +648,7 @@ def _run_pool(tasks, work, done, jobs, *, method):
                 if finished is not None:
                     done(*finished)
                 if w.closed:
+                    pending.extend(reversed(w.tasks))  # the next to give, in their order
                     workers.remove(w)
     except BaseException:
         for task, record in _stop(workers):
@@ -640,8 +672,8 @@ def _stop(workers):
                 w.process.kill()
                 w.process.join()
             with contextlib.suppress(EOFError, OSError, pickle.UnpicklingError):
-                if w.task is not None and w.conn.poll():
-                    finished.append((w.task, w.conn.recv()[0]))
+                if w.tasks and w.conn.poll():  # (a queued mesh was not started)
+                    finished.append((w.tasks[0], w.conn.recv()[0]))
             w.conn.close()
     return finished
 

@@ -125,6 +125,32 @@ def check_batch(tmp_path, collection, out, rows):
     assert "truncated.off, line 2: header announces" in messages["truncated"]
 
 
+def test_cpu_seconds_is_the_cpu_time_of_the_mesh_not_its_waits(tmp_path, monkeypatch):
+    """A mesh that waits 0.3 s and computes for 0.2 s of CPU: ``seconds``
+    counts both, ``cpu_seconds`` the computing only, for an error too; a
+    skipped mesh has none (summary.csv has no such column)."""
+    def run_one(args, progress):
+        time.sleep(0.3)
+        end = time.process_time() + 0.2
+        while time.process_time() < end:
+            pass
+        if Path(args.mesh).stem == "bad":
+            raise ValueError("a bad mesh")
+        return {"vertices": 25, "faces": 32, "files": {}, "distortion": None}
+
+    monkeypatch.setattr(batch.cli, "_run", run_one)
+    for name in ("good", "bad"):
+        write_grid(tmp_path / f"{name}.off")
+    meshes, out = [tmp_path / "good.off", tmp_path / "bad.off"], tmp_path / "out"
+    records = nt.parameterize_many(meshes, out, jobs=1)
+    assert [r.status for r in records] == ["ok", "error"]
+    for r in records:
+        assert r.seconds >= 0.5 and 0.2 <= r.cpu_seconds < 0.45, r
+    again = nt.parameterize_many(meshes, out, jobs=1)
+    assert again[0].status == "skipped" and again[0].cpu_seconds is None
+    assert "cpu_seconds" not in (out / "summary.csv").read_text().splitlines()[0]
+
+
 def test_a_batch_on_the_local_pool(tmp_path, collection):
     out = tmp_path / "out"
     code, err = run([collection / "a", collection / "b", "-o", out, "--jobs", "2"])
@@ -483,6 +509,52 @@ def test_workers_do_one_mesh_at_a_time_and_are_replaced_past_the_memory_limit(
     assert len(set(started)) == workers
 
 
+def _slow(task):
+    """A pool task that takes 0.2 s, or kills its own process."""
+    if getattr(task, "input", None) == "die":
+        os.kill(os.getpid(), signal.SIGKILL)
+    time.sleep(0.2)
+    return os.getpid(), getattr(task, "input", task)
+
+
+def test_each_pool_worker_has_the_next_mesh_queued_but_the_last_ones(monkeypatch):
+    """As on Dask: each worker is given the mesh after its own, so that it
+    does not wait for this process between two; no more than one waits, and
+    with fewer left than workers a mesh goes to a worker with nothing to do.
+    Each worker does its meshes in the order given."""
+    given = []
+    real = batch._Worker.give
+
+    def give(self, task):
+        real(self, task)
+        given.append((self.process.pid, task, len(self.tasks)))
+
+    monkeypatch.setattr(batch._Worker, "give", give)
+    records = {}
+    batch._run_pool(list(range(7)), _slow, lambda t, r: records.__setitem__(t, r), 2,
+                    method="harmonic")
+    assert sorted(records) == list(range(7)) and [r[1] for r in records.values()] == list(
+        records)
+    assert [q for _, _, q in given[:4]] == [1, 2, 1, 2]  # two workers, each with one queued
+    assert max(q for _, _, q in given) == 2 and given[-1][2] == 1
+    for pid in {p for p, _, _ in given}:
+        assert [t for p, t, _ in given if p == pid] == [t for t, r in sorted(
+            records.items(), key=lambda kv: kv[0]) if r[0] == pid]
+
+
+def test_the_mesh_queued_on_a_pool_worker_that_dies_goes_to_another():
+    tasks = [batch._Task(index=i, input=name, spec="", folder="", stem="", output=name,
+                         manifest="", is_file=False)
+             for i, name in enumerate(["die", "a", "b", "c"])]
+    records = {}  # "die" and "a" go to the first worker, "a" queued behind "die"
+    batch._run_pool(tasks, _slow, lambda t, r: records.__setitem__(t.input, r), 2,
+                    method="harmonic")
+    assert records["die"].status == "error" and records["die"].message == (
+        "its process died: killed by signal SIGKILL (out of memory?)")
+    assert sorted(records) == ["a", "b", "c", "die"]
+    assert {records[t][1] for t in "abc"} == set("abc")
+
+
 def _threads(task):
     """A task that reports the threads of the BLAS, OpenMP and MKL of the
     process that runs it, MKL loaded now (after the limit) as by PARDISO's
@@ -528,11 +600,20 @@ def _malloc_variables():
     return {k: v for k, v in os.environ.items() if k.startswith("MALLOC_")}
 
 
+def _worker_tick_ms(dask_worker):
+    return dask_worker.periodic_callbacks["tick"].callback_time
+
+
+def _scheduler_tick_ms(dask_scheduler):
+    return dask_scheduler.periodic_callbacks["tick"].callback_time
+
+
 def test_dask_workers_run_one_thread_each(cluster):
     """What the docs say of Dask: its nanny starts each worker with
     OMP/OPENBLAS/MKL_NUM_THREADS=1 (``distributed.nanny.pre-spawn-environ``);
     under DASK_CONFIG, without MALLOC_TRIM_THRESHOLD_ (glibc's own malloc
-    thresholds) and without the sampling profiler."""
+    thresholds), without the sampling profiler, and with the event loops'
+    health check every second (Dask's default: 20 ms)."""
     pytest.importorskip("threadpoolctl")
     from dask.distributed import Client
 
@@ -544,6 +625,8 @@ def test_dask_workers_run_one_thread_each(cluster):
         # samples client.profile() returns)
         client.submit(time.sleep, 1.1, pure=False).result()
         assert client.profile()["count"] == 0
+        assert list(client.run(_worker_tick_ms).values()) == [1000, 1000]
+        assert client.run_on_scheduler(_scheduler_tick_ms) == 1000
 
 
 def _has(module):
