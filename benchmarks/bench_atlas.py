@@ -2,8 +2,10 @@
 
 Meshes: ``mushroom`` (closed), ``torus`` (genus 1), ``pig`` (7 holes),
 ``bunny-closed`` (closed, 34,835 vertices), ``nefertiti`` (a disk), read from
-``$NT_TOOLBOX_DATA`` (or the dataset registry), and a closed genus-2 surface
-made here (marching cubes of an implicit double torus).
+``$NT_TOOLBOX_DATA`` (or the dataset registry), and closed genus-2 surfaces
+made here (marching cubes of an implicit double torus): ``genus2`` (3,752
+vertices, the tests' surface on a finer grid) and ``genus2-fine`` (6,288
+vertices), where xatlas takes over a second.
 
 Both atlases are measured by the same code:
 
@@ -46,12 +48,14 @@ import nt_toolbox as nt  # noqa: E402
 from _meshes import double_torus  # noqa: E402  (the genus-2 surface of the tests)
 from nt_toolbox.atlas import _boundary_edges, _segment_crossings  # noqa: E402
 
-MESHES = ["mushroom", "torus", "pig", "bunny-closed", "nefertiti", "genus2"]
+MESHES = ["mushroom", "torus", "pig", "bunny-closed", "nefertiti", "genus2", "genus2-fine"]
+#: the marching-cubes grid of each genus-2 surface (``double_torus(n)``)
+GENUS2 = {"genus2": 40, "genus2-fine": 52}
 
 
 def load(name):
-    if name == "genus2":
-        return double_torus(40)
+    if name in GENUS2:
+        return double_torus(GENUS2[name])
     folder = os.environ.get("NT_TOOLBOX_DATA")
     if folder and os.path.isfile(os.path.join(folder, f"{name}.off")):
         return nt.read_mesh(os.path.join(folder, f"{name}.off"))
