@@ -354,7 +354,6 @@ class _Grower:
             ox, oy, oz = cx[seed], cy[seed], cz[seed]
             heap = [(0.0, seed)]
             queued[seed] = tag
-            first = True  # (the seed joins without a test)
             while heap:
                 f = pop(heap)[1]
                 queued[f] = -1
@@ -364,9 +363,7 @@ class _Grower:
                 a, b, c = F[k], F[k + 1], F[k + 2]
                 g0, g1, g2 = adj[k], adj[k + 1], adj[k + 2]
                 mx, my, mz = normal[k], normal[k + 1], normal[k + 2]
-                if first:
-                    first = False
-                else:
+                if members:  # (the seed joins without a test)
                     if mx * nx + my * ny + mz * nz < bound:
                         frontier.append(f)
                         continue
@@ -382,17 +379,12 @@ class _Grower:
                 w = area[f]
                 nx, ny, nz = nx + mx * w, ny + my * w, nz + mz * w
                 bound = cos_max * (nx * nx + ny * ny + nz * nz) ** 0.5
-                # (a face waiting in the heap has its place: the distance to
-                # the seed does not change)
-                if pool[g0] and queued[g0] != tag:
-                    queued[g0] = tag
-                    push(heap, ((cx[g0] - ox) ** 2 + (cy[g0] - oy) ** 2 + (cz[g0] - oz) ** 2, g0))
-                if pool[g1] and queued[g1] != tag:
-                    queued[g1] = tag
-                    push(heap, ((cx[g1] - ox) ** 2 + (cy[g1] - oy) ** 2 + (cz[g1] - oz) ** 2, g1))
-                if pool[g2] and queued[g2] != tag:
-                    queued[g2] = tag
-                    push(heap, ((cx[g2] - ox) ** 2 + (cy[g2] - oy) ** 2 + (cz[g2] - oz) ** 2, g2))
+                for g in (g0, g1, g2):
+                    # (a face waiting in the heap has its place: the distance
+                    # to the seed does not change)
+                    if pool[g] and queued[g] != tag:
+                        queued[g] = tag
+                        push(heap, ((cx[g] - ox) ** 2 + (cy[g] - oy) ** 2 + (cz[g] - oz) ** 2, g))
             charts.append(np.array(members, dtype=np.int64))
         return charts
 
