@@ -11,7 +11,10 @@ meet the same moments of it):
 ``harmonic``  ``harmonic_map(laplacian(cotangent_weights(V, F)), B, Z)`` (no
               ``V``, as in the README) against ``igl.harmonic(V, F, B, Z, 1)``,
               ``B`` the boundary loop and ``Z`` its arclength circle, both
-              computed before the clock;
+              computed before the clock; and, in the same turns, the
+              backend's own work alone (:func:`backend_alone`), whose time
+              libigl's divided by bounds what any harmonic map on that
+              backend could reach;
 ``lscm``      ``nt.lscm(V, F, pins=P, pin_uv=Q)`` against ``igl.lscm`` with the
               same two pins (the package's default ones);
 ``arap``      ``nt.arap(V, F, init=U, iterations=k, tol=0)`` against libigl's
@@ -42,6 +45,7 @@ import sys
 import time
 
 import numpy as np
+import scipy.sparse as sp
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.dirname(HERE))
@@ -61,16 +65,41 @@ def best(f, repeat):
     return min(times), out
 
 
-def best_alternating(f, g, repeat):
-    """``best`` of ``f`` and of ``g``, called in turns (f, g, f, g, ...): on a
-    loaded machine both then meet the same moments of load."""
-    times, outs = ([], []), [None, None]
+def best_alternating(*fs, repeat):
+    """``best`` of each of ``fs``, called in turns (f, g, f, g, ...): on a
+    loaded machine all then meet the same moments of load."""
+    times, outs = [[] for _ in fs], [None] * len(fs)
     for _ in range(repeat):
-        for i, h in enumerate((f, g)):
+        for i, h in enumerate(fs):
             start = time.perf_counter()
             outs[i] = h()
             times[i].append(time.perf_counter() - start)
-    return (min(times[0]), outs[0]), (min(times[1]), outs[1])
+    return [(min(t), out) for t, out in zip(times, outs)]
+
+
+def backend_alone(L, B):
+    """The backend's own work in the harmonic map, without ours: the
+    analysis and factorization of the interior block (split before the
+    clock) by the backend "auto" takes, and the solves of the probe's column
+    and of the two columns of ``Z``. No call of the harmonic map can take
+    less; libigl's time over this one bounds our ratio."""
+    from nt_toolbox import _backends
+    from nt_toolbox.solve import _split
+
+    L = sp.csr_array(L)
+    L.sort_indices()
+    free = np.ones(L.shape[0], dtype=bool)
+    free[B] = False
+    A = _split(L, free, B)[0]
+    solver = next(s for s in _backends.auto_candidates(A.shape[0], True)
+                  if _backends.module(s) is not None)
+    rhs = np.random.default_rng(0).standard_normal((A.shape[0], 3))
+
+    def run():
+        solve = _backends.factor(A, solver, spd=True)
+        solve(rhs[:, :1])
+        return solve(rhs[:, 1:])
+    return run, solver
 
 
 def harmonic_row(V, F, repeat):
@@ -78,10 +107,13 @@ def harmonic_row(V, F, repeat):
 
     B = nt.boundary_loop(F)
     Z = nt.map_to_circle(V, B, spacing="arclength")
-    (t_igl, ref), (t_nt, UV) = best_alternating(
+    alone, solver = backend_alone(nt.laplacian(nt.cotangent_weights(V, F)), B)
+    (t_igl, ref), (t_nt, UV), (t_alone, _) = best_alternating(
         lambda: igl.harmonic(V, F, B.astype(np.int64), Z, 1),
-        lambda: nt.harmonic_map(nt.laplacian(nt.cotangent_weights(V, F)), B, Z), repeat)
-    return {"igl": t_igl, "nt": t_nt, "diff": float(np.abs(UV - ref).max())}
+        lambda: nt.harmonic_map(nt.laplacian(nt.cotangent_weights(V, F)), B, Z),
+        alone, repeat=repeat)
+    return {"igl": t_igl, "nt": t_nt, "diff": float(np.abs(UV - ref).max()),
+            "backend": solver, "backend_alone": t_alone}
 
 
 def lscm_row(V, F, repeat):
@@ -93,7 +125,7 @@ def lscm_row(V, F, repeat):
     pin_uv = np.array([[0.0, 0.0], [d, 0.0]])
     (t_igl, ref), (t_nt, UV) = best_alternating(
         lambda: igl.lscm(V, F, pins.astype(np.int64), pin_uv),
-        lambda: nt.lscm(V, F, pins=pins, pin_uv=pin_uv), repeat)
+        lambda: nt.lscm(V, F, pins=pins, pin_uv=pin_uv), repeat=repeat)
     ref = ref[0] if isinstance(ref, tuple) else ref
     return {"igl": t_igl, "nt": t_nt, "diff": float(np.abs(UV - ref).max() / d)}
 
@@ -115,7 +147,7 @@ def arap_row(V, F, repeat, iterations):
         return nt.arap(V, F, init=init, iterations=iterations, tol=0)
 
     try:
-        (t_igl, ref), (t_nt, UV) = best_alternating(libigl, ours, repeat)
+        (t_igl, ref), (t_nt, UV) = best_alternating(libigl, ours, repeat=repeat)
     except RuntimeError as exc:  # libigl's precomputation refuses some meshes
         t_igl, ref = None, None
         print(f"  libigl ARAP failed: {exc}", file=sys.stderr)
@@ -165,6 +197,14 @@ def markdown(report):
     for r in report["rows"]:
         lines.append(f"| {r['vertices']:,} " + cell(r.get("harmonic")) + cell(r.get("lscm"))
                      + cell(r.get("arap")) + "|")
+    alone = [(r["vertices"], r["harmonic"]) for r in report["rows"]
+             if r.get("harmonic", {}).get("backend_alone")]
+    if alone:
+        lines += ["", "The harmonic map's backend alone (its analysis, factorization and "
+                  "three column solves, on the block split before the clock), and "
+                  "libigl's time over it, the most any call on that backend could reach: "
+                  + "; ".join(f"{v:,}: {h['backend']} {1e3 * h['backend_alone']:.1f} ms, "
+                              f"{h['igl'] / h['backend_alone']:.2f}x" for v, h in alone) + "."]
     p = report.get("pipeline")
     if p:
         lines += ["", f"`nefertiti` ({p['vertices']} vertices), per call: "

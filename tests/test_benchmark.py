@@ -39,3 +39,43 @@ def test_benchmark_smoke(tmp_path, nefertiti):
         assert row["same_as_fresh"] < 1e-8 and row["moved"] > 0
     assert (tmp_path / "scaling.png").stat().st_size > 0
     assert "| n | m | method |" in proc.stdout
+
+
+def _vs_libigl():
+    sys.path.insert(0, os.path.join(os.path.dirname(HERE), "benchmarks"))
+    try:
+        import bench_vs_libigl
+    finally:
+        sys.path.pop(0)
+    return bench_vs_libigl
+
+
+def test_backend_alone_solves_the_interior_block(nefertiti):
+    # bench_vs_libigl's bound on the harmonic map's ratio times the backend
+    # on the Dirichlet block itself: what it solves must be that block.
+    import numpy as np
+
+    import nt_toolbox as nt
+    from nt_toolbox import _backends
+
+    V, F = nefertiti
+    B = nt.boundary_loop(F)
+    L = nt.laplacian(nt.cotangent_weights(V, F))
+    run, solver = _vs_libigl().backend_alone(L, B)
+    assert solver == next(s for s in _backends.auto_candidates(len(V) - len(B), True)
+                          if _backends.module(s) is not None)
+    X = run()
+    I = np.setdiff1d(np.arange(len(V)), B)
+    rhs = np.random.default_rng(0).standard_normal((len(I), 3))[:, 1:]
+    assert X.shape == (len(I), 2)
+    assert np.allclose(L.toarray()[np.ix_(I, I)] @ X, rhs, rtol=0, atol=1e-10)
+
+
+def test_vs_libigl_markdown_states_the_bound():
+    report = {"date": "2026-12-25", "machine": "x86_64", "load": 1.0, "solvers": ["cvxopt"],
+              "rows": [{"vertices": 4565, "harmonic": {"igl": 0.009, "nt": 0.010, "diff": 0.0,
+                                                       "backend": "cvxopt",
+                                                       "backend_alone": 0.006}}]}
+    text = _vs_libigl().markdown(report)
+    assert "| 4,565 | 0.009 s | 0.010 s | 0.90x |" in text
+    assert "4,565: cvxopt 6.0 ms, 1.50x" in text
