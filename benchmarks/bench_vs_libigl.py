@@ -201,9 +201,11 @@ def markdown(report):
              if r.get("harmonic", {}).get("backend_alone")]
     if alone:
         lines += ["", "The harmonic map's backend alone (its analysis, factorization and "
-                  "three column solves, on the block split before the clock), and "
-                  "libigl's time over it, the most any call on that backend could reach: "
-                  + "; ".join(f"{v:,}: {h['backend']} {1e3 * h['backend_alone']:.1f} ms, "
+                  "three column solves, on the block split before the clock), the rest of "
+                  "our call (weights, Laplacian, split, checks), and libigl's time over the "
+                  "backend's, the most any call on that backend could reach: "
+                  + "; ".join(f"{v:,}: {h['backend']} {1e3 * h['backend_alone']:.1f} ms + "
+                              f"{1e3 * (h['nt'] - h['backend_alone']):.1f} ms, "
                               f"{h['igl'] / h['backend_alone']:.2f}x" for v, h in alone) + "."]
     p = report.get("pipeline")
     if p:

@@ -78,4 +78,4 @@ def test_vs_libigl_markdown_states_the_bound():
                                                        "backend_alone": 0.006}}]}
     text = _vs_libigl().markdown(report)
     assert "| 4,565 | 0.009 s | 0.010 s | 0.90x |" in text
-    assert "4,565: cvxopt 6.0 ms, 1.50x" in text
+    assert "4,565: cvxopt 6.0 ms + 4.0 ms, 1.50x" in text
