@@ -129,11 +129,20 @@ def _farthest_boundary_pair(V, F):
     return np.array([B[i], B[j]]), d
 
 
-def _require_boundary(F):
+def _require_connected_with_boundary(F):
+    """:func:`_require_connected` and :func:`_require_boundary` from one
+    half-edge table."""
+    loops, _, pieces = _loops_and_euler(F, pieces=True)
+    _require_connected(F, pieces)
+    _require_boundary(F, loops)
+
+
+def _require_boundary(F, loops=None):
     """Check F as boundary_loops does (orientation, manifold edges and
     vertices) and that it has a boundary: pins or an initial map given by
-    the caller skip :func:`boundary_loop`, which checks this otherwise."""
-    if not _loops_and_euler(F)[0]:
+    the caller skip :func:`boundary_loop`, which checks this otherwise.
+    ``loops``: F's boundary loops, when F has been checked already."""
+    if not (_loops_and_euler(F)[0] if loops is None else loops):
         raise ValueError(
             "F is a closed surface (no boundary loop): cut it open before a "
             "free-boundary parameterization, with nt.cut_to_disk, or split it into "
@@ -291,10 +300,12 @@ def _lscm_hessian(V, F):
     return (sp.block_diag([L, L], format="csr") * 0.5 - 2.0 * M).tocsr()
 
 
-def _require_connected(F):
+def _require_connected(F, pieces=None):
     """A piece of the mesh without a pinned vertex would make the system
-    singular: say so, rather than let the factorization fail."""
-    pieces = _pieces(F)
+    singular: say so, rather than let the factorization fail. ``pieces``:
+    their number, when already counted."""
+    if pieces is None:
+        pieces = _pieces(F)
     if pieces > 1:
         raise ValueError(
             f"F has {pieces} connected pieces; a free-boundary map needs a connected "
@@ -471,12 +482,12 @@ def _lscm_arguments(V, F, *, pins=None, pin_uv=None):
     :func:`_lscm`: ``pins``, ``pin_uv`` as arrays, or None where not given."""
     n = len(V)
     _check_referenced(n, F)
-    _require_connected(F)
     if pins is None:
+        _require_connected(F)
         if pin_uv is not None:
             raise ValueError("pin_uv needs pins: pass the vertex ids it positions")
         return {"pins": None, "pin_uv": None}
-    _require_boundary(F)
+    _require_connected_with_boundary(F)
     pins = as_index_array(pins, n, "pins", at_least=2)
     if pin_uv is None:
         if len(pins) != 2:
@@ -884,12 +895,12 @@ def _arap_arguments(V, F, *, init="lscm", iterations=100, tol=1e-6):
     _check_referenced(n, F)
     iterations = check_int(iterations, "iterations", at_least=0)
     tol = check_real(tol, "tol", at_least=0)
-    _require_connected(F)
     if isinstance(init, str):
+        _require_connected(F)
         check_choice(init, "init", ("lscm", "tutte"), alternative="an (n, 2) array")
     else:
         init = as_vertices(init, "init", dim=2, rows=n)
-        _require_boundary(F)
+        _require_connected_with_boundary(F)
     return {"init": init, "iterations": iterations, "tol": tol}
 
 

@@ -331,7 +331,7 @@ def _half_edge_table(F):
     return twin, boundary, n_edges, tail
 
 
-def _loops_and_euler(F):
+def _loops_and_euler(F, *, pieces=False):
     """Boundary loops and Euler characteristic of F, checked as in boundary_loops.
 
     F has been validated by ``as_faces``. The half-edge table
@@ -339,6 +339,10 @@ def _loops_and_euler(F):
     boundary half-edges. Then each vertex walks its fan of corners once,
     corner to next corner across the twin edges: a vertex whose walk misses
     some of its corners has two or more fans (a bowtie).
+
+    ``pieces=True``: also the number of connected pieces of the faces
+    (:func:`_pieces`), from the same twins (:func:`_face_pieces`), as a
+    third value.
     """
     bad = _repeated_vertex_faces(F)
     if bad.size:
@@ -352,6 +356,7 @@ def _loops_and_euler(F):
     H = 3 * m
     n = int(F.max()) + 1
     twin, boundary, n_edges, a = _half_edge_table(F)  # a[h]: the vertex at corner h
+    count = _face_pieces(twin) if pieces else None  # (before the twins are rolled below)
     idx = twin.dtype
     # Corner c's next corner around its vertex: across the half-edge that
     # arrives at c (3 f + k - 1), to the corner its twin leaves; -1 at the
@@ -397,7 +402,28 @@ def _loops_and_euler(F):
     if steps != H:
         _raise_non_manifold_vertex(F)
     loops = _trace_loops(np.column_stack([src, a[_next_in_face(boundary)]]))
+    if pieces:
+        return loops, int(n_used - n_edges + m), count
     return loops, int(n_used - n_edges + m)
+
+
+def _face_pieces(twin):
+    """Number of pieces of faces joined across their edges: face ``f`` and
+    the face of the twin of each of its half-edges (itself on the boundary),
+    three entries per row of a CSR graph that needs no sort.
+
+    Once every vertex has one fan of faces (as :func:`_loops_and_euler`
+    checks), two faces that share a vertex are joined through that fan, so
+    these are the connected pieces of :func:`_pieces`.
+    """
+    m = len(twin) // 3
+    face = np.repeat(np.arange(m, dtype=twin.dtype), 3)
+    nb = np.where(twin >= 0, twin // 3, face)
+    G = sp.csr_matrix((np.ones(3 * m), nb, np.arange(0, 3 * m + 1, 3, dtype=twin.dtype)),
+                      shape=(m, m))
+    # the graph is symmetric (twins come in pairs): its strongly connected
+    # components are its connected ones, found without its transpose
+    return int(connected_components(G, directed=True, connection="strong")[0])
 
 
 def _pieces(F):

@@ -282,6 +282,10 @@ def test_fast_path_agrees_with_a_plain_python_reference(seed):
     loops, chi = T._loops_and_euler(F)
     assert chi == expected[1]
     assert len(loops) == len(expected[0])
+    # the pieces from the twins, as from the vertex graph (no bowtie is left)
+    again, chi_again, pieces = T._loops_and_euler(F, pieces=True)
+    assert chi_again == chi and len(again) == len(loops)
+    assert pieces == T._pieces(F)
     for got, want in zip(loops, expected[0]):
         np.testing.assert_array_equal(got, want)
 
@@ -396,3 +400,14 @@ def test_duplicate_face_is_named_past_two_million_vertices(offset):
     F = np.array([[0, 1, 2], [1, 0, 3], [2, 0, 1]]) + offset
     with pytest.raises(ValueError, match="1 duplicate face: faces 0 and 2"):
         nt.boundary_loops(F)
+
+
+def test_face_pieces_counts_pieces_joined_by_edges():
+    from nt_toolbox import topology as T
+
+    _, F = grid_disk(3)
+    two = np.concatenate([F, F + F.max() + 1])
+    three = np.concatenate([two, tetrahedron(offset=int(two.max()) + 1)])
+    for faces, want in ((F, 1), (two, 2), (three, 3)):
+        assert T._face_pieces(T._half_edge_table(faces)[0]) == want
+        assert T._loops_and_euler(faces, pieces=True)[2] == want == T._pieces(faces)
