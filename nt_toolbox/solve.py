@@ -83,21 +83,33 @@ def _split_lower(L, free, B):
     ``rows >= cols``, in the numbering of the free vertices ``I``), and
     ``L[I][:, B]`` as CSR. Row ``i`` of ``L`` above its diagonal is column
     ``i`` of the lower triangle (``L`` is symmetric); no CSR block of
-    ``L[I][:, I]`` is made."""
-    n = L.shape[0]
-    rows = np.repeat(np.arange(n), np.diff(L.indptr))
-    cols = L.indices
-    in_I = free[rows]
-    to_I = np.cumsum(free) - 1  # a free vertex's index among the free ones
-    free_col = free[cols]
-    lower = in_I & free_col & (cols >= rows)
-    triplets = (L.data[lower], to_I[cols[lower]], to_I[rows[lower]])
-    to_B = np.empty(n, dtype=np.int64)
-    to_B[B] = np.arange(len(B))
-    fixed = in_I & ~free_col
-    indptr = np.zeros(int(to_I[-1]) + 2, dtype=np.int64)
-    np.cumsum(np.bincount(to_I[rows[fixed]], minlength=len(indptr) - 1), out=indptr[1:])
-    L_IB = sp.csr_array((L.data[fixed], to_B[cols[fixed]], indptr), shape=(len(indptr) - 1, len(B)))
+    ``L[I][:, I]`` is made.
+
+    Each entry ``(i, j)`` of ``L`` gets the row number ``r`` (``i`` among
+    the free vertices, or ``k``, their count, for a fixed ``i``) and the
+    column number ``c`` (``j`` among the free vertices, or ``-1 - t`` for
+    ``j = B[t]``): ``c >= r`` holds exactly on the free-free entries on or
+    above the diagonal, ``c < 0 <= r < k`` on those of ``L[I][:, B]``. The
+    numbers are in ``L.indices``' dtype (int32 unless ``L`` is huge), and
+    the kept entries are gathered by position (``take``), cheaper than
+    boolean masks on every array.
+    """
+    k = len(free) - len(B)
+    index = L.indices.dtype
+    row_of = np.cumsum(free, dtype=index)
+    row_of -= 1  # a free vertex's index among the free ones
+    col_of = row_of.copy()
+    col_of[B] = -1 - np.arange(len(B), dtype=index)
+    row_of[B] = k
+    c = np.take(col_of, L.indices)
+    r = np.repeat(row_of, np.diff(L.indptr))
+    upper = np.flatnonzero(c >= r)
+    triplets = (L.data.take(upper), c.take(upper).astype(np.int64), r.take(upper).astype(np.int64))
+    fixed = np.flatnonzero((c < 0) & (r < k))
+    indptr = np.zeros(k + 1, dtype=np.int64)
+    np.cumsum(np.bincount(r.take(fixed), minlength=k), out=indptr[1:])
+    L_IB = sp.csr_array((L.data.take(fixed), -1 - c.take(fixed).astype(np.int64), indptr),
+                        shape=(k, len(B)))
     return triplets, L_IB
 
 

@@ -994,6 +994,13 @@ def test_split_lower_equals_scipy_slicing():
     np.testing.assert_array_equal(L_IB.toarray(), L[I][:, B].toarray())
     x = np.random.default_rng(1).standard_normal((len(I), 1))
     np.testing.assert_allclose(nt_solve._Interior(L, I) @ x, L[I][:, I] @ x, rtol=0, atol=1e-13)
+    # int64 indices (scipy's choice past 2**31 entries): the same split
+    L64 = sp.csr_array((L.data, L.indices.astype(np.int64), L.indptr.astype(np.int64)),
+                       shape=L.shape)
+    (values64, rows64, cols64), L_IB64 = nt_solve._split_lower(L64, free, B)
+    for a, b in ((values64, values), (rows64, rows), (cols64, cols), (L_IB64.indptr, L_IB.indptr),
+                 (L_IB64.indices, L_IB.indices), (L_IB64.data, L_IB.data)):
+        np.testing.assert_array_equal(a, b)
 
 
 def test_factor_lower_equals_the_factor_of_the_whole_matrix():
