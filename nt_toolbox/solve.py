@@ -581,7 +581,11 @@ class HarmonicSolver:
                 Y_I += c
             if not np.all(np.isfinite(Y_I)):
                 raise ValueError("the solve produced non-finite values: L is ill-conditioned")
-            Y[self._interior] = Y_I
+            if Y.shape[1] <= 4:  # NumPy scatters rows of 2 to 4 entries slower
+                for j in range(Y.shape[1]):  # than as many columns (4x for 2)
+                    Y[self._interior, j] = Y_I[:, j]
+            else:
+                Y[self._interior] = Y_I
         return Y
 
 

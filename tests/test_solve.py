@@ -112,6 +112,11 @@ def test_solve_any_number_of_columns(nefertiti):
     Y = S.solve(V[B])  # three columns: a minimal-surface-like smoothing of V
     assert Y.shape == (len(V), 3)
     np.testing.assert_allclose(Y[:, :2], S.solve(V[B, :2]), atol=1e-12)
+    # up to four columns are put in place one by one, more as rows: the same values
+    Z = np.random.default_rng(2).standard_normal((len(B), 6))
+    Y6 = S.solve(Z)
+    np.testing.assert_allclose(Y6[:, :4], S.solve(Z[:, :4]), rtol=0, atol=1e-12)
+    np.testing.assert_array_equal(Y6[B], Z)
 
 
 @pytest.mark.parametrize("solver", nt.SOLVERS)
