@@ -204,13 +204,16 @@ def factor(A, solver, *, spd, order=None, tol=1e-10, maxiter=None):
     return _factor_superlu(A, spd, order, single=order is not None and A.shape[0] >= SINGLE_MIN)
 
 
-def factor_lower(values, rows, cols, n):
+def factor_lower(values, rows, colptr, n):
     """cvxopt's CHOLMOD (``"cvxopt"``, in AMD's order) of the real symmetric
-    (n, n) matrix whose lower triangle, diagonal included, has the triplets
-    ``values`` at ``(rows, cols)``, ``rows >= cols`` (int64): the caller that
-    has the triangle skips the CSR matrix. Returns ``solve`` as
-    :func:`factor` does; raises :class:`NotPositiveDefinite` as it does."""
-    return _CvxoptCholesky.of_lower(values, rows, cols, n)
+    (n, n) matrix whose lower triangle, diagonal included, is given by its
+    compressed columns: column ``j`` has the values
+    ``values[colptr[j]:colptr[j + 1]]`` in the rows
+    ``rows[colptr[j]:colptr[j + 1]]``, ascending, none repeated, all
+    ``>= j`` (int64 indices): the caller that has the triangle skips the CSR
+    matrix. Returns ``solve`` as :func:`factor` does; raises
+    :class:`NotPositiveDefinite` as it does."""
+    return _CvxoptCholesky.of_lower(values, rows, colptr, n)
 
 
 def _real_form(H):
@@ -476,6 +479,117 @@ def _cvxopt_call(options, f, *args, **kwargs):
             current.update(saved)
 
 
+def _cvxopt_sparse_of_triplets(values, rows, colptr, n):
+    """The (n, n) ``cvxopt.spmatrix`` of these compressed columns (see
+    :func:`factor_lower`), through its public constructor from triplets
+    ``(values, rows, columns)``: the plain reference of
+    :func:`_cvxopt_sparse`. The constructor looks for a repeat of each entry
+    in its column, and sorts each column (the columns given have neither to
+    do)."""
+    from cvxopt import matrix, spmatrix
+
+    cols = np.repeat(np.arange(n, dtype=np.int64), np.diff(colptr))
+    # The triplets go in as cvxopt matrices (each one copy, through the
+    # buffer protocol): NumPy arrays passed as they are take spmatrix's
+    # slower generic sequence path.
+    return spmatrix(matrix(values), matrix(rows), matrix(cols), (n, n),
+                    "z" if values.dtype.kind == "c" else "d")
+
+
+class _CCS(ctypes.Structure):
+    """cvxopt.h's ``ccs``, the compressed columns of an ``spmatrix`` (which
+    is ``PyObject_HEAD`` and a pointer to them)."""
+
+    _fields_ = [("values", ctypes.c_void_p), ("colptr", ctypes.c_void_p),
+                ("rowind", ctypes.c_void_p), ("nrows", ctypes.c_ssize_t),
+                ("ncols", ctypes.c_ssize_t), ("id", ctypes.c_int)]
+
+
+_SPMATRIX_NEW = []  # cvxopt's C function SpMatrix_New, or None: see _cvxopt_sparse
+
+
+def _ccs_of(M):
+    """The ``ccs`` of a ``cvxopt.spmatrix`` ``M``: an object of
+    ``PyObject_HEAD`` and a pointer to its ``ccs``, at ``id(M)`` (CPython)."""
+    return _CCS.from_address(ctypes.c_void_p.from_address(id(M) + object.__basicsize__).value)
+
+
+def _filled(new, values, rows, colptr, shape, id_):
+    """A new ``spmatrix`` from ``SpMatrix_New`` (``new``), its arrays
+    ``colptr``, ``rowind`` and ``values`` copied from these (intp, intp, and
+    float64 for ``id_`` 1, complex128 for 2: cvxopt.h's DOUBLE, COMPLEX)."""
+    M = new(shape[0], shape[1], len(rows), id_)
+    ccs = _ccs_of(M)
+    ctypes.memmove(ccs.colptr, colptr.ctypes.data, colptr.nbytes)
+    ctypes.memmove(ccs.rowind, rows.ctypes.data, rows.nbytes)
+    ctypes.memmove(ccs.values, values.ctypes.data, values.nbytes)
+    return M
+
+
+def _spmatrix_new():
+    """cvxopt's ``SpMatrix_New(nrows, ncols, nnz, id)`` from its C API (the
+    capsule ``cvxopt.base._C_API`` of cvxopt.h), once; None when there is
+    no such capsule, or when an ``spmatrix`` does not have cvxopt.h's layout:
+    one made by the public constructor is read first (through pointers to
+    arrays of four entries each, safe to read whichever the pointers are),
+    then one made and filled here must read back as that one."""
+    if not _SPMATRIX_NEW:
+        _SPMATRIX_NEW.append(None)
+        try:
+            from cvxopt import matrix, spmatrix
+
+            capsule = importlib.import_module("cvxopt.base")._C_API
+            pointer = ctypes.PYFUNCTYPE(ctypes.c_void_p, ctypes.py_object, ctypes.c_char_p)(
+                ("PyCapsule_GetPointer", ctypes.pythonapi))(capsule, b"base_API")
+            new = ctypes.PYFUNCTYPE(ctypes.py_object, ctypes.c_ssize_t, ctypes.c_ssize_t,
+                                    ctypes.c_ssize_t, ctypes.c_int)(
+                (ctypes.c_void_p * 8).from_address(pointer)[4])
+        except (AttributeError, ValueError, TypeError, ImportError):  # not this C API
+            return None
+        if spmatrix.__basicsize__ != object.__basicsize__ + ctypes.sizeof(ctypes.c_void_p):
+            return None
+        # a (4, 3) matrix of 4 entries: every array has 4 entries
+        colptr, rows = np.array([0, 2, 3, 4]), np.array([0, 2, 1, 3])
+        values = np.array([4.0, -1, 3, 2])
+        made = spmatrix(matrix(values), matrix(rows), matrix(np.array([0, 0, 1, 2])), (4, 3))
+        ccs = _ccs_of(made)
+        if (ccs.nrows, ccs.ncols, ccs.id) != (4, 3, 1):
+            return None
+        for address, want in ((ccs.colptr, colptr), (ccs.rowind, rows), (ccs.values, values)):
+            got = (ctypes.c_double if want.dtype.kind == "f" else ctypes.c_ssize_t) * 4
+            if not np.array_equal(np.ctypeslib.as_array(got.from_address(address)), want):
+                return None
+        ours = _filled(new, values, rows.astype(np.intp), colptr.astype(np.intp), (4, 3), 1)
+        if ours.size != made.size or ours.typecode != made.typecode or not all(
+                np.array_equal(np.array(a), np.array(b)) for a, b in zip(ours.CCS, made.CCS)):
+            return None
+        _SPMATRIX_NEW[0] = new
+    return _SPMATRIX_NEW[0]
+
+
+def _cvxopt_sparse(values, rows, colptr, n):
+    """The (n, n) ``cvxopt.spmatrix`` of these compressed columns (see
+    :func:`factor_lower`), allocated by cvxopt's C API and the three arrays
+    copied in, as a C extension built on cvxopt.h makes one: the columns are
+    already what cvxopt's constructor would sort and merge them into (see
+    :func:`_cvxopt_sparse_of_triplets`, the reference, which serves where
+    the C API is not found, see :func:`_spmatrix_new`, and for no
+    entries)."""
+    new = _spmatrix_new()
+    nnz = len(rows)
+    if new is None or nnz == 0:
+        return _cvxopt_sparse_of_triplets(values, rows, colptr, n)
+    complex_ = values.dtype.kind == "c"
+    values = np.ascontiguousarray(values, dtype=np.complex128 if complex_ else np.float64)
+    rows = np.ascontiguousarray(rows, dtype=np.intp)
+    colptr = np.ascontiguousarray(colptr, dtype=np.intp)
+    # what cvxopt would read past the ends of its arrays, or out of range
+    if len(values) != nnz or len(colptr) != n + 1 or colptr[0] != 0 or colptr[n] != nnz \
+            or rows.min() < 0 or rows.max() >= n:
+        raise ValueError(f"not the compressed columns of an ({n}, {n}) matrix")
+    return _filled(new, values, rows, colptr, (n, n), 2 if complex_ else 1)
+
+
 class _CvxoptCholesky:
     """A CHOLMOD factorization through ``cvxopt.cholmod``: ``P A P^T = L L^T``.
 
@@ -485,7 +599,7 @@ class _CvxoptCholesky:
     ``P``: the given ``order`` alone (``nmethods = 1``: by default CHOLMOD
     also runs AMD and keeps the order of less fill, which costs more than
     it saves) or AMD's. CHOLMOD reads one triangle: the lower one is passed,
-    as triplets, half the entries to convert. A complex Hermitian ``A`` is
+    in compressed columns (:func:`_cvxopt_sparse`). A complex Hermitian ``A`` is
     factored as it is (typecode ``'z'``, ``P A P^T = L L^H``).
     """
 
@@ -493,34 +607,33 @@ class _CvxoptCholesky:
         n = A.shape[0]
         # A symmetric CSR's upper triangle, (row i, column j >= i), is its
         # lower one with the indices swapped: column i, rows j >= i (and the
-        # values conjugated when Hermitian: a_ji = conj(a_ij)).
-        rows = np.repeat(np.arange(n, dtype=np.int64), np.diff(A.indptr))
-        keep = A.indices >= rows
-        values = A.data[keep]
+        # values conjugated when Hermitian: a_ji = conj(a_ij)), ascending.
+        rows = np.repeat(np.arange(n, dtype=A.indices.dtype), np.diff(A.indptr))
+        keep = np.flatnonzero(A.indices >= rows)
+        values = A.data.take(keep)
         if A.dtype.kind == "c":
             np.conjugate(values, out=values)
-        self._factor_lower(values, A.indices[keep].astype(np.int64), rows[keep], n, order)
+        colptr = np.zeros(n + 1, dtype=np.int64)
+        np.cumsum(np.bincount(rows.take(keep), minlength=n), out=colptr[1:])
+        self._factor_lower(values, A.indices.take(keep).astype(np.int64), colptr, n, order)
 
     @classmethod
-    def of_lower(cls, values, rows, cols, n):
+    def of_lower(cls, values, rows, colptr, n):
         """The factorization of the symmetric real (n, n) matrix whose lower
-        triangle (``rows >= cols``, diagonal included) has these triplets
-        (int64 indices), in AMD's order."""
+        triangle (diagonal included) has these compressed columns (see
+        :func:`factor_lower`), in AMD's order."""
         self = cls.__new__(cls)
-        self._factor_lower(values, rows, cols, n, None)
+        self._factor_lower(values, rows, colptr, n, None)
         return self
 
-    def _factor_lower(self, values, rows, cols, n, order):
+    def _factor_lower(self, values, rows, colptr, n, order):
         cholmod = module("cvxopt")
-        from cvxopt import matrix, spmatrix
+        from cvxopt import matrix
 
         self.n = n
         self.dtype = np.complex128 if values.dtype.kind == "c" else np.float64
         self._solve, self._matrix = cholmod.solve, matrix
-        # The triplets go in as cvxopt matrices (each one copy, through the
-        # buffer protocol): NumPy arrays passed as they are take spmatrix's
-        # slower generic sequence path.
-        M = spmatrix(matrix(values), matrix(rows), matrix(cols), (n, n))
+        M = _cvxopt_sparse(values, rows, colptr, n)
         options, given = {"supernodal": 2}, {}
         if order is not None:
             options["nmethods"] = 1

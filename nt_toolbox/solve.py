@@ -79,11 +79,12 @@ def _split(L, free, B):
 def _split_lower(L, free, B):
     """The Dirichlet split of a symmetric CSR ``L`` with sorted indices as
     cvxopt's CHOLMOD takes it, in one pass over its entries: the lower
-    triangle of ``L[I][:, I]`` as triplets ``(values, rows, cols)`` (int64,
-    ``rows >= cols``, in the numbering of the free vertices ``I``), and
-    ``L[I][:, B]`` as CSR. Row ``i`` of ``L`` above its diagonal is column
-    ``i`` of the lower triangle (``L`` is symmetric); no CSR block of
-    ``L[I][:, I]`` is made.
+    triangle of ``L[I][:, I]`` in compressed columns ``(values, rows,
+    colptr)`` (int64, rows ascending in each column and ``>=`` it, in the
+    numbering of the free vertices ``I``; see
+    :func:`nt_toolbox._backends.factor_lower`), and ``L[I][:, B]`` as CSR.
+    Row ``i`` of ``L`` from its diagonal on is column ``i`` of the lower
+    triangle (``L`` is symmetric); no CSR block of ``L[I][:, I]`` is made.
 
     Each entry ``(i, j)`` of ``L`` gets the row number ``r`` (``i`` among
     the free vertices, or ``k``, their count, for a fixed ``i``) and the
@@ -104,18 +105,20 @@ def _split_lower(L, free, B):
     c = np.take(col_of, L.indices)
     r = np.repeat(row_of, np.diff(L.indptr))
     upper = np.flatnonzero(c >= r)
-    triplets = (L.data.take(upper), c.take(upper).astype(np.int64), r.take(upper).astype(np.int64))
+    colptr = np.zeros(k + 1, dtype=np.int64)
+    np.cumsum(np.bincount(r.take(upper), minlength=k), out=colptr[1:])
+    lower = (L.data.take(upper), c.take(upper).astype(np.int64), colptr)
     fixed = np.flatnonzero((c < 0) & (r < k))
     indptr = np.zeros(k + 1, dtype=np.int64)
     np.cumsum(np.bincount(r.take(fixed), minlength=k), out=indptr[1:])
     L_IB = sp.csr_array((L.data.take(fixed), -1 - c.take(fixed).astype(np.int64), indptr),
                         shape=(k, len(B)))
-    return triplets, L_IB
+    return lower, L_IB
 
 
 class _Interior:
     """``L[I][:, I] @ x`` from ``L`` itself, for the probe of a block that
-    was factored from triplets (:func:`_split_lower`)."""
+    was factored from its lower triangle (:func:`_split_lower`)."""
 
     def __init__(self, L, I):
         self.L, self.I = L, I
@@ -377,7 +380,7 @@ class HarmonicSolver:
         cvxopt's CHOLMOD in AMD's order of a symmetric ``L`` whose free rows
         have positive diagonals (the cotangent Laplacian's, which
         ``solver="auto"`` sends there): the lower triangle of the interior
-        block goes from ``L`` straight to cvxopt's triplets
+        block goes from ``L`` straight to cvxopt's compressed columns
         (:func:`_split_lower`). Returns False, having changed nothing that
         :meth:`_setup` does not set again, in every other case, and when the
         block is not positive definite or the probe finds it
@@ -397,9 +400,9 @@ class HarmonicSolver:
         if not (np.all(L.diagonal()[I] > 0) and _backends.is_symmetric(L)):
             return False
         start = time.perf_counter()
-        (values, rows, cols), L_IB = _split_lower(L, free, B)
+        (values, rows, colptr), L_IB = _split_lower(L, free, B)
         try:
-            solve = _backends.factor_lower(values, rows, cols, k)
+            solve = _backends.factor_lower(values, rows, colptr, k)
         except _backends.NotPositiveDefinite:
             return False
         if not probe_error(_Interior(L, I), solve) <= PROBE_TOL:

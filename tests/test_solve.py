@@ -992,36 +992,68 @@ def test_split_lower_equals_scipy_slicing():
     free = np.ones(len(V), dtype=bool)
     free[B] = False
     I = np.flatnonzero(free)
-    (values, rows, cols), L_IB = nt_solve._split_lower(L, free, B)
-    assert rows.dtype == cols.dtype == np.int64 and np.all(rows >= cols)
-    lower = sp.coo_array((values, (rows, cols)), shape=(len(I), len(I))).toarray()
-    np.testing.assert_array_equal(lower, np.tril(L[I][:, I].toarray()))
+    (values, rows, colptr), L_IB = nt_solve._split_lower(L, free, B)
+    k = len(I)
+    assert rows.dtype == colptr.dtype == np.int64 and len(colptr) == k + 1
+    assert np.all(rows >= np.repeat(np.arange(k), np.diff(colptr)))  # on or below the diagonal
+    lower = sp.csc_array((values, rows, colptr), shape=(k, k))
+    assert lower.has_canonical_format  # rows ascending in each column, none repeated
+    np.testing.assert_array_equal(lower.toarray(), np.tril(L[I][:, I].toarray()))
     np.testing.assert_array_equal(L_IB.toarray(), L[I][:, B].toarray())
     x = np.random.default_rng(1).standard_normal((len(I), 1))
     np.testing.assert_allclose(nt_solve._Interior(L, I) @ x, L[I][:, I] @ x, rtol=0, atol=1e-13)
     # int64 indices (scipy's choice past 2**31 entries): the same split
     L64 = sp.csr_array((L.data, L.indices.astype(np.int64), L.indptr.astype(np.int64)),
                        shape=L.shape)
-    (values64, rows64, cols64), L_IB64 = nt_solve._split_lower(L64, free, B)
-    for a, b in ((values64, values), (rows64, rows), (cols64, cols), (L_IB64.indptr, L_IB.indptr),
+    (values64, rows64, colptr64), L_IB64 = nt_solve._split_lower(L64, free, B)
+    for a, b in ((values64, values), (rows64, rows), (colptr64, colptr), (L_IB64.indptr, L_IB.indptr),
                  (L_IB64.indices, L_IB.indices), (L_IB64.data, L_IB.data)):
         np.testing.assert_array_equal(a, b)
 
 
 def test_factor_lower_equals_the_factor_of_the_whole_matrix():
-    """factor_lower, from the lower triangle's triplets, solves as factor
-    does from the CSR matrix; a negative definite triangle is refused."""
+    """factor_lower, from the lower triangle's compressed columns, solves as
+    factor does from the CSR matrix; a negative definite triangle is refused."""
     require("cvxopt")
     A = _grid_graph(12)
     n = A.shape[0]
-    T = sp.tril(A).tocoo()
-    rows, cols = T.row.astype(np.int64), T.col.astype(np.int64)
+    T = sp.csc_array(sp.tril(A))
+    T.sort_indices()
+    rows, colptr = T.indices.astype(np.int64), T.indptr.astype(np.int64)
     rhs = np.random.default_rng(0).standard_normal((n, 2))
-    x = _backends.factor_lower(T.data, rows, cols, n)(rhs)
+    x = _backends.factor_lower(T.data, rows, colptr, n)(rhs)
     np.testing.assert_allclose(x, _backends.factor(A, "cvxopt", spd=True)(rhs), rtol=0, atol=1e-13)
     np.testing.assert_allclose(A @ x, rhs, rtol=0, atol=1e-12)
     with pytest.raises(_backends.NotPositiveDefinite):
-        _backends.factor_lower(-T.data, rows, cols, n)
+        _backends.factor_lower(-T.data, rows, colptr, n)
+
+
+def test_cvxopt_sparse_through_the_c_api_equals_the_triplet_constructor():
+    """The spmatrix made by cvxopt's C API and filled from compressed columns
+    is the one cvxopt's constructor makes from the triplets (the plain
+    reference), real and complex, with an empty column and a stored zero;
+    columns that do not fit the shape are refused before any copy."""
+    require("cvxopt")
+    assert _backends._spmatrix_new() is not None  # cvxopt's wheels have the C API
+    rng = np.random.default_rng(3)
+    D = np.tril(rng.standard_normal((7, 7)) * (rng.random((7, 7)) < 0.5))
+    D[6, 0] = 1.0  # an entry in the last row
+    D[:, 3] = 0.0  # an empty column
+    C = sp.csc_array(D)
+    C.data[0] = 0.0  # a stored zero stays stored
+    rows, colptr = C.indices.astype(np.int64), C.indptr.astype(np.int64)
+    for values in (C.data, C.data + 1j * rng.standard_normal(C.nnz)):
+        got = _backends._cvxopt_sparse(values, rows, colptr, 7)
+        want = _backends._cvxopt_sparse_of_triplets(values, rows, colptr, 7)
+        assert got.size == want.size == (7, 7) and got.typecode == want.typecode
+        for a, b in zip(got.CCS, want.CCS):
+            np.testing.assert_array_equal(np.array(a), np.array(b))
+    empty = _backends._cvxopt_sparse(np.zeros(0), np.zeros(0, np.int64), np.zeros(5, np.int64), 4)
+    assert empty.size == (4, 4) and len(empty.V) == 0
+    with pytest.raises(ValueError, match="compressed columns"):
+        _backends._cvxopt_sparse(C.data, rows, colptr[:-1], 7)
+    with pytest.raises(ValueError, match="compressed columns"):
+        _backends._cvxopt_sparse(C.data, rows + 1, colptr, 7)  # a row past the last
 
 
 def test_cvxopt_from_the_laplacian_in_one_pass_equals_the_reference(monkeypatch):
