@@ -583,10 +583,17 @@ def _cvxopt_sparse(values, rows, colptr, n):
     values = np.ascontiguousarray(values, dtype=np.complex128 if complex_ else np.float64)
     rows = np.ascontiguousarray(rows, dtype=np.intp)
     colptr = np.ascontiguousarray(colptr, dtype=np.intp)
-    # what cvxopt would read past the ends of its arrays, or out of range
+    # what cvxopt would read past the ends of its arrays, or out of range,
+    # and rows out of order in a column (which cvxopt.h says may crash it)
     if len(values) != nnz or len(colptr) != n + 1 or colptr[0] != 0 or colptr[n] != nnz \
             or rows.min() < 0 or rows.max() >= n:
         raise ValueError(f"not the compressed columns of an ({n}, {n}) matrix")
+    ascending = rows[1:] > rows[:-1]
+    starts = colptr[1:-1]
+    ascending[starts[(starts > 0) & (starts < nnz)] - 1] = True  # a column's first row
+    if not ascending.all():
+        raise ValueError(f"not the compressed columns of an ({n}, {n}) matrix: rows "
+                         "must ascend in each column")
     return _filled(new, values, rows, colptr, (n, n), 2 if complex_ else 1)
 
 

@@ -1054,6 +1054,14 @@ def test_cvxopt_sparse_through_the_c_api_equals_the_triplet_constructor():
         _backends._cvxopt_sparse(C.data, rows, colptr[:-1], 7)
     with pytest.raises(ValueError, match="compressed columns"):
         _backends._cvxopt_sparse(C.data, rows + 1, colptr, 7)  # a row past the last
+    j = int(np.argmax(np.diff(colptr) >= 2))  # a column of two rows or more
+    swapped = rows.copy()
+    swapped[colptr[j]:colptr[j] + 2] = swapped[colptr[j]:colptr[j] + 2][::-1]
+    with pytest.raises(ValueError, match="must ascend"):
+        _backends._cvxopt_sparse(C.data, swapped, colptr, 7)
+    # columns empty at both ends, rows descending from one column to the next
+    got = _backends._cvxopt_sparse(np.r_[1.0, 2, 3], np.r_[2, 3, 1], np.r_[0, 0, 2, 3, 3], 4)
+    np.testing.assert_array_equal(np.array(got.I).ravel(), [2, 3, 1])
 
 
 def test_cvxopt_from_the_laplacian_in_one_pass_equals_the_reference(monkeypatch):
