@@ -275,7 +275,7 @@ def is_symmetric(A, rtol=1e-12):
     zero on one side) go through ``A - A.T``.
     """
     if A.format == "csr" and A.has_canonical_format:
-        T = sp.csr_array(A.T)  # the transpose (new arrays), its indices sorted
+        T = A.tocsc()  # its arrays: the transpose in CSR (new arrays), indices sorted
         if np.array_equal(A.indptr, T.indptr) and np.array_equal(A.indices, T.indices):
             if not A.nnz:
                 return True
