@@ -1064,6 +1064,24 @@ def test_cvxopt_sparse_through_the_c_api_equals_the_triplet_constructor():
     np.testing.assert_array_equal(np.array(got.I).ravel(), [2, 3, 1])
 
 
+def test_cvxopt_without_its_c_api_gives_the_same_map(monkeypatch):
+    """Where cvxopt's C API is not found, the triplet constructor builds the
+    matrix: the same harmonic map, bit for bit."""
+    require("cvxopt")
+    V, F = grid_mesh(12, jitter=0.3)
+    B = nt.boundary_loop(F)
+    L = nt.laplacian(nt.cotangent_weights(V, F))
+    Z = nt.map_to_circle(V, B) + 5.0  # off the origin: the shift of Z is used
+    fast = nt.harmonic_map(L, B, Z, solver="cvxopt")
+    monkeypatch.setattr(_backends, "_SPMATRIX_NEW", [None])
+    built = []
+    reference = _backends._cvxopt_sparse_of_triplets
+    monkeypatch.setattr(_backends, "_cvxopt_sparse_of_triplets",
+                        lambda *args: built.append(1) or reference(*args))
+    np.testing.assert_array_equal(nt.harmonic_map(L, B, Z, solver="cvxopt"), fast)
+    assert built  # the reference made the matrix
+
+
 def test_cvxopt_from_the_laplacian_in_one_pass_equals_the_reference(monkeypatch):
     """With cvxopt first in "auto", a symmetric L goes to CHOLMOD straight
     from its own entries (_factor_of_L): the map is the plain reference's
