@@ -195,7 +195,12 @@ def as_square_sparse(M, name):
         raise ValueError(f"{name} must be square; got shape {M.shape}")
     if np.issubdtype(M.dtype, np.complexfloating):
         raise TypeError(f"{name} must be real; got dtype {M.dtype}")
+    # A CSR input's structure is the copy's: its canonical flag (which SciPy
+    # keeps once known) carries over rather than be found again, entry by entry.
+    canonical = M.format == "csr" and M.has_canonical_format
     M = sp.csr_array(M, dtype=np.float64)
+    if canonical:
+        M.has_canonical_format = True
     if not np.all(np.isfinite(M.data)):
         raise ValueError(f"{name} holds NaN or inf entries")
     if not M.has_canonical_format:

@@ -6,9 +6,10 @@ boundaries of the ranges (open or closed) and the TypeError / ValueError rule.
 
 import numpy as np
 import pytest
+import scipy.sparse as sp
 
-from nt_toolbox._validate import (as_image_shape, as_index_array, as_vertices, check_choice,
-                                  check_int, check_real)
+from nt_toolbox._validate import (as_image_shape, as_index_array, as_square_sparse, as_vertices,
+                                  check_choice, check_int, check_real)
 
 
 def test_check_real_ranges_are_open_or_closed():
@@ -84,3 +85,30 @@ def test_as_image_shape():
     for bad in ((3.0, 4), (0, 4), (3,), (3, 4, 1), 7, (True, 4)):
         with pytest.raises(ValueError, match=r"shape must be \(h, w\), two positive integers"):
             as_image_shape(bad, "shape")
+
+
+def test_as_square_sparse_canonical_csr_of_any_input():
+    """A canonical CSR float64 copy (the arrays may be shared, never changed):
+    repeated entries summed, indices sorted, whatever the input's format."""
+    D = np.array([[2.0, -1, 0], [-1, 2, -1], [0, -1, 2]])
+    for M in (sp.csr_array(D), sp.csr_matrix(D), sp.csc_array(D), sp.coo_array(D),
+              sp.csr_array(D.astype(np.int64))):
+        A = as_square_sparse(M, "L")
+        assert A.format == "csr" and A.dtype == np.float64 and A.has_canonical_format
+        np.testing.assert_array_equal(A.toarray(), D)
+    # each entry of row 0 stored twice over and out of order: summed on a copy
+    U = sp.csr_array((np.r_[-0.5, 1.0, -0.5, 1.0], np.r_[1, 0, 1, 0], np.r_[0, 4, 4, 4]),
+                     shape=(3, 3))
+    before = U.data.copy()
+    A = as_square_sparse(U, "L")
+    assert A.has_canonical_format and A.nnz == 2 and A.toarray()[0].tolist() == [2.0, -1.0, 0.0]
+    np.testing.assert_array_equal(U.data, before)
+    # a flag SciPy knows to be false stays false: the copy is sorted, not trusted
+    S = sp.csr_array((np.r_[-1.0, 2.0], np.r_[1, 0], np.r_[0, 2, 2, 2]), shape=(3, 3))
+    S.has_sorted_indices = False
+    A = as_square_sparse(S, "L")
+    assert A.indices.tolist() == [0, 1] and A.data.tolist() == [2.0, -1.0]
+    with pytest.raises(TypeError, match="L must be a scipy.sparse"):
+        as_square_sparse(D, "L")
+    with pytest.raises(ValueError, match="NaN or inf"):
+        as_square_sparse(sp.csr_array(np.array([[np.inf, 0], [0, 1.0]])), "L")
