@@ -79,31 +79,46 @@ def _split(L, free, B):
 def _split_lower(L, free, B):
     """The Dirichlet split of a symmetric CSR ``L`` with sorted indices as
     cvxopt's CHOLMOD takes it, in one pass over its entries: the lower
-    triangle of ``L[I][:, I]`` as triplets ``(values, rows, cols)`` (int64,
-    ``rows >= cols``, in the numbering of the free vertices ``I``), and
-    ``L[I][:, B]`` as CSR. Row ``i`` of ``L`` above its diagonal is column
-    ``i`` of the lower triangle (``L`` is symmetric); no CSR block of
-    ``L[I][:, I]`` is made."""
-    n = L.shape[0]
-    rows = np.repeat(np.arange(n), np.diff(L.indptr))
-    cols = L.indices
-    in_I = free[rows]
-    to_I = np.cumsum(free) - 1  # a free vertex's index among the free ones
-    free_col = free[cols]
-    lower = in_I & free_col & (cols >= rows)
-    triplets = (L.data[lower], to_I[cols[lower]], to_I[rows[lower]])
-    to_B = np.empty(n, dtype=np.int64)
-    to_B[B] = np.arange(len(B))
-    fixed = in_I & ~free_col
-    indptr = np.zeros(int(to_I[-1]) + 2, dtype=np.int64)
-    np.cumsum(np.bincount(to_I[rows[fixed]], minlength=len(indptr) - 1), out=indptr[1:])
-    L_IB = sp.csr_array((L.data[fixed], to_B[cols[fixed]], indptr), shape=(len(indptr) - 1, len(B)))
-    return triplets, L_IB
+    triangle of ``L[I][:, I]`` in compressed columns ``(values, rows,
+    colptr)`` (int64, rows ascending in each column and ``>=`` it, in the
+    numbering of the free vertices ``I``; see
+    :func:`nt_toolbox._backends.factor_lower`), and ``L[I][:, B]`` as CSR.
+    Row ``i`` of ``L`` from its diagonal on is column ``i`` of the lower
+    triangle (``L`` is symmetric); no CSR block of ``L[I][:, I]`` is made.
+
+    Each entry ``(i, j)`` of ``L`` gets the row number ``r`` (``i`` among
+    the free vertices, or ``k``, their count, for a fixed ``i``) and the
+    column number ``c`` (``j`` among the free vertices, or ``-1 - t`` for
+    ``j = B[t]``): ``c >= r`` holds exactly on the free-free entries on or
+    above the diagonal, ``c < 0 <= r < k`` on those of ``L[I][:, B]``. The
+    numbers are in ``L.indices``' dtype (int32 unless ``L`` is huge), and
+    the kept entries are gathered by position (``take``), cheaper than
+    boolean masks on every array.
+    """
+    k = len(free) - len(B)
+    index = L.indices.dtype
+    row_of = np.cumsum(free, dtype=index)
+    row_of -= 1  # a free vertex's index among the free ones
+    col_of = row_of.copy()
+    col_of[B] = -1 - np.arange(len(B), dtype=index)
+    row_of[B] = k
+    c = np.take(col_of, L.indices)
+    r = np.repeat(row_of, np.diff(L.indptr))
+    upper = np.flatnonzero(c >= r)
+    colptr = np.zeros(k + 1, dtype=np.int64)
+    np.cumsum(np.bincount(r.take(upper), minlength=k), out=colptr[1:])
+    lower = (L.data.take(upper), c.take(upper).astype(np.int64), colptr)
+    fixed = np.flatnonzero((c < 0) & (r < k))
+    indptr = np.zeros(k + 1, dtype=np.int64)
+    np.cumsum(np.bincount(r.take(fixed), minlength=k), out=indptr[1:])
+    L_IB = sp.csr_array((L.data.take(fixed), -1 - c.take(fixed).astype(np.int64), indptr),
+                        shape=(k, len(B)))
+    return lower, L_IB
 
 
 class _Interior:
     """``L[I][:, I] @ x`` from ``L`` itself, for the probe of a block that
-    was factored from triplets (:func:`_split_lower`)."""
+    was factored from its lower triangle (:func:`_split_lower`)."""
 
     def __init__(self, L, I):
         self.L, self.I = L, I
@@ -365,7 +380,7 @@ class HarmonicSolver:
         cvxopt's CHOLMOD in AMD's order of a symmetric ``L`` whose free rows
         have positive diagonals (the cotangent Laplacian's, which
         ``solver="auto"`` sends there): the lower triangle of the interior
-        block goes from ``L`` straight to cvxopt's triplets
+        block goes from ``L`` straight to cvxopt's compressed columns
         (:func:`_split_lower`). Returns False, having changed nothing that
         :meth:`_setup` does not set again, in every other case, and when the
         block is not positive definite or the probe finds it
@@ -385,9 +400,9 @@ class HarmonicSolver:
         if not (np.all(L.diagonal()[I] > 0) and _backends.is_symmetric(L)):
             return False
         start = time.perf_counter()
-        (values, rows, cols), L_IB = _split_lower(L, free, B)
+        (values, rows, colptr), L_IB = _split_lower(L, free, B)
         try:
-            solve = _backends.factor_lower(values, rows, cols, k)
+            solve = _backends.factor_lower(values, rows, colptr, k)
         except _backends.NotPositiveDefinite:
             return False
         if not probe_error(_Interior(L, I), solve) <= PROBE_TOL:
@@ -569,7 +584,11 @@ class HarmonicSolver:
                 Y_I += c
             if not np.all(np.isfinite(Y_I)):
                 raise ValueError("the solve produced non-finite values: L is ill-conditioned")
-            Y[self._interior] = Y_I
+            if Y.shape[1] <= 4:  # NumPy scatters rows of 2 to 4 entries slower
+                for j in range(Y.shape[1]):  # than as many columns (4x for 2)
+                    Y[self._interior, j] = Y_I[:, j]
+            else:
+                Y[self._interior] = Y_I
         return Y
 
 
