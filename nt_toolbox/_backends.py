@@ -532,11 +532,18 @@ def _spmatrix_new():
     no such capsule, or when an ``spmatrix`` does not have cvxopt.h's layout:
     one made by the public constructor is read first (through pointers to
     arrays of four entries each, safe to read whichever the pointers are),
-    then one made and filled here must read back as that one."""
+    then one made and filled here must read back as that one. The table of
+    the C API is cvxopt.h's of the 1.x releases (unchanged since 1.1):
+    another major version takes the public constructor, since a function
+    called at the wrong place in a changed table could not be caught."""
     if not _SPMATRIX_NEW:
         _SPMATRIX_NEW.append(None)
         try:
+            import cvxopt
             from cvxopt import matrix, spmatrix
+
+            if str(cvxopt.__version__).split(".")[0] != "1":
+                return None
 
             capsule = importlib.import_module("cvxopt.base")._C_API
             pointer = ctypes.PYFUNCTYPE(ctypes.c_void_p, ctypes.py_object, ctypes.c_char_p)(

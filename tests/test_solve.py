@@ -1082,6 +1082,19 @@ def test_cvxopt_without_its_c_api_gives_the_same_map(monkeypatch):
     assert built  # the reference made the matrix
 
 
+def test_cvxopt_c_api_only_for_the_releases_of_its_table(monkeypatch):
+    """Another major version of cvxopt may have another C API table: the
+    constructor serves, no function of the table is called."""
+    require("cvxopt")
+    import cvxopt
+
+    monkeypatch.setattr(cvxopt, "__version__", "2.0.0")
+    monkeypatch.setattr(_backends, "_SPMATRIX_NEW", [])
+    assert _backends._spmatrix_new() is None
+    M = _backends._cvxopt_sparse(np.r_[2.0, 1.0], np.r_[0, 1], np.r_[0, 2, 2], 2)
+    np.testing.assert_array_equal(np.array(M.I).ravel(), [0, 1])
+
+
 def test_cvxopt_from_the_laplacian_in_one_pass_equals_the_reference(monkeypatch):
     """With cvxopt first in "auto", a symmetric L goes to CHOLMOD straight
     from its own entries (_factor_of_L): the map is the plain reference's
