@@ -619,7 +619,10 @@ class _CvxoptCholesky:
 
     def __init__(self, A, order=None):
         n = A.shape[0]
-        # A symmetric CSR's upper triangle, (row i, column j >= i), is its
+        if not A.has_canonical_format:  # (a product A^H A has unsorted rows)
+            A = sp.csr_array(A, copy=True)
+            A.sum_duplicates()  # sorts them too
+        # A symmetric canonical CSR's upper triangle, (row i, column j >= i), is its
         # lower one with the indices swapped: column i, rows j >= i (and the
         # values conjugated when Hermitian: a_ji = conj(a_ij)), ascending.
         rows = np.repeat(np.arange(n, dtype=A.indices.dtype), np.diff(A.indptr))

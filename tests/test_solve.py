@@ -1082,6 +1082,31 @@ def test_cvxopt_without_its_c_api_gives_the_same_map(monkeypatch):
     assert built  # the reference made the matrix
 
 
+def test_cvxopt_factors_a_csr_with_unsorted_and_repeated_entries():
+    """A product ``A^H A`` has unsorted rows, an assembly repeated entries:
+    the factorization is the canonical matrix's, real and complex."""
+    require("cvxopt")
+    rng = np.random.default_rng(5)
+    G = sp.random_array((40, 12), density=0.3, random_state=rng) + sp.eye_array(40, 12)
+    for G in (G, G * (1 + 0.5j)):
+        H = sp.csr_array(G.conj().T @ G)
+        H.sum_duplicates()  # canonical: the reference
+        b = rng.standard_normal((12, 2)).astype(H.dtype)
+        want = _backends.factor(H, "cvxopt", spd=True)(b)
+        np.testing.assert_allclose(H @ want, b, rtol=0, atol=1e-10)
+        # each row's entries reversed (unsorted), and each entry split in two halves
+        rows = np.repeat(np.arange(12), np.diff(H.indptr))
+        order = np.lexsort((-H.indices, rows))
+        unsorted = sp.csr_array((H.data[order], H.indices[order], H.indptr), shape=H.shape)
+        assert not unsorted.has_sorted_indices
+        twice = sp.csr_array((np.r_[H.data, H.data] / 2, (np.r_[rows, rows],
+                              np.r_[H.indices, H.indices])), shape=H.shape)
+        twice = sp.csr_array((twice.data, twice.indices, twice.indptr), shape=H.shape)
+        for A in (unsorted, twice):
+            np.testing.assert_allclose(_backends.factor(A, "cvxopt", spd=True)(b), want,
+                                       rtol=0, atol=1e-12)
+
+
 def test_cvxopt_c_api_only_for_the_releases_of_its_table(monkeypatch):
     """Another major version of cvxopt may have another C API table: the
     constructor serves, no function of the table is called."""
