@@ -59,8 +59,13 @@ _INF = float("inf")
 #: and bench_vs_libigl.py (benchmarks/README.md): CHOLMOD through cvxopt
 #: comes first for positive definite blocks below 250,000 unknowns,
 #: ahead of PARDISO and of scikit-sparse's CHOLMOD (linked to the
-#: system's BLAS); from there PARDISO, multithreaded, goes first, as
-#: cvxopt's wheels bundle a single-threaded OpenBLAS. Behind them: small
+#: system's BLAS); from there, given a fill-reducing order, PARDISO,
+#: multithreaded, goes first, as cvxopt's wheels bundle a single-threaded
+#: OpenBLAS. Without an order cvxopt stays first at every size: PARDISO
+#: then orders by METIS, whose serial analysis costs more than its threads
+#: gain on 2 cores (the harmonic map without ``V``, in turns: 1.29 to
+#: 1.54 s against 1.67 to 2.14 s at 288k vertices, 6.9 and 9.4 s against
+#: 9.3 and 11.3 s at 1.15M; benchmarks/README.md). Behind them: small
 #: blocks factor in a fraction of a second and PARDISO's thread start-up
 #: dominates, so CHOLMOD and SuperLU come first; without a given order,
 #: SuperLU's own (COLAMD) falls behind PARDISO's METIS from about 10,000
@@ -73,7 +78,7 @@ AUTO = (
     (True, False, 10_000, ("cvxopt", "cholmod", "superlu", "pardiso")),
     (True, False, 100_000, ("cvxopt", "cholmod", "pardiso", "superlu")),
     (True, False, 250_000, ("cvxopt", "pardiso", "cholmod", "superlu")),
-    (True, False, _INF, ("pardiso", "cvxopt", "cholmod", "amg", "superlu")),
+    (True, False, _INF, ("cvxopt", "pardiso", "cholmod", "amg", "superlu")),
     (True, True, 50_000, ("cvxopt", "cholmod", "superlu", "pardiso")),
     (True, True, 250_000, ("cvxopt", "pardiso", "cholmod", "superlu")),
     (True, True, 1_200_000, ("pardiso", "cvxopt", "cholmod", "superlu")),

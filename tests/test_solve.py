@@ -175,7 +175,7 @@ def test_auto_order():
     assert _without_cvxopt(_backends.auto_candidates(small, True))[0] == "cholmod"
     assert _without_cvxopt(_backends.auto_candidates(large, True))[:2] == ("pardiso", "cholmod")
     assert "amg" not in _backends.auto_candidates(large, True)
-    assert _backends.auto_candidates(huge, True) == ("pardiso", "cvxopt", "cholmod", "amg", "superlu")
+    assert _backends.auto_candidates(huge, True) == ("cvxopt", "pardiso", "cholmod", "amg", "superlu")
     for n in (small, large, huge):
         # LU-type only for general blocks, and SuperLU always reachable
         assert set(_backends.auto_candidates(n, False)) == {"pardiso", "superlu"}
@@ -183,12 +183,14 @@ def test_auto_order():
 
 
 @pytest.mark.parametrize("ordered", [False, True])
-def test_auto_takes_cvxopt_first_below_250k_then_pardiso(ordered):
-    # cvxopt's OpenBLAS is single-threaded: PARDISO goes first on large blocks
+def test_auto_takes_cvxopt_first_below_250k_then_pardiso_given_an_order(ordered):
+    # cvxopt's OpenBLAS is single-threaded: PARDISO goes first on large
+    # blocks given an order; without one, its METIS analysis costs more
     for n in (1, 10_000, 50_000, 249_999):
         assert _backends.auto_candidates(n, True, ordered)[0] == "cvxopt"
     for n in (250_000, 1_200_000, 5_000_000):
-        assert _backends.auto_candidates(n, True, ordered)[:2] == ("pardiso", "cvxopt")
+        first = ("pardiso", "cvxopt") if ordered else ("cvxopt", "pardiso")
+        assert _backends.auto_candidates(n, True, ordered)[:2] == first
 
 
 def test_auto_order_with_geometric_ordering():
