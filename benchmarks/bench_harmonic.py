@@ -8,7 +8,8 @@ resident set size) can be read:
 
 ``libigl``       igl.boundary_loop + igl.map_vertices_to_circle + igl.harmonic(V, F, b, bc, 1)
 ``nt:<solver>``  cotangent_weights, laplacian, boundary_loop, map_to_circle
-                 (arclength spacing, as libigl) and harmonic_map(solver=...)
+                 (arclength spacing, as libigl) and HarmonicSolver(solver=...,
+                 V=V) and its solve (``--no-v``: without ``V``, as the README)
 ``bare:<solver>`` only factor + solve of the interior block with the backend
                  itself (the matrix is built before the clock starts)
 ``tour-dense``   the tour's dense n x n solve (only where it fits: --dense-max)
@@ -85,8 +86,9 @@ def run_libigl(V, F):
     return {"time": clock() - t0}, UV
 
 
-def run_nt(V, F, solver):
-    """The package's pipeline, stage by stage."""
+def run_nt(V, F, solver, positions=True):
+    """The package's pipeline, stage by stage; ``positions=False``: without
+    ``V`` (the README's call: the backend's own order)."""
     st = {}
     t0 = clock()
     W = nt.cotangent_weights(V, F)
@@ -97,7 +99,7 @@ def run_nt(V, F, solver):
     t3 = clock()
     Z = nt.map_to_circle(V, B, spacing="arclength")
     t4 = clock()
-    S = nt.HarmonicSolver(L, B, solver=solver, V=V)
+    S = nt.HarmonicSolver(L, B, solver=solver, V=V if positions else None)
     UV = S.solve(Z)
     t5 = clock()
     st.update(time=t5 - t0, weights=t1 - t0, laplacian=t2 - t1, boundary=t3 - t2,
@@ -235,7 +237,7 @@ def worker(spec):
         res, _ = run_dense(V, F)
     elif method.startswith("nt:"):
         solver = method.split(":")[1]
-        res, (UV, L, B, Z) = run_nt(V, F, solver)
+        res, (UV, L, B, Z) = run_nt(V, F, solver, positions=not spec.get("no_v"))
         out["peak_mb"] = maxrss_mb()
         if spec.get("accuracy"):
             import igl
@@ -480,6 +482,9 @@ def main(argv=None):
                    help="run the bare SuperLU factorizations up to this many vertices (default "
                         "300000; at 1.15M COLAMD takes ~3 min and 4 GB here); 0: no limit")
     p.add_argument("--no-igl", action="store_true", help="skip libigl")
+    p.add_argument("--no-v", action="store_true",
+                   help="the nt: methods without V, as the README calls harmonic_map (the "
+                        "backend's own order instead of the geometric one)")
     p.add_argument("--dense-max", type=int, default=5000,
                    help="run the tour's dense solve up to this many vertices (default 5000)")
     p.add_argument("--accuracy-max-level", type=int, default=3,
@@ -538,7 +543,7 @@ def main(argv=None):
         if a.superlu_max and n > a.superlu_max:
             methods = [m for m in methods if not m.startswith("bare:superlu")]
         for m in methods:
-            spec = {"level": level, "method": m,
+            spec = {"level": level, "method": m, "no_v": a.no_v,
                     "accuracy": (not a.no_igl) and m.startswith("nt:")
                     and level <= a.accuracy_max_level}
             runs = [spawn(spec, a.timeout) for _ in range(a.repeat)]

@@ -79,3 +79,25 @@ def test_vs_libigl_markdown_states_the_bound():
     text = _vs_libigl().markdown(report)
     assert "| 4,565 | 0.009 s | 0.010 s | 0.90x |" in text
     assert "4,565: cvxopt 6.0 ms + 4.0 ms, 1.50x" in text
+
+
+def test_bench_harmonic_runs_the_readme_call_without_v(nefertiti, monkeypatch):
+    # --no-v: the nt: methods as the README calls harmonic_map, the backend's own order
+    import numpy as np
+
+    import nt_toolbox as nt
+
+    sys.path.insert(0, os.path.join(os.path.dirname(HERE), "benchmarks"))
+    try:
+        import bench_harmonic
+    finally:
+        sys.path.pop(0)
+    given = []
+    solver = nt.HarmonicSolver
+    monkeypatch.setattr(bench_harmonic.nt, "HarmonicSolver",
+                        lambda *a, V=None, **kw: given.append(V) or solver(*a, V=V, **kw))
+    V, F = nefertiti
+    _, (UV, *_) = bench_harmonic.run_nt(V, F, "superlu")
+    _, (UV2, *_) = bench_harmonic.run_nt(V, F, "superlu", positions=False)
+    assert given[0] is V and given[1] is None
+    np.testing.assert_allclose(UV2, UV, rtol=0, atol=1e-10)
