@@ -123,7 +123,7 @@ def _farthest_boundary_pair(V, F):
     (an annulus, a mesh with holes), and their distance."""
     loops = _loops_and_euler(F)[0]  # (the checks of _require_boundary, computed once)
     if not loops:
-        _require_boundary(F)  # raises: a closed surface
+        _require_boundary(F, loops)  # raises: a closed surface
     B = np.concatenate(loops)
     i, j, d = _farthest_pair(V[B])
     return np.array([B[i], B[j]]), d
@@ -142,7 +142,9 @@ def _require_boundary(F, loops=None):
     vertices) and that it has a boundary: pins or an initial map given by
     the caller skip :func:`boundary_loop`, which checks this otherwise.
     ``loops``: F's boundary loops, when F has been checked already."""
-    if not (_loops_and_euler(F)[0] if loops is None else loops):
+    if loops is None:
+        loops = _loops_and_euler(F)[0]
+    if not loops:
         raise ValueError(
             "F is a closed surface (no boundary loop): cut it open before a "
             "free-boundary parameterization, with nt.cut_to_disk, or split it into "

@@ -1101,9 +1101,11 @@ def test_cvxopt_factors_a_csr_with_unsorted_and_repeated_entries():
         order = np.lexsort((-H.indices, rows))
         unsorted = sp.csr_array((H.data[order], H.indices[order], H.indptr), shape=H.shape)
         assert not unsorted.has_sorted_indices
-        twice = sp.csr_array((np.r_[H.data, H.data] / 2, (np.r_[rows, rows],
-                              np.r_[H.indices, H.indices])), shape=H.shape)
-        twice = sp.csr_array((twice.data, twice.indices, twice.indptr), shape=H.shape)
+        # (from arrays: a (data, (i, j)) constructor would sum the repeats itself)
+        order = np.argsort(np.r_[rows, rows], kind="stable")
+        twice = sp.csr_array((np.r_[H.data, H.data][order] / 2,
+                              np.r_[H.indices, H.indices][order], 2 * H.indptr), shape=H.shape)
+        assert not twice.has_canonical_format
         for A in (unsorted, twice):
             np.testing.assert_allclose(_backends.factor(A, "cvxopt", spd=True)(b), want,
                                        rtol=0, atol=1e-12)
