@@ -209,16 +209,24 @@ def factor(A, solver, *, spd, order=None, tol=1e-10, maxiter=None):
     return _factor_superlu(A, spd, order, single=order is not None and A.shape[0] >= SINGLE_MIN)
 
 
-def factor_lower(values, rows, colptr, n):
-    """cvxopt's CHOLMOD (``"cvxopt"``, in AMD's order) of the real symmetric
-    (n, n) matrix whose lower triangle, diagonal included, is given by its
+def lower_matrix(values, rows, colptr, n):
+    """cvxopt's copy (a ``cvxopt.spmatrix``) of the real symmetric (n, n)
+    matrix whose lower triangle, diagonal included, is given by its
     compressed columns: column ``j`` has the values
     ``values[colptr[j]:colptr[j + 1]]`` in the rows
     ``rows[colptr[j]:colptr[j + 1]]``, ascending, none repeated, all
-    ``>= j`` (int64 indices): the caller that has the triangle skips the CSR
-    matrix. Returns ``solve`` as :func:`factor` does; raises
+    ``>= j`` (int64 indices), for :func:`factor_lower`. The caller that has
+    the triangle skips the CSR matrix, and can drop its three arrays before
+    the factorization (at 1.15M unknowns they are 83 MB)."""
+    return _cvxopt_sparse(values, rows, colptr, n)
+
+
+def factor_lower(M, order=None):
+    """cvxopt's CHOLMOD (``"cvxopt"``) of the matrix ``M`` of
+    :func:`lower_matrix`, in the fill-reducing ``order`` (a permutation of
+    the unknowns) or AMD's. Returns ``solve`` as :func:`factor` does; raises
     :class:`NotPositiveDefinite` as it does."""
-    return _CvxoptCholesky.of_lower(values, rows, colptr, n)
+    return _CvxoptCholesky.of_matrix(M, order)
 
 
 def _real_form(H):
@@ -609,6 +617,29 @@ def _cvxopt_sparse(values, rows, colptr, n):
     return _filled(new, values, rows, colptr, (n, n), 2 if complex_ else 1)
 
 
+def _lower_of_csr(A):
+    """cvxopt's matrix (:func:`lower_matrix`) of the lower triangle of a
+    symmetric (or Hermitian) CSR ``A``, its temporaries gone on return, before
+    the factorization.
+
+    A symmetric canonical CSR's upper triangle, (row i, column j >= i), is
+    its lower one with the indices swapped: column i, rows j >= i (and the
+    values conjugated when Hermitian: a_ji = conj(a_ij)), ascending.
+    """
+    n = A.shape[0]
+    if not A.has_canonical_format:  # (a product A^H A has unsorted rows)
+        A = sp.csr_array(A, copy=True)
+        A.sum_duplicates()  # sorts them too
+    rows = np.repeat(np.arange(n, dtype=A.indices.dtype), np.diff(A.indptr))
+    keep = np.flatnonzero(A.indices >= rows)
+    values = A.data.take(keep)
+    if A.dtype.kind == "c":
+        np.conjugate(values, out=values)
+    colptr = np.zeros(n + 1, dtype=np.int64)
+    np.cumsum(np.bincount(rows.take(keep), minlength=n), out=colptr[1:])
+    return _cvxopt_sparse(values, A.indices.take(keep).astype(np.int64), colptr, n)
+
+
 class _CvxoptCholesky:
     """A CHOLMOD factorization through ``cvxopt.cholmod``: ``P A P^T = L L^T``.
 
@@ -623,39 +654,24 @@ class _CvxoptCholesky:
     """
 
     def __init__(self, A, order=None):
-        n = A.shape[0]
-        if not A.has_canonical_format:  # (a product A^H A has unsorted rows)
-            A = sp.csr_array(A, copy=True)
-            A.sum_duplicates()  # sorts them too
-        # A symmetric canonical CSR's upper triangle, (row i, column j >= i), is its
-        # lower one with the indices swapped: column i, rows j >= i (and the
-        # values conjugated when Hermitian: a_ji = conj(a_ij)), ascending.
-        rows = np.repeat(np.arange(n, dtype=A.indices.dtype), np.diff(A.indptr))
-        keep = np.flatnonzero(A.indices >= rows)
-        values = A.data.take(keep)
-        if A.dtype.kind == "c":
-            np.conjugate(values, out=values)
-        colptr = np.zeros(n + 1, dtype=np.int64)
-        np.cumsum(np.bincount(rows.take(keep), minlength=n), out=colptr[1:])
-        self._factor_lower(values, A.indices.take(keep).astype(np.int64), colptr, n, order)
+        self._factor_matrix(_lower_of_csr(A), order)
 
     @classmethod
-    def of_lower(cls, values, rows, colptr, n):
-        """The factorization of the symmetric real (n, n) matrix whose lower
-        triangle (diagonal included) has these compressed columns (see
-        :func:`factor_lower`), in AMD's order."""
+    def of_matrix(cls, M, order=None):
+        """The factorization of the lower triangle ``M`` of a symmetric real
+        or Hermitian matrix, a ``cvxopt.spmatrix`` (:func:`lower_matrix`),
+        in ``order`` or AMD's."""
         self = cls.__new__(cls)
-        self._factor_lower(values, rows, colptr, n, None)
+        self._factor_matrix(M, order)
         return self
 
-    def _factor_lower(self, values, rows, colptr, n, order):
+    def _factor_matrix(self, M, order):
         cholmod = module("cvxopt")
         from cvxopt import matrix
 
-        self.n = n
-        self.dtype = np.complex128 if values.dtype.kind == "c" else np.float64
+        self.n = M.size[0]
+        self.dtype = np.complex128 if M.typecode == "z" else np.float64
         self._solve, self._matrix = cholmod.solve, matrix
-        M = _cvxopt_sparse(values, rows, colptr, n)
         options, given = {"supernodal": 2}, {}
         if order is not None:
             options["nmethods"] = 1

@@ -116,6 +116,21 @@ def _split_lower(L, free, B):
     return lower, L_IB
 
 
+def _interior_order(L, V, free):
+    """The geometric nested-dissection order of the free vertices, from
+    ``L``'s own structure (no CSR block of ``L[I][:, I]``): the order of all
+    vertices by :func:`nt_toolbox._ordering.geometric_ordering`, the fixed
+    ones taken out (a separator loses its fixed vertices, which fill
+    nothing), in the numbering of the free ones. None when the positions do
+    not separate the graph (the backend's own order then)."""
+    k = int(np.count_nonzero(free))
+    order = geometric_ordering(L.indptr, L.indices, V, max_separator=8 * int(np.sqrt(k)) + 64)
+    if order is None:
+        return None
+    index = np.cumsum(free) - 1  # a free vertex's index among the free ones
+    return index[order[free[order]]]
+
+
 class _Interior:
     """``L[I][:, I] @ x`` from ``L`` itself, for the probe of a block that
     was factored from its lower triangle (:func:`_split_lower`)."""
@@ -378,37 +393,50 @@ class HarmonicSolver:
 
     def _factor_of_L(self, L, free, B, solver, V, ordering):
         """The split and the factorization in one pass, when they are
-        cvxopt's CHOLMOD in AMD's order of a symmetric ``L`` whose free rows
-        have positive diagonals (the cotangent Laplacian's, which
-        ``solver="auto"`` sends there): the lower triangle of the interior
-        block goes from ``L`` straight to cvxopt's compressed columns
-        (:func:`_split_lower`). Returns False, having changed nothing that
-        :meth:`_setup` does not set again, in every other case, and when the
-        block is not positive definite or the probe finds it
-        ill-conditioned: :meth:`_setup`'s general path then factors (or
-        refuses) it and says why."""
+        cvxopt's CHOLMOD of a symmetric ``L`` whose free rows have positive
+        diagonals (the cotangent Laplacian's, which ``solver="auto"`` sends
+        there): the lower triangle of the interior block goes from ``L``
+        straight to cvxopt's compressed columns (:func:`_split_lower`), and
+        its arrays are dropped before the factorization, so that no CSR
+        block of ``L[I][:, I]`` and no copy of its triangle is held beside
+        the factor (at 1.15M vertices the peak memory is that of the factor
+        and ``L``). The order is AMD's, or the geometric one as in
+        :meth:`_setup` (:func:`_interior_order`). Returns False, having
+        changed nothing that :meth:`_setup` does not set again, in every
+        other case, and when the block is not positive definite or the probe
+        finds it ill-conditioned: :meth:`_setup`'s general path then factors
+        (or refuses) it and says why."""
         I = self._interior
         k = len(I)
+        geometric = ordering == "geometric" or (
+            ordering == "auto" and V is not None and k >= _GEOMETRIC_MIN)
         if solver == "auto":
-            first = next(s for s in _backends.auto_candidates(k, True, False)
+            first = next(s for s in _backends.auto_candidates(k, True, geometric)
                          if _backends.module(s) is not None)
             if first != "cvxopt":
                 return False
         elif solver != "cvxopt":
             return False
-        if ordering == "geometric" or (ordering == "auto" and V is not None and k >= _GEOMETRIC_MIN):
-            return False
         if not (np.all(L.diagonal()[I] > 0) and _backends.is_symmetric(L)):
             return False
         start = time.perf_counter()
-        (values, rows, colptr), L_IB = _split_lower(L, free, B)
+        order, ordering_seconds = None, 0.0
+        if geometric:
+            order = _interior_order(L, V, free)
+            ordering_seconds = time.perf_counter() - start
+        lower, L_IB = _split_lower(L, free, B)
+        M = _backends.lower_matrix(*lower, k)
+        del lower  # cvxopt has its copy: not kept through the factorization
         try:
-            solve = _backends.factor_lower(values, rows, colptr, k)
+            solve = _backends.factor_lower(M, order)
         except _backends.NotPositiveDefinite:
             return False
+        del M
         if not probe_error(_Interior(L, I), solve) <= PROBE_TOL:
             return False
         self._L_IB, self._symmetric, self._solver, self._solve = L_IB, True, "cvxopt", solve
+        if order is not None:
+            self._ordering, self.ordering_seconds = "geometric", ordering_seconds
         # the free rows' sums, as in _setup (L's own: L_II 1 + L_IB 1)
         self._row_sums = (L @ np.ones(L.shape[0]))[I]
         self.factor_seconds = time.perf_counter() - start

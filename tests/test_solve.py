@@ -15,6 +15,7 @@ import scipy.sparse as sp
 import nt_toolbox as nt
 from nt_toolbox import _backends
 from nt_toolbox import solve as nt_solve
+from nt_toolbox._ordering import geometric_ordering
 from conftest import grid_mesh, have_solver, require_solver
 
 
@@ -1014,8 +1015,9 @@ def test_split_lower_equals_scipy_slicing():
 
 
 def test_factor_lower_equals_the_factor_of_the_whole_matrix():
-    """factor_lower, from the lower triangle's compressed columns, solves as
-    factor does from the CSR matrix; a negative definite triangle is refused."""
+    """factor_lower, from cvxopt's copy of the lower triangle's compressed
+    columns (lower_matrix), solves as factor does from the CSR matrix, in
+    AMD's order or a given one; a negative definite triangle is refused."""
     require("cvxopt")
     A = _grid_graph(12)
     n = A.shape[0]
@@ -1023,11 +1025,15 @@ def test_factor_lower_equals_the_factor_of_the_whole_matrix():
     T.sort_indices()
     rows, colptr = T.indices.astype(np.int64), T.indptr.astype(np.int64)
     rhs = np.random.default_rng(0).standard_normal((n, 2))
-    x = _backends.factor_lower(T.data, rows, colptr, n)(rhs)
+    M = _backends.lower_matrix(T.data, rows, colptr, n)
+    x = _backends.factor_lower(M)(rhs)
     np.testing.assert_allclose(x, _backends.factor(A, "cvxopt", spd=True)(rhs), rtol=0, atol=1e-13)
     np.testing.assert_allclose(A @ x, rhs, rtol=0, atol=1e-12)
+    order = np.random.default_rng(1).permutation(n)
+    y = _backends.factor_lower(M, order)(rhs)
+    np.testing.assert_allclose(y, x, rtol=0, atol=1e-12)
     with pytest.raises(_backends.NotPositiveDefinite):
-        _backends.factor_lower(-T.data, rows, colptr, n)
+        _backends.factor_lower(_backends.lower_matrix(-T.data, rows, colptr, n))
 
 
 def test_cvxopt_sparse_through_the_c_api_equals_the_triplet_constructor():
@@ -1126,30 +1132,56 @@ def test_cvxopt_c_api_only_for_the_releases_of_its_table(monkeypatch):
 
 def test_cvxopt_from_the_laplacian_in_one_pass_equals_the_reference(monkeypatch):
     """With cvxopt first in "auto", a symmetric L goes to CHOLMOD straight
-    from its own entries (_factor_of_L): the map is the plain reference's
-    (spsolve) and the general path's (_split, then _backends.factor) to
-    rounding, B in any order; the general path is not taken. An indefinite
-    block, or a geometric order, goes the general way."""
+    from its own entries (_factor_of_L), in AMD's order or, given V, the
+    geometric one: the map is the plain reference's (spsolve) and the
+    general path's (_split, then _backends.factor) to rounding, B in any
+    order; the general path is not taken. An indefinite block goes the
+    general way."""
     require("cvxopt")
     V, F = grid_mesh(15, jitter=0.3)
     L = nt.laplacian(nt.cotangent_weights(V, F))
     B = np.random.default_rng(2).permutation(nt.boundary_loop(F))
     Z = np.random.default_rng(3).standard_normal((len(B), 2)) + 1e3  # far from 0: the shift
     ref = nt_solve._reference_harmonic_map(L, B, Z)
-    general = nt.harmonic_map(L, B, Z, solver="cvxopt", V=V, ordering="geometric")
+    with monkeypatch.context() as m:
+        m.setattr(nt_solve.HarmonicSolver, "_factor_of_L", lambda self, *a: False)
+        S = nt.HarmonicSolver(L, B, solver="cvxopt", V=V, ordering="geometric")
+        assert S.solver == "cvxopt" and S.ordering == "geometric"
+        general = S.solve(Z)
     split = nt_solve._split
     monkeypatch.setattr(nt_solve, "_split", lambda *a: pytest.fail("the general path ran"))
     assert _backends.auto_candidates(len(V) - len(B), True)[0] == "cvxopt"
     for solver in ("auto", "cvxopt"):
-        S = nt.HarmonicSolver(L, B, solver=solver)
-        assert S.solver == "cvxopt" and S.symmetric and S.ordering == "solver"
-        Y = S.solve(Z)
-        np.testing.assert_array_equal(Y[B], Z)
-        for other in (ref, general):
-            np.testing.assert_allclose(Y, other, rtol=0, atol=1e-12 * np.abs(Z).max())
+        for given, ordering in (({}, "solver"), ({"V": V, "ordering": "geometric"}, "geometric")):
+            S = nt.HarmonicSolver(L, B, solver=solver, **given)
+            assert S.solver == "cvxopt" and S.symmetric and S.ordering == ordering
+            assert (S.ordering_seconds > 0) == (ordering == "geometric")
+            Y = S.solve(Z)
+            np.testing.assert_array_equal(Y[B], Z)
+            for other in (ref, general):
+                np.testing.assert_allclose(Y, other, rtol=0, atol=1e-12 * np.abs(Z).max())
     monkeypatch.setattr(nt_solve, "_split", split)
     Lp = sp.csr_array(np.array([[1.0, -1, 0, 0], [-1, 1, 2, 0], [0, 2, 1, -1], [0, 0, -1, 1]]))
     assert nt.HarmonicSolver(Lp, [0, 3]).solver != "cvxopt"  # indefinite: an LU
+
+
+def test_interior_order_is_the_whole_order_without_the_fixed_vertices():
+    """_interior_order: the geometric order of all vertices from L's own
+    structure, the fixed ones taken out, numbered among the free ones (a
+    permutation of them); None where the positions do not separate the
+    graph."""
+    V, F = grid_mesh(20, jitter=0.3)
+    L = sp.csr_array(nt.laplacian(nt.cotangent_weights(V, F)))
+    B = nt.boundary_loop(F)
+    free = np.ones(len(V), dtype=bool)
+    free[B] = False
+    I = np.flatnonzero(free)
+    order = nt_solve._interior_order(L, V, free)
+    np.testing.assert_array_equal(np.sort(order), np.arange(len(I)))
+    whole = geometric_ordering(L.indptr, L.indices, V)
+    np.testing.assert_array_equal(I[order], [v for v in whole if free[v]])
+    flat = np.zeros_like(V)  # all at one point: no plane separates them
+    assert nt_solve._interior_order(L, flat, free) is None
 
 
 @pytest.mark.parametrize("mmd_max", [0, 10**9])
