@@ -57,15 +57,17 @@ _INF = float("inf")
 #: a fill-reducing order is given, and the number of unknowns (the first row
 #: whose bound is above it). Measured with benchmarks/bench_harmonic.py
 #: and bench_vs_libigl.py (benchmarks/README.md): CHOLMOD through cvxopt
-#: comes first for positive definite blocks below 250,000 unknowns,
-#: ahead of PARDISO and of scikit-sparse's CHOLMOD (linked to the
-#: system's BLAS); from there, given a fill-reducing order, PARDISO,
-#: multithreaded, goes first, as cvxopt's wheels bundle a single-threaded
-#: OpenBLAS. Without an order cvxopt stays first at every size: PARDISO
-#: then orders by METIS, whose serial analysis costs more than its threads
-#: gain on 2 cores (the harmonic map without ``V``, in turns: 1.29 to
-#: 1.54 s against 1.67 to 2.14 s at 288k vertices, 6.9 and 9.4 s against
-#: 9.3 and 11.3 s at 1.15M; benchmarks/README.md). Behind them: small
+#: comes first for positive definite blocks, ahead of PARDISO and of
+#: scikit-sparse's CHOLMOD (linked to the system's BLAS), though cvxopt's
+#: wheels bundle a single-threaded OpenBLAS. Without an order PARDISO
+#: orders by METIS, whose serial analysis costs more than its threads gain
+#: on 2 cores (the harmonic map without ``V``, in turns: 1.29 to 1.54 s
+#: against 1.67 to 2.14 s at 288k vertices, 6.9 and 9.4 s against 9.3 and
+#: 11.3 s at 1.15M). Given the geometric order, cvxopt is ahead up to 1.2M
+#: unknowns (the harmonic map given ``V``, in turns: 0.81 to 0.88 s against
+#: 1.02 to 1.09 s at 288k; at 1.15M 4.93 and 5.39 s against 5.84 and 4.89 s,
+#: and 1.65 GB of peak memory against 1.73 GB; LSCM at 288k 2.35 s for
+#: both), and PARDISO's threads take over above. Behind them: small
 #: blocks factor in a fraction of a second and PARDISO's thread start-up
 #: dominates, so CHOLMOD and SuperLU come first; without a given order,
 #: SuperLU's own (COLAMD) falls behind PARDISO's METIS from about 10,000
@@ -80,8 +82,7 @@ AUTO = (
     (True, False, 250_000, ("cvxopt", "pardiso", "cholmod", "superlu")),
     (True, False, _INF, ("cvxopt", "pardiso", "cholmod", "amg", "superlu")),
     (True, True, 50_000, ("cvxopt", "cholmod", "superlu", "pardiso")),
-    (True, True, 250_000, ("cvxopt", "pardiso", "cholmod", "superlu")),
-    (True, True, 1_200_000, ("pardiso", "cvxopt", "cholmod", "superlu")),
+    (True, True, 1_200_000, ("cvxopt", "pardiso", "cholmod", "superlu")),
     (True, True, _INF, ("pardiso", "cvxopt", "cholmod", "amg", "superlu")),
 )
 #: From this many unknowns, SuperLU with a given order factors in float32

@@ -433,7 +433,7 @@ def lscm(V, F, *, pins=None, pin_uv=None):
     Cholesky of ``n - k`` unknowns, in the geometric nested-dissection
     order from 8,000 unknowns (below, the backend's own: AMD for CHOLMOD),
     by the harmonic map's backends (CHOLMOD through cvxopt when
-    installed, PARDISO first from 250,000 unknowns, else SuperLU). The
+    installed, PARDISO first from 1,200,000 unknowns, else SuperLU). The
     normal equations square the condition number of ``A_f``, so their
     solution is refined (up to twelve steps while the corrections shrink,
     until one is below 1e-10 of the map, each one more solve; one on

@@ -227,9 +227,9 @@ class HarmonicSolver:
         Sparse backend (see ``nt_toolbox._backends``; ``'cvxopt'`` is
         CHOLMOD as bundled in cvxopt's wheels). ``'auto'`` (default) takes
         the first installed of the table ``_backends.AUTO``. For a
-        symmetric positive definite block: cvxopt's CHOLMOD below 250,000
-        free vertices, and above them without ``V``; PARDISO then cvxopt
-        above them with the geometric order (from ``V``); without cvxopt,
+        symmetric positive definite block: cvxopt's CHOLMOD, except from
+        1,200,000 free vertices with the geometric order (from ``V``),
+        where PARDISO comes first, then cvxopt; without cvxopt,
         CHOLMOD (scikit-sparse), SuperLU, PARDISO below 10,000
         free vertices (50,000 with the geometric order); CHOLMOD, PARDISO,
         SuperLU below 100,000 without that order; PARDISO, CHOLMOD, SuperLU above

@@ -184,12 +184,12 @@ def test_auto_order():
 
 
 @pytest.mark.parametrize("ordered", [False, True])
-def test_auto_takes_cvxopt_first_below_250k_then_pardiso_given_an_order(ordered):
-    # cvxopt's OpenBLAS is single-threaded: PARDISO goes first on large
-    # blocks given an order; without one, its METIS analysis costs more
-    for n in (1, 10_000, 50_000, 249_999):
+def test_auto_takes_cvxopt_first_then_pardiso_from_1_2m_given_an_order(ordered):
+    # cvxopt's OpenBLAS is single-threaded: PARDISO goes first on the
+    # largest blocks given an order; without one, its METIS analysis costs more
+    for n in (1, 10_000, 50_000, 250_000, 1_199_999):
         assert _backends.auto_candidates(n, True, ordered)[0] == "cvxopt"
-    for n in (250_000, 1_200_000, 5_000_000):
+    for n in (1_200_000, 5_000_000):
         first = ("pardiso", "cvxopt") if ordered else ("cvxopt", "pardiso")
         assert _backends.auto_candidates(n, True, ordered)[:2] == first
 
