@@ -1182,6 +1182,12 @@ def test_interior_order_is_the_whole_order_without_the_fixed_vertices():
     np.testing.assert_array_equal(I[order], [v for v in whole if free[v]])
     flat = np.zeros_like(V)  # all at one point: no plane separates them
     assert nt_solve._interior_order(L, flat, free) is None
+    if have_solver("cvxopt"):  # then the one-pass factorization keeps AMD's order
+        S = nt.HarmonicSolver(L, B, solver="cvxopt", V=flat, ordering="geometric")
+        assert S.solver == "cvxopt" and S.ordering == "solver"
+        Z = nt.map_to_circle(V, B)
+        np.testing.assert_allclose(S.solve(Z), nt_solve._reference_harmonic_map(L, B, Z),
+                                   rtol=0, atol=1e-12)
 
 
 @pytest.mark.parametrize("mmd_max", [0, 10**9])
