@@ -1165,6 +1165,40 @@ def test_cvxopt_from_the_laplacian_in_one_pass_equals_the_reference(monkeypatch)
     assert nt.HarmonicSolver(Lp, [0, 3]).solver != "cvxopt"  # indefinite: an LU
 
 
+def test_one_pass_drops_the_triangle_before_the_factorization(monkeypatch):
+    """The one-pass path hands the lower triangle to cvxopt and lets its own
+    arrays go before CHOLMOD factors (the peak memory at 1.15M vertices is
+    then the factor's and L's): when factor_lower runs, no array that
+    _split_lower made for the triangle is alive, with or without V."""
+    import gc
+    import weakref
+
+    require("cvxopt")
+    V, F = grid_mesh(15, jitter=0.3)
+    L = nt.laplacian(nt.cotangent_weights(V, F))
+    B = nt.boundary_loop(F)
+    split, factor_lower = nt_solve._split_lower, _backends.factor_lower
+    made, alive = [], []
+
+    def recording_split(*args):
+        lower, L_IB = split(*args)
+        made.extend(weakref.ref(a) for a in lower)
+        return lower, L_IB
+
+    def checking_factor(M, order=None):
+        gc.collect()
+        alive.append([r() is not None for r in made])
+        return factor_lower(M, order)
+
+    monkeypatch.setattr(nt_solve, "_split_lower", recording_split)
+    monkeypatch.setattr(_backends, "factor_lower", checking_factor)
+    for given in ({}, {"V": V, "ordering": "geometric"}):
+        made.clear()
+        S = nt.HarmonicSolver(L, B, solver="cvxopt", **given)
+        assert S.ordering == ("geometric" if given else "solver")
+    assert alive == [[False] * 3] * 2
+
+
 def test_interior_order_is_the_whole_order_without_the_fixed_vertices():
     """_interior_order: the geometric order of all vertices from L's own
     structure, the fixed ones taken out, numbered among the free ones (a
