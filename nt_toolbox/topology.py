@@ -316,11 +316,15 @@ def _half_edge_table(F):
     if np.any(cont[1:-1] & cont[2:]):
         _raise_not_oriented_manifold(F)  # a duplicate face or a non-manifold edge
     n_edges = int(np.count_nonzero(first[:H]))
-    # boolean masks rather than index arrays: no (3m / 2,) int64 temporaries
-    boundary = h[first[:H] & first[1:]]
-    pair = first[: H - 1] & cont[1:H]  # p and p + 1: one edge (never p = 3m - 1)
+    boundary = h[first[:H] & first[1:]]  # (a mask: few of them, a fast one)
+    # p and p + 1: one edge (never p = 3m - 1). Taken at their positions:
+    # a mask true at about every other entry, as this one, runs 6x slower
+    # than one pass for the positions and two takes (its branches mispredict).
+    pair = np.flatnonzero(first[: H - 1] & cont[1:H])
     del cont, first
-    h1, h2 = h[: H - 1][pair], h[1:][pair]
+    h1 = h.take(pair)
+    pair += 1
+    h2 = h.take(pair)
     del h, pair
     tail = F.reshape(-1).astype(np.int32 if n < 2**31 else np.int64)
     if np.any(tail[h1] == tail[h2]):
