@@ -2,7 +2,7 @@
 
 import numpy as np
 import scipy.sparse as sp
-from scipy.sparse.csgraph import connected_components
+from scipy.sparse.csgraph import breadth_first_order, connected_components
 
 from ._validate import as_faces
 
@@ -421,12 +421,18 @@ def _face_pieces(twin):
     these are the connected pieces of :func:`_pieces`.
     """
     m = len(twin) // 3
-    face = np.repeat(np.arange(m, dtype=twin.dtype), 3)
-    nb = np.where(twin >= 0, twin // 3, face)
+    nb = twin // 3
+    at_boundary = np.flatnonzero(twin < 0)
+    nb[at_boundary] = at_boundary // 3
     G = sp.csr_matrix((np.ones(3 * m), nb, np.arange(0, 3 * m + 1, 3, dtype=twin.dtype)),
                       shape=(m, m))
-    # the graph is symmetric (twins come in pairs): its strongly connected
-    # components are its connected ones, found without its transpose
+    # One piece, the callers' case, when a breadth-first search from face 0
+    # reaches every face (a third of the time of the count). Otherwise the
+    # count: the graph is symmetric (twins come in pairs), so its strongly
+    # connected components are its connected ones, found without its
+    # transpose.
+    if m and len(breadth_first_order(G, 0, return_predecessors=False)) == m:
+        return 1
     return int(connected_components(G, directed=True, connection="strong")[0])
 
 
