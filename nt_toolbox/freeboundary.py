@@ -241,14 +241,19 @@ def _lscm_system(w, F, n, pins, z_pins):
     index = np.full(n, -1, dtype=np.int64)  # the unknown of each free vertex
     index[free] = np.arange(len(free))
     col = index[F]
+    # Row f has 3 - p_f entries, p_f its pinned corners, so indptr[f] =
+    # 3 f - sum_{g < f} p_g: the p_g counted at the faces at a pin only (few),
+    # found column by column (reductions along rows of three run slower).
+    touched = np.flatnonzero(np.minimum(np.minimum(col[:, 0], col[:, 1]), col[:, 2]) < 0)
+    pinned = np.zeros(len(F) + 1, dtype=np.int64)
+    pinned[touched + 1] = np.count_nonzero(col[touched] < 0, axis=1)
+    indptr = np.arange(0, 3 * len(F) + 1, 3, dtype=np.int64)
+    indptr -= np.cumsum(pinned, out=pinned)
     keep = col >= 0
-    indptr = np.zeros(len(F) + 1, dtype=np.int64)
-    np.cumsum(np.count_nonzero(keep, axis=1), out=indptr[1:])
     A = sp.csr_array((w[keep], col[keep], indptr), shape=(len(F), len(free)))
     z = np.zeros(n, dtype=complex)  # the pins' positions, 0 at the free vertices
     z[pins] = z_pins
     b = np.zeros(len(F), dtype=complex)
-    touched = np.flatnonzero(~keep.all(axis=1))  # the faces at a pin
     b[touched] = -np.sum(w[touched] * z[F[touched]], axis=1)
     return A, b, free
 

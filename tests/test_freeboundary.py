@@ -665,15 +665,18 @@ def test_complex_hermitian_is_the_lscm_hessian():
         H.sort_indices()
         Q = _lscm_hessian(V, F).toarray()
         assert np.abs(_real_form(H).toarray() - Q).max() <= 1e-12 * np.abs(Q).max()
-        # with pins: the free columns, and the pinned ones moved to b
-        pins = np.array([3, 40])
-        z_pins = np.array([0.5 - 1j, 2 + 0.25j])
-        Af, bf, freef = _lscm_system(w, F, n, pins, z_pins)
-        z = np.zeros(n, dtype=complex)
-        z[pins] = z_pins
-        np.testing.assert_array_equal(freef, np.setdiff1d(np.arange(n), pins))
-        np.testing.assert_allclose(Af.toarray(), A.toarray()[:, freef], rtol=0, atol=0)
-        np.testing.assert_allclose(bf, -(A @ z), rtol=0, atol=1e-15 * np.abs(A.data).max())
+        # with pins: the free columns, and the pinned ones moved to b; also
+        # with faces of one, two and three pinned corners (rows of 2, 1, 0)
+        rng = np.random.default_rng(3)
+        for pins in (np.array([3, 40]), np.unique(np.r_[F[0], F[1, :2], F[9, :1]])):
+            z_pins = rng.standard_normal(len(pins)) + 1j * rng.standard_normal(len(pins))
+            Af, bf, freef = _lscm_system(w, F, n, pins, z_pins)
+            z = np.zeros(n, dtype=complex)
+            z[pins] = z_pins
+            np.testing.assert_array_equal(freef, np.setdiff1d(np.arange(n), pins))
+            np.testing.assert_array_equal(np.diff(Af.indptr), (~np.isin(F, pins)).sum(axis=1))
+            np.testing.assert_allclose(Af.toarray(), A.toarray()[:, freef], rtol=0, atol=0)
+            np.testing.assert_allclose(bf, -(A @ z), rtol=0, atol=1e-15 * np.abs(A.data).max())
 
 
 @pytest.mark.parametrize("geometric", [False, True])
