@@ -131,20 +131,21 @@ def _farthest_boundary_pair(V, F):
 
 def _require_connected_with_boundary(F):
     """:func:`_require_connected` and :func:`_require_boundary` from one
-    half-edge table."""
-    loops, _, pieces = _loops_and_euler(F, pieces=True)
+    half-edge table (the boundary half-edges, not chained into loops)."""
+    boundary, _, pieces = _loops_and_euler(F, pieces=True, trace=False)
     _require_connected(F, pieces)
-    _require_boundary(F, loops)
+    _require_boundary(F, boundary)
 
 
 def _require_boundary(F, loops=None):
     """Check F as boundary_loops does (orientation, manifold edges and
     vertices) and that it has a boundary: pins or an initial map given by
     the caller skip :func:`boundary_loop`, which checks this otherwise.
-    ``loops``: F's boundary loops, when F has been checked already."""
+    ``loops``: F's boundary loops (or its boundary half-edges), when F has
+    been checked already."""
     if loops is None:
         loops = _loops_and_euler(F)[0]
-    if not loops:
+    if not len(loops):
         raise ValueError(
             "F is a closed surface (no boundary loop): cut it open before a "
             "free-boundary parameterization, with nt.cut_to_disk, or split it into "

@@ -335,7 +335,7 @@ def _half_edge_table(F):
     return twin, boundary, n_edges, tail
 
 
-def _loops_and_euler(F, *, pieces=False):
+def _loops_and_euler(F, *, pieces=False, trace=True):
     """Boundary loops and Euler characteristic of F, checked as in boundary_loops.
 
     F has been validated by ``as_faces``. The half-edge table
@@ -346,7 +346,10 @@ def _loops_and_euler(F, *, pieces=False):
 
     ``pieces=True``: also the number of connected pieces of the faces
     (:func:`_pieces`), from the same twins (:func:`_face_pieces`), as a
-    third value.
+    third value. ``trace=False``: the boundary half-edges (empty for a
+    closed surface) in place of the loops, for a caller that needs to know
+    only whether there is a boundary: the checks are the same, the
+    half-edges are not chained into loops.
     """
     bad = _repeated_vertex_faces(F)
     if bad.size:
@@ -405,7 +408,10 @@ def _loops_and_euler(F, *, pieces=False):
         cur = nxt[cur]
     if steps != H:
         _raise_non_manifold_vertex(F)
-    loops = _trace_loops(np.column_stack([src, a[_next_in_face(boundary)]]))
+    if trace:
+        loops = _trace_loops(np.column_stack([src, a[_next_in_face(boundary)]]))
+    else:
+        loops = boundary
     if pieces:
         return loops, int(n_used - n_edges + m), count
     return loops, int(n_used - n_edges + m)

@@ -286,6 +286,12 @@ def test_fast_path_agrees_with_a_plain_python_reference(seed):
     again, chi_again, pieces = T._loops_and_euler(F, pieces=True)
     assert chi_again == chi and len(again) == len(loops)
     assert pieces == T._pieces(F)
+    # unchained (trace=False): the boundary half-edges, one leaving each
+    # vertex of the loops, each a half-edge k -> k+1 of a face
+    half, chi_half, pieces_half = T._loops_and_euler(F, pieces=True, trace=False)
+    assert chi_half == chi and pieces_half == pieces
+    want = np.sort(np.concatenate(loops)) if loops else np.zeros(0, dtype=np.int64)
+    np.testing.assert_array_equal(np.sort(F.reshape(-1)[half]), want)
     for got, want in zip(loops, expected[0]):
         np.testing.assert_array_equal(got, want)
 
