@@ -2,7 +2,7 @@
 
 import numpy as np
 import scipy.sparse as sp
-from scipy.sparse.csgraph import connected_components
+from scipy.sparse.csgraph import breadth_first_order, connected_components
 
 from ._validate import as_faces
 
@@ -316,11 +316,15 @@ def _half_edge_table(F):
     if np.any(cont[1:-1] & cont[2:]):
         _raise_not_oriented_manifold(F)  # a duplicate face or a non-manifold edge
     n_edges = int(np.count_nonzero(first[:H]))
-    # boolean masks rather than index arrays: no (3m / 2,) int64 temporaries
-    boundary = h[first[:H] & first[1:]]
-    pair = first[: H - 1] & cont[1:H]  # p and p + 1: one edge (never p = 3m - 1)
+    boundary = h[first[:H] & first[1:]]  # (a mask: few of them, a fast one)
+    # p and p + 1: one edge (never p = 3m - 1). Taken at their positions:
+    # a mask true at about every other entry, as this one, runs 6x slower
+    # than one pass for the positions and two takes (its branches mispredict).
+    pair = np.flatnonzero(first[: H - 1] & cont[1:H])
     del cont, first
-    h1, h2 = h[: H - 1][pair], h[1:][pair]
+    h1 = h.take(pair)
+    pair += 1
+    h2 = h.take(pair)
     del h, pair
     tail = F.reshape(-1).astype(np.int32 if n < 2**31 else np.int64)
     if np.any(tail[h1] == tail[h2]):
@@ -331,7 +335,7 @@ def _half_edge_table(F):
     return twin, boundary, n_edges, tail
 
 
-def _loops_and_euler(F, *, pieces=False):
+def _loops_and_euler(F, *, pieces=False, trace=True):
     """Boundary loops and Euler characteristic of F, checked as in boundary_loops.
 
     F has been validated by ``as_faces``. The half-edge table
@@ -342,7 +346,10 @@ def _loops_and_euler(F, *, pieces=False):
 
     ``pieces=True``: also the number of connected pieces of the faces
     (:func:`_pieces`), from the same twins (:func:`_face_pieces`), as a
-    third value.
+    third value. ``trace=False``: the boundary half-edges (empty for a
+    closed surface) in place of the loops, for a caller that needs to know
+    only whether there is a boundary: the checks are the same, the
+    half-edges are not chained into loops.
     """
     bad = _repeated_vertex_faces(F)
     if bad.size:
@@ -401,7 +408,10 @@ def _loops_and_euler(F, *, pieces=False):
         cur = nxt[cur]
     if steps != H:
         _raise_non_manifold_vertex(F)
-    loops = _trace_loops(np.column_stack([src, a[_next_in_face(boundary)]]))
+    if trace:
+        loops = _trace_loops(np.column_stack([src, a[_next_in_face(boundary)]]))
+    else:
+        loops = boundary
     if pieces:
         return loops, int(n_used - n_edges + m), count
     return loops, int(n_used - n_edges + m)
@@ -417,12 +427,18 @@ def _face_pieces(twin):
     these are the connected pieces of :func:`_pieces`.
     """
     m = len(twin) // 3
-    face = np.repeat(np.arange(m, dtype=twin.dtype), 3)
-    nb = np.where(twin >= 0, twin // 3, face)
+    nb = twin // 3
+    at_boundary = np.flatnonzero(twin < 0)
+    nb[at_boundary] = at_boundary // 3
     G = sp.csr_matrix((np.ones(3 * m), nb, np.arange(0, 3 * m + 1, 3, dtype=twin.dtype)),
                       shape=(m, m))
-    # the graph is symmetric (twins come in pairs): its strongly connected
-    # components are its connected ones, found without its transpose
+    # One piece, the callers' case, when a breadth-first search from face 0
+    # reaches every face (a third of the time of the count). Otherwise the
+    # count: the graph is symmetric (twins come in pairs), so its strongly
+    # connected components are its connected ones, found without its
+    # transpose.
+    if m and len(breadth_first_order(G, 0, return_predecessors=False)) == m:
+        return 1
     return int(connected_components(G, directed=True, connection="strong")[0])
 
 
