@@ -19,6 +19,7 @@ and ``A^-1 b`` grows like 1 / eps: the condition bound tells the two apart
 (slivers bound it at 3e11, singular blocks at 4e13 or more).
 """
 
+import functools
 import warnings
 
 import numpy as np
@@ -37,14 +38,33 @@ class IllConditionedWarning(UserWarning):
     than the solver's rounding (see :class:`HarmonicSolver`, Notes)."""
 
 
+# Below this many unknowns the random vectors are kept (a few per size, at
+# most 2 MB each): drawing 18k normals costs as much as the rest of the
+# probe, and a Laplacian of the same mesh is probed again and again.
+_KEEP_MAX = 1 << 17
+
+
+def _draw(n, seed, complex_):
+    """The seeded (n, 1) normal vector of :func:`_random`, drawn."""
+    rng = np.random.default_rng(seed)
+    x = rng.standard_normal((n, 1))
+    if complex_:
+        x = x + 1j * rng.standard_normal((n, 1))
+    return x
+
+
+_kept = functools.lru_cache(maxsize=8)(_draw)
+
+
 def _random(A, seed):
     """A seeded random (n, 1) vector, complex (both parts random) when ``A``
-    is: a complex solve is probed in its real and imaginary parts."""
-    rng = np.random.default_rng(seed)
-    x = rng.standard_normal((A.shape[0], 1))
-    if A.dtype.kind == "c":
-        x = x + 1j * rng.standard_normal((A.shape[0], 1))
-    return x
+    is: a complex solve is probed in its real and imaginary parts. A fresh
+    array each call, the same values for the same size and seed (the drawn
+    ones copied, below ``_KEEP_MAX`` unknowns)."""
+    n, complex_ = A.shape[0], A.dtype.kind == "c"
+    if n >= _KEEP_MAX:
+        return _draw(n, seed, complex_)
+    return _kept(n, seed, complex_).copy()
 
 
 def probe_error(A, solve):
