@@ -152,7 +152,8 @@ def _cotangent_weights(V, F, *, clamp=None):
     j = Ft[[2, 0, 1, 1, 2, 0]].reshape(-1)
     c = np.concatenate([cot.reshape(-1), cot.reshape(-1)])
     W = _edge_matrix(i, j, c, n)
-    W.eliminate_zeros()  # an edge whose two opposite angles sum to pi
+    if not W.data.all():  # an edge whose two opposite angles sum to pi (a test, far
+        W.eliminate_zeros()  # cheaper than the compaction when there is none)
     return W
 
 
