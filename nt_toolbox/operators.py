@@ -193,18 +193,16 @@ def _laplacian(W):
 
     ``L = D - W`` with ``d_i = sum_j W[i, j]`` over the off-diagonal
     entries. What this optimizes: ``D`` is written as a CSR matrix, and the
-    row sums taken by one ``reduceat`` over the rows that have entries (the
-    sums of ``W.sum(axis=1)``), instead of ``diags(d)`` converted inside the
-    difference.
+    row sums are one product ``W 1`` (each row summed in its order, a
+    third of the time of ``W.sum(axis=1)``'s ``reduceat``, which sums rows
+    of eight or more entries pairwise: the two can differ in the last bit),
+    instead of ``diags(d)`` converted inside the difference.
     """
     n = W.shape[0]
     diagonal = W.diagonal()
     if np.any(diagonal):  # (the weights of this package have none)
         W = W - _diagonal_matrix(diagonal)
-    d = np.zeros(n)
-    rows = np.flatnonzero(np.diff(W.indptr))
-    if len(rows):
-        d[rows] = np.add.reduceat(W.data, W.indptr[rows])
+    d = W @ np.ones(n)
     # The difference of two canonical CSR matrices is canonical and stores
     # no zero (rows without weights get no diagonal entry).
     L = _diagonal_matrix(d) - W

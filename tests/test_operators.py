@@ -315,3 +315,30 @@ def test_the_fast_kernel_and_double_areas_agree_on_degenerate_faces():
         _, degenerate = corner_cotangents(s * V, F)
         assert 0 < mask.sum() < m
         np.testing.assert_array_equal(degenerate, mask)
+
+
+def test_laplacian_equals_diagonal_of_row_sums_minus_weights():
+    """laplacian(W) against its plain reference diags(W.sum(axis=1)) - W
+    (the diagonal of W taken out first): the same pattern, the same entries
+    to the rounding of the row sums (summed in another order), exactly off
+    the diagonal; for cotangent weights, non-symmetric ones with an empty
+    row, and weights with a diagonal."""
+    V, F = bumpy(9)
+    W = nt.cotangent_weights(V, F)
+    rng = np.random.default_rng(0)
+    N = sp.random_array((30, 30), density=0.2, rng=rng, format="csr")
+    N = sp.csr_array(N - sp.diags_array(N.diagonal()))
+    N = sp.csr_array(N.multiply(np.arange(30)[:, None] != 7))  # row 7 empty
+    Wd = sp.csr_array(W + sp.diags_array(rng.uniform(1, 2, W.shape[0])))
+    for weights in (W, N, Wd):
+        off = sp.csr_array(weights - sp.diags_array(weights.diagonal()))
+        off.eliminate_zeros()
+        R = sp.csr_array(sp.diags_array(np.asarray(off.sum(axis=1)).ravel()) - off)
+        R.sort_indices()
+        R.eliminate_zeros()
+        L = nt.laplacian(weights)
+        np.testing.assert_array_equal(L.indptr, R.indptr)
+        np.testing.assert_array_equal(L.indices, R.indices)
+        on = np.repeat(np.arange(L.shape[0]), np.diff(L.indptr)) == L.indices
+        np.testing.assert_array_equal(L.data[~on], R.data[~on])
+        np.testing.assert_allclose(L.data[on], R.data[on], rtol=1e-15, atol=0)
