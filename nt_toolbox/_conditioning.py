@@ -38,9 +38,9 @@ class IllConditionedWarning(UserWarning):
     than the solver's rounding (see :class:`HarmonicSolver`, Notes)."""
 
 
-# Below this many unknowns the random vectors are kept (a few per size, at
-# most 2 MB each): drawing 18k normals costs as much as the rest of the
-# probe, and a Laplacian of the same mesh is probed again and again.
+# Below this many unknowns the random vectors are kept (a few sizes, at
+# most 2 MB each) and copied: 0.015 ms for 18k values where drawing them
+# takes 0.3 ms, and the matrices of one mesh are probed again and again.
 _KEEP_MAX = 1 << 17
 
 
