@@ -13,10 +13,13 @@ definite for the Cholesky-type backends, as LSCM's ``A_f^H A_f``; see
     SuiteSparse CHOLMOD through ``scikit-sparse``: supernodal Cholesky,
     symmetric positive definite blocks only.
 ``"cvxopt"``
-    The same CHOLMOD as bundled in CVXOPT's wheels (``cvxopt.cholmod``, no
-    system libraries; CVXOPT is GPL-3, hence optional): supernodal Cholesky
-    in AMD's order (CVXOPT's CHOLMOD has no METIS) on one thread (its
-    OpenBLAS has none), symmetric positive definite blocks only.
+    The same CHOLMOD as bundled in CVXOPT's wheels (no system libraries;
+    CVXOPT is GPL-3, hence optional): supernodal Cholesky in AMD's order
+    (CVXOPT's CHOLMOD has no METIS) on one thread (its OpenBLAS has none),
+    symmetric positive definite blocks only. Its functions are called
+    directly (:mod:`._cholmod`: our arrays read in place, all columns of a
+    solve in one call, the GIL released), once the library passes that
+    module's checks; else through ``cvxopt.cholmod`` (:class:`_CvxoptCholesky`).
 ``"amg"``
     Conjugate gradients preconditioned by smoothed-aggregation algebraic
     multigrid (``pyamg``) to a relative residual ``tol``; symmetric positive
@@ -36,11 +39,15 @@ import ctypes
 import importlib
 import os
 import threading
+import typing
 import weakref
 
 import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
+
+from . import _cholmod
+from ._cholmod import NotPositiveDefinite
 
 __all__ = ["SOLVERS", "AUTO", "available_solvers", "auto_candidates", "factor",
            "is_symmetric", "NotPositiveDefinite"]
@@ -137,10 +144,6 @@ def available_solvers():
     return tuple(s for s in SOLVERS if module(s) is not None)
 
 
-class NotPositiveDefinite(Exception):
-    """A Cholesky-type backend met a non-positive pivot."""
-
-
 class Singular(Exception):
     """The backend found the matrix exactly singular (its message says how)."""
 
@@ -200,7 +203,7 @@ def factor(A, solver, *, spd, order=None, tol=1e-10, maxiter=None):
     if solver == "cholmod":
         return _factor_cholmod(A, order)
     if solver == "cvxopt":
-        return _CvxoptCholesky(A, order)
+        return _factor_cvxopt(A, order)
     if solver == "pardiso":
         try:
             return _factor_pardiso(A, spd, order).solve
@@ -211,15 +214,28 @@ def factor(A, solver, *, spd, order=None, tol=1e-10, maxiter=None):
 
 
 def lower_matrix(values, rows, colptr, n):
-    """cvxopt's copy (a ``cvxopt.spmatrix``) of the real symmetric (n, n)
-    matrix whose lower triangle, diagonal included, is given by its
-    compressed columns: column ``j`` has the values
+    """The real symmetric (or complex Hermitian) (n, n) matrix whose lower
+    triangle, diagonal included, is given by its compressed columns, as
+    :func:`factor_lower` takes it: column ``j`` has the values
     ``values[colptr[j]:colptr[j + 1]]`` in the rows
     ``rows[colptr[j]:colptr[j + 1]]``, ascending, none repeated, all
-    ``>= j`` (int64 indices), for :func:`factor_lower`. The caller that has
-    the triangle skips the CSR matrix, and can drop its three arrays before
+    ``>= j`` (int64 indices). The caller that has the triangle skips the
+    CSR matrix. Where CHOLMOD is called directly (:mod:`._cholmod`), the
+    arrays themselves (checked), which CHOLMOD reads in place; else cvxopt's
+    copy (a ``cvxopt.spmatrix``), and the caller can drop its arrays before
     the factorization (at 1.15M unknowns they are 83 MB)."""
-    return _cvxopt_sparse(values, rows, colptr, n)
+    if _cholmod.library() is None:
+        return _cvxopt_sparse(values, rows, colptr, n)
+    return _LowerColumns(*_checked_columns(values, rows, colptr, n), n)
+
+
+class _LowerColumns(typing.NamedTuple):
+    """The checked compressed columns of :func:`lower_matrix`."""
+
+    values: np.ndarray
+    rows: np.ndarray
+    colptr: np.ndarray
+    n: int
 
 
 def factor_lower(M, order=None):
@@ -227,7 +243,19 @@ def factor_lower(M, order=None):
     :func:`lower_matrix`, in the fill-reducing ``order`` (a permutation of
     the unknowns) or AMD's. Returns ``solve`` as :func:`factor` does; raises
     :class:`NotPositiveDefinite` as it does."""
+    if isinstance(M, _LowerColumns):
+        return _cholmod.Cholesky(*M, order)
     return _CvxoptCholesky.of_matrix(M, order)
+
+
+def _factor_cvxopt(A, order=None):
+    """CHOLMOD as cvxopt bundles it, of a symmetric (Hermitian) CSR ``A``:
+    called directly (:class:`._cholmod.Cholesky`) where its library passes
+    :func:`._cholmod.library`'s checks, else through ``cvxopt.cholmod``
+    (:class:`_CvxoptCholesky`, the reference)."""
+    if _cholmod.library() is None:
+        return _CvxoptCholesky(A, order)
+    return _cholmod.Cholesky(*_lower_arrays(A), A.shape[0], order)
 
 
 def _real_form(H):
@@ -588,26 +616,18 @@ def _spmatrix_new():
     return _SPMATRIX_NEW[0]
 
 
-def _cvxopt_sparse(values, rows, colptr, n):
-    """The (n, n) ``cvxopt.spmatrix`` of these compressed columns (see
-    :func:`factor_lower`), allocated by cvxopt's C API and the three arrays
-    copied in, as a C extension built on cvxopt.h makes one: the columns are
-    already what cvxopt's constructor would sort and merge them into (see
-    :func:`_cvxopt_sparse_of_triplets`, the reference, which serves where
-    the C API is not found, see :func:`_spmatrix_new`, and for no
-    entries)."""
-    new = _spmatrix_new()
+def _checked_columns(values, rows, colptr, n):
+    """``(values, rows, colptr)`` as contiguous float64 (or complex128),
+    int64 and int64 arrays, after the checks of what CHOLMOD (or cvxopt)
+    would read past the ends of the arrays or out of range, and of rows out
+    of order in a column (which cvxopt.h says may crash it)."""
     nnz = len(rows)
-    if new is None or nnz == 0:
-        return _cvxopt_sparse_of_triplets(values, rows, colptr, n)
     complex_ = values.dtype.kind == "c"
     values = np.ascontiguousarray(values, dtype=np.complex128 if complex_ else np.float64)
-    rows = np.ascontiguousarray(rows, dtype=np.intp)
-    colptr = np.ascontiguousarray(colptr, dtype=np.intp)
-    # what cvxopt would read past the ends of its arrays, or out of range,
-    # and rows out of order in a column (which cvxopt.h says may crash it)
+    rows = np.ascontiguousarray(rows, dtype=np.int64)
+    colptr = np.ascontiguousarray(colptr, dtype=np.int64)
     if len(values) != nnz or len(colptr) != n + 1 or colptr[0] != 0 or colptr[n] != nnz \
-            or rows.min() < 0 or rows.max() >= n:
+            or nnz and (rows.min() < 0 or rows.max() >= n):
         raise ValueError(f"not the compressed columns of an ({n}, {n}) matrix")
     ascending = rows[1:] > rows[:-1]
     starts = colptr[1:-1]
@@ -615,13 +635,30 @@ def _cvxopt_sparse(values, rows, colptr, n):
     if not ascending.all():
         raise ValueError(f"not the compressed columns of an ({n}, {n}) matrix: rows "
                          "must ascend in each column")
-    return _filled(new, values, rows, colptr, (n, n), 2 if complex_ else 1)
+    return values, rows, colptr
 
 
-def _lower_of_csr(A):
-    """cvxopt's matrix (:func:`lower_matrix`) of the lower triangle of a
-    symmetric (or Hermitian) CSR ``A``, its temporaries gone on return, before
-    the factorization.
+def _cvxopt_sparse(values, rows, colptr, n):
+    """The (n, n) ``cvxopt.spmatrix`` of these compressed columns (see
+    :func:`lower_matrix`), allocated by cvxopt's C API and the three arrays
+    copied in, as a C extension built on cvxopt.h makes one: the columns are
+    already what cvxopt's constructor would sort and merge them into (see
+    :func:`_cvxopt_sparse_of_triplets`, the reference, which serves where
+    the C API is not found, see :func:`_spmatrix_new`, and for no
+    entries)."""
+    new = _spmatrix_new()
+    if new is None or len(rows) == 0:
+        return _cvxopt_sparse_of_triplets(values, rows, colptr, n)
+    values, rows, colptr = _checked_columns(values, rows, colptr, n)
+    return _filled(new, values, rows.astype(np.intp, copy=False),
+                   colptr.astype(np.intp, copy=False), (n, n),
+                   2 if values.dtype.kind == "c" else 1)
+
+
+def _lower_arrays(A):
+    """The compressed columns ``(values, rows, colptr)`` of the lower
+    triangle of a symmetric (or Hermitian) CSR ``A`` (see
+    :func:`lower_matrix`).
 
     A symmetric canonical CSR's upper triangle, (row i, column j >= i), is
     its lower one with the indices swapped: column i, rows j >= i (and the
@@ -638,11 +675,19 @@ def _lower_of_csr(A):
         np.conjugate(values, out=values)
     colptr = np.zeros(n + 1, dtype=np.int64)
     np.cumsum(np.bincount(rows.take(keep), minlength=n), out=colptr[1:])
-    return _cvxopt_sparse(values, A.indices.take(keep).astype(np.int64), colptr, n)
+    return values, A.indices.take(keep).astype(np.int64), colptr
+
+
+def _lower_of_csr(A):
+    """cvxopt's matrix of the lower triangle of a symmetric (or Hermitian)
+    CSR ``A``, its temporaries gone on return, before the factorization."""
+    return _cvxopt_sparse(*_lower_arrays(A), A.shape[0])
 
 
 class _CvxoptCholesky:
-    """A CHOLMOD factorization through ``cvxopt.cholmod``: ``P A P^T = L L^T``.
+    """A CHOLMOD factorization through ``cvxopt.cholmod``: ``P A P^T = L L^T``
+    (the reference of :class:`._cholmod.Cholesky`, and the path where that
+    one's checks fail).
 
     Supernodal LL^T (``options['supernodal'] = 2``), which stops at a
     non-positive pivot (ArithmeticError): the simplicial LDL^T that CHOLMOD

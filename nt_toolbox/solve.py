@@ -396,11 +396,10 @@ class HarmonicSolver:
         cvxopt's CHOLMOD of a symmetric ``L`` whose free rows have positive
         diagonals (the cotangent Laplacian's, which ``solver="auto"`` sends
         there): the lower triangle of the interior block goes from ``L``
-        straight to cvxopt's compressed columns (:func:`_split_lower`), and
-        its arrays are dropped before the factorization, so that no CSR
-        block of ``L[I][:, I]`` and no copy of its triangle is held beside
-        the factor (at 1.15M vertices the peak memory is that of the factor
-        and ``L``). The order is AMD's, or the geometric one as in
+        straight to CHOLMOD's compressed columns (:func:`_split_lower`), one
+        copy of it only during the factorization and none after, and no CSR
+        block of ``L[I][:, I]`` (at 1.15M vertices the peak memory is that
+        of the factor and ``L``). The order is AMD's, or the geometric one as in
         :meth:`_setup` (:func:`_interior_order`). Returns False, having
         changed nothing that :meth:`_setup` does not set again, in every
         other case, and when the block is not positive definite or the probe
@@ -425,8 +424,11 @@ class HarmonicSolver:
             order = _interior_order(L, V, free)
             ordering_seconds = time.perf_counter() - start
         lower, L_IB = _split_lower(L, free, B)
+        # CHOLMOD called directly reads these arrays in place (M holds them
+        # until the factor is made); cvxopt's module copies them into M, and
+        # they go before the factorization.
         M = _backends.lower_matrix(*lower, k)
-        del lower  # cvxopt has its copy: not kept through the factorization
+        del lower
         try:
             solve = _backends.factor_lower(M, order)
         except _backends.NotPositiveDefinite:

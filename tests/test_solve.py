@@ -13,7 +13,7 @@ import pytest
 import scipy.sparse as sp
 
 import nt_toolbox as nt
-from nt_toolbox import _backends
+from nt_toolbox import _backends, _cholmod
 from nt_toolbox import solve as nt_solve
 from nt_toolbox._ordering import geometric_ordering
 from conftest import grid_mesh, have_solver, require_solver
@@ -484,9 +484,12 @@ def test_cvxopt_factorization_matches_superlu_and_spsolve(nefertiti):
 
 
 def _factor_entries(solve):
-    """Entries of the Cholesky factor L of a cvxopt factorization."""
+    """Entries of the Cholesky factor L of a cvxopt factorization (CHOLMOD
+    called directly, or through cvxopt.cholmod)."""
     from cvxopt import cholmod
 
+    if isinstance(solve, _cholmod.Cholesky):
+        return solve.entries
     return _backends._cvxopt_call({}, cholmod.getfactor, solve._factor).V.size[0]
 
 
@@ -1080,6 +1083,7 @@ def test_cvxopt_without_its_c_api_gives_the_same_map(monkeypatch):
     B = nt.boundary_loop(F)
     L = nt.laplacian(nt.cotangent_weights(V, F))
     Z = nt.map_to_circle(V, B) + 5.0  # off the origin: the shift of Z is used
+    monkeypatch.setattr(_cholmod, "library", lambda: None)  # through cvxopt.cholmod
     fast = nt.harmonic_map(L, B, Z, solver="cvxopt")
     monkeypatch.setattr(_backends, "_SPMATRIX_NEW", [None])
     built = []
@@ -1165,11 +1169,13 @@ def test_cvxopt_from_the_laplacian_in_one_pass_equals_the_reference(monkeypatch)
     assert nt.HarmonicSolver(Lp, [0, 3]).solver != "cvxopt"  # indefinite: an LU
 
 
-def test_one_pass_drops_the_triangle_before_the_factorization(monkeypatch):
-    """The one-pass path hands the lower triangle to cvxopt and lets its own
-    arrays go before CHOLMOD factors (the peak memory at 1.15M vertices is
-    then the factor's and L's): when factor_lower runs, no array that
-    _split_lower made for the triangle is alive, with or without V."""
+def test_one_pass_keeps_one_copy_of_the_triangle_and_none_after(monkeypatch):
+    """The one-pass path holds one copy of the lower triangle while CHOLMOD
+    factors, and none after (the peak memory at 1.15M vertices is then the
+    factor's and L's), with or without V: CHOLMOD called directly reads
+    _split_lower's arrays in place, and they go once the factor is made;
+    through cvxopt.cholmod, which copies them, they go before the
+    factorization."""
     import gc
     import weakref
 
@@ -1178,7 +1184,7 @@ def test_one_pass_drops_the_triangle_before_the_factorization(monkeypatch):
     L = nt.laplacian(nt.cotangent_weights(V, F))
     B = nt.boundary_loop(F)
     split, factor_lower = nt_solve._split_lower, _backends.factor_lower
-    made, alive = [], []
+    made, during, after = [], [], []
 
     def recording_split(*args):
         lower, L_IB = split(*args)
@@ -1187,16 +1193,23 @@ def test_one_pass_drops_the_triangle_before_the_factorization(monkeypatch):
 
     def checking_factor(M, order=None):
         gc.collect()
-        alive.append([r() is not None for r in made])
+        during.append([r() is not None for r in made])
         return factor_lower(M, order)
 
     monkeypatch.setattr(nt_solve, "_split_lower", recording_split)
     monkeypatch.setattr(_backends, "factor_lower", checking_factor)
-    for given in ({}, {"V": V, "ordering": "geometric"}):
-        made.clear()
-        S = nt.HarmonicSolver(L, B, solver="cvxopt", **given)
-        assert S.ordering == ("geometric" if given else "solver")
-    assert alive == [[False] * 3] * 2
+    for direct in (True, False):
+        if not direct:
+            monkeypatch.setattr(_cholmod, "library", lambda: None)
+        for given in ({}, {"V": V, "ordering": "geometric"}):
+            made.clear()
+            S = nt.HarmonicSolver(L, B, solver="cvxopt", **given)
+            assert S.ordering == ("geometric" if given else "solver")
+            assert isinstance(S._solve, _cholmod.Cholesky) == direct
+            gc.collect()
+            after.append([r() is not None for r in made])
+    assert during == [[True] * 3] * 2 + [[False] * 3] * 2
+    assert after == [[False] * 3] * 4
 
 
 def test_interior_order_is_the_whole_order_without_the_fixed_vertices():
