@@ -277,7 +277,8 @@ class Cholesky:
         return _FactorHead.from_address(self._factor).xsize
 
     def __call__(self, rhs):
-        """``A^-1 rhs`` for an (n, k) array, all columns in one call."""
+        """``A^-1 rhs`` for an (n, k) array, all columns in one call (the
+        result in column-major order, as CHOLMOD writes it)."""
         rhs = np.asarray(rhs, dtype=self.dtype)
         if rhs.ndim != 2 or rhs.shape[0] != self.n:
             raise ValueError(f"rhs must have shape ({self.n}, k); got {rhs.shape}")
@@ -293,10 +294,10 @@ class Cholesky:
             if not X:
                 raise MemoryError(f"CHOLMOD's solve of {k} columns failed")
             try:
-                size = n * k * (2 if self.dtype == np.complex128 else 1)
-                flat = np.ctypeslib.as_array(ctypes.cast(X.contents.x,
-                                                         ctypes.POINTER(ctypes.c_double)), (size,))
-                out = flat.view(self.dtype).reshape(k, n).T.copy()
+                # column j of X is row j of out (a copy; np.ctypeslib.as_array
+                # on the pointer costs 0.1 ms a call)
+                out = np.empty((k, n), dtype=self.dtype)
+                ctypes.memmove(out.ctypes.data, X.contents.x, out.nbytes)
             finally:
                 lib.free_dense(ctypes.byref(X), self._common)
-        return out
+        return out.T

@@ -101,3 +101,23 @@ def test_bench_harmonic_runs_the_readme_call_without_v(nefertiti, monkeypatch):
     _, (UV2, *_) = bench_harmonic.run_nt(V, F, "superlu", positions=False)
     assert given[0] is V and given[1] is None
     np.testing.assert_allclose(UV2, UV, rtol=0, atol=1e-10)
+
+
+def test_bench_cholmod_direct_compares_the_two_paths():
+    # its baseline must really be cvxopt.cholmod, its other run the direct
+    # calls, and the library put back after either
+    pytest.importorskip("cvxopt")
+    from nt_toolbox import _backends, _cholmod
+
+    sys.path.insert(0, os.path.join(os.path.dirname(HERE), "benchmarks"))
+    try:
+        import bench_cholmod_direct as bench
+    finally:
+        sys.path.pop(0)
+    import scipy.sparse as sp
+
+    A = sp.csr_array(sp.diags_array([2.0] * 5) - sp.eye_array(5, k=1) - sp.eye_array(5, k=-1))
+    kinds = [bench.through(direct, lambda: type(_backends.factor(A, "cvxopt", spd=True)))()
+             for direct in (False, True)]
+    assert kinds == [_backends._CvxoptCholesky, _cholmod.Cholesky]
+    assert _cholmod.library is bench.LIBRARY and _cholmod.library() is not None

@@ -77,7 +77,7 @@ def test_direct_calls_solve_as_cvxopts_module():
         for order in (None, rng.permutation(n)):
             got = _factor(M, order)(rhs)
             want = _backends._CvxoptCholesky(M, order)(rhs)
-            assert got.dtype == M.dtype and got.shape == (n, 3) and got.flags.c_contiguous
+            assert got.dtype == M.dtype and got.shape == (n, 3)
             np.testing.assert_allclose(got, want, rtol=0, atol=1e-12 * np.abs(want).max())
             np.testing.assert_allclose(M @ got, rhs, rtol=0, atol=1e-11)
             one = np.column_stack([_factor(M, order)(rhs[:, [j]]) for j in range(3)])
