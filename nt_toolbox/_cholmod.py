@@ -14,12 +14,14 @@ What this needs from the library, and checks before any use
 - the functions ``cholmod_l_*`` (64-bit indices, as cvxopt's 64-bit builds
   call them), found through the extension module's own handle;
 - the layout of the start of ``cholmod_common`` (the parameters up to
-  ``postorder``; that of CHOLMOD 2 to 5), checked against CHOLMOD's
-  documented defaults, read back after ``cholmod_l_start``;
-- the small structs ``cholmod_sparse``, ``cholmod_dense`` and the first two
-  fields of ``cholmod_factor`` (unchanged since CHOLMOD 1), checked by a
-  factorization and a solve of small real and complex systems against
-  NumPy's dense solve, and by a refused indefinite matrix.
+  ``postorder``, as CHOLMOD 3's ``cholmod_core.h`` declares them), checked
+  against CHOLMOD's documented defaults, read back after
+  ``cholmod_l_start``;
+- the structs ``cholmod_sparse``, ``cholmod_dense`` and the first fields of
+  ``cholmod_factor`` (as CHOLMOD 3 declares them), checked by factorizations
+  and solves of small real and complex systems against NumPy's dense solve
+  (the factor of a dense block read back as one supernode of n x n values),
+  and by a refused indefinite matrix.
 
 Where any of this fails, :func:`library` returns None and the backend keeps
 ``cvxopt.cholmod``.
@@ -40,7 +42,7 @@ _LONG = 2  # itype: SuiteSparse_long (int64) indices
 _REAL, _COMPLEX = 1, 2  # xtype (complex: interleaved, as complex128)
 _DOUBLE = 0  # dtype
 _GIVEN, _AMD = 1, 2  # method[i].ordering
-_COMMON_BYTES = 1 << 16  # the whole cholmod_common fits (CHOLMOD 3: 2.6 kB; 5: 3.1 kB)
+_COMMON_BYTES = 1 << 16  # many times any release's cholmod_common (a few kB)
 
 
 class _Sparse(ctypes.Structure):
@@ -158,6 +160,8 @@ def library():
     """libcholmod as cvxopt's extension module links it, its layouts
     checked (see the module's docstring); None where any check fails or
     cvxopt is missing."""
+    if ctypes.sizeof(ctypes.c_void_p) != 8:  # SuiteSparse_long, our int64, is 64-bit there
+        return None
     try:
         import cvxopt.cholmod
 
@@ -171,7 +175,7 @@ def library():
     try:
         if not _self_test(lib):
             return None
-    except (ValueError, MemoryError, NotPositiveDefinite):
+    except (ValueError, MemoryError, NotPositiveDefinite, ctypes.ArgumentError):
         return None
     return lib
 
