@@ -627,7 +627,7 @@ def _checked_columns(values, rows, colptr, n):
     rows = np.ascontiguousarray(rows, dtype=np.int64)
     colptr = np.ascontiguousarray(colptr, dtype=np.int64)
     if len(values) != nnz or len(colptr) != n + 1 or colptr[0] != 0 or colptr[n] != nnz \
-            or nnz and (rows.min() < 0 or rows.max() >= n):
+            or np.any(colptr[1:] < colptr[:-1]) or nnz and (rows.min() < 0 or rows.max() >= n):
         raise ValueError(f"not the compressed columns of an ({n}, {n}) matrix")
     ascending = rows[1:] > rows[:-1]
     starts = colptr[1:-1]

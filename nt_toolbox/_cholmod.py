@@ -236,25 +236,38 @@ class Cholesky:
     ``order``: a permutation of the unknowns for ``P``, or None for AMD's.
     Raises :class:`NotPositiveDefinite` at a non-positive pivot, and
     MemoryError when CHOLMOD fails otherwise (out of memory is its only
-    failure on valid input). The arrays may be dropped once it returns:
-    the factor holds no reference to them. Calls on one factor from
-    several threads take turns (its ``cholmod_common`` is its workspace).
+    failure on valid input); ValueError for arrays that are not compressed
+    columns (CHOLMOD would read past their ends) or an order that is not a
+    permutation. The arrays may be dropped once it returns: the factor holds
+    no reference to them. Calls on one factor from several threads take
+    turns (its ``cholmod_common`` is its workspace). CHOLMOD's factor goes
+    with the object, and is left to the system at the interpreter's exit.
     """
 
     def __init__(self, values, rows, colptr, n, order=None, *, lib=None):
         lib = lib or library()
+        if lib is None:
+            raise RuntimeError("CHOLMOD cannot be called directly here (see library())")
         complex_ = values.dtype.kind == "c"
         self.n, self.dtype = n, np.complex128 if complex_ else np.float64
         self._lib, self._lock = lib, threading.Lock()
         values = np.ascontiguousarray(values, dtype=self.dtype)
         rows = np.ascontiguousarray(rows, dtype=np.int64)
         colptr = np.ascontiguousarray(colptr, dtype=np.int64)
+        # what CHOLMOD would read past the ends of the arrays (it checks none of it)
+        nnz = len(rows)
+        if len(values) != nnz or colptr.shape != (n + 1,) or colptr[0] != 0 \
+                or colptr[n] != nnz or np.any(colptr[1:] < colptr[:-1]) \
+                or nnz and (rows.min() < 0 or rows.max() >= n):
+            raise ValueError(f"not the compressed columns of an ({n}, {n}) matrix")
         perm = None
         if order is not None:
-            perm = np.ascontiguousarray(order, dtype=np.int64)
-            if perm.shape != (n,) or n and (perm.min() < 0 or perm.max() >= n
-                                            or np.bincount(perm, minlength=n).max() != 1):
+            perm = np.asarray(order)
+            if perm.dtype.kind not in "iu" or perm.shape != (n,) or n and (
+                    perm.min() < 0 or perm.max() >= n
+                    or np.bincount(perm, minlength=n).max() != 1):
                 raise ValueError(f"order must be a permutation of {n} unknowns")
+            perm = np.ascontiguousarray(perm, dtype=np.int64)
         common = lib.common()
         if common is None:
             raise MemoryError("could not start CHOLMOD")
@@ -269,6 +282,9 @@ class Cholesky:
             raise MemoryError(f"CHOLMOD's analysis of {n} unknowns failed")
         self._factor, self._common = factor, common
         self._finalizer = weakref.finalize(self, _release, lib, factor, common)
+        # Not at exit: a daemon thread may still be solving with it then (the
+        # process's memory goes back to the system anyway).
+        self._finalizer.atexit = False
         if not lib.factorize(ctypes.byref(A), factor, common):
             raise MemoryError(f"CHOLMOD's factorization of {n} unknowns failed")
         if _FactorHead.from_address(factor).minor < n:
@@ -283,7 +299,10 @@ class Cholesky:
     def __call__(self, rhs):
         """``A^-1 rhs`` for an (n, k) array, all columns in one call (the
         result in column-major order, as CHOLMOD writes it)."""
-        rhs = np.asarray(rhs, dtype=self.dtype)
+        rhs = np.asarray(rhs)
+        if rhs.dtype.kind == "c" and self.dtype != np.complex128:
+            raise TypeError("rhs is complex and the factor real")
+        rhs = rhs.astype(self.dtype, copy=False)
         if rhs.ndim != 2 or rhs.shape[0] != self.n:
             raise ValueError(f"rhs must have shape ({self.n}, k); got {rhs.shape}")
         n, k = rhs.shape
@@ -298,10 +317,13 @@ class Cholesky:
             if not X:
                 raise MemoryError(f"CHOLMOD's solve of {k} columns failed")
             try:
+                got = X.contents
+                if (got.nrow, got.ncol, got.d, got.xtype) != (n, k, n, B.xtype):
+                    raise MemoryError(f"CHOLMOD's solve of {k} columns gave another shape")
                 # column j of X is row j of out (a copy; np.ctypeslib.as_array
                 # on the pointer costs 0.1 ms a call)
                 out = np.empty((k, n), dtype=self.dtype)
-                ctypes.memmove(out.ctypes.data, X.contents.x, out.nbytes)
+                ctypes.memmove(out.ctypes.data, got.x, out.nbytes)
             finally:
                 lib.free_dense(ctypes.byref(X), self._common)
         return out.T

@@ -1,6 +1,7 @@
 """CHOLMOD called directly (nt_toolbox._cholmod), against cvxopt.cholmod."""
 
 import gc
+import os
 import threading
 
 import numpy as np
@@ -168,3 +169,49 @@ def test_threads_factor_and_solve_at_once():
         t.join()
     for i in range(8):
         np.testing.assert_allclose(got[i], want[i % 4 if i < 4 else 0], rtol=0, atol=1e-12)
+
+
+def test_structures_that_would_read_out_of_bounds_are_refused():
+    """Column pointers that go back, rows out of range, and orders of
+    another kind than integers are refused before CHOLMOD reads a thing
+    (it checks none of it); a complex right-hand side for a real factor
+    too."""
+    values, rows, colptr = np.array([2.0, 3.0]), np.array([0, 1]), np.array([0, 10**9, 2])
+    with pytest.raises(ValueError, match=r"compressed columns of an \(2, 2\) matrix"):
+        _backends.factor_lower(_backends.lower_matrix(values, rows, colptr, 2))
+    for bad in ((values, rows, colptr), (values, np.array([0, 2]), np.array([0, 1, 2])),
+                (values[:1], rows, np.array([0, 1, 2]))):
+        with pytest.raises(ValueError, match=r"compressed columns of an \(2, 2\) matrix"):
+            _cholmod.Cholesky(*bad, 2)
+    A = _grid(4)
+    with pytest.raises(ValueError, match="order must be a permutation of 16 unknowns"):
+        _factor(A, np.arange(16) + 0.0)
+    with pytest.raises(TypeError, match="rhs is complex and the factor real"):
+        _factor(A)(np.ones((16, 1)) * 1j)
+
+
+def test_exit_while_a_thread_solves_is_clean(tmp_path):
+    """A daemon thread still solving when the interpreter exits: the factor
+    is not freed under it at exit (the finalizer does not run then)."""
+    import subprocess
+    import sys
+
+    script = tmp_path / "exit.py"
+    script.write_text(
+        "import threading, time, numpy as np\n"
+        "from nt_toolbox import _cholmod as C\n"
+        "n = 600\n"
+        "G = np.random.default_rng(0).standard_normal((n, n))\n"
+        "f = C.Cholesky(*C._lower_columns(G @ G.T + n * np.eye(n)), n)\n"
+        "b = np.ones((n, 200))\n"
+        "def loop():\n"
+        "    while True:\n"
+        "        f(b)\n"
+        "threading.Thread(target=loop, daemon=True).start()\n"
+        "time.sleep(0.3)\n")
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([root, os.environ.get("PYTHONPATH", "")]))
+    for _ in range(3):
+        done = subprocess.run([sys.executable, str(script)], env=env, capture_output=True,
+                              text=True, timeout=60)
+        assert done.returncode == 0, done.stderr
