@@ -12,7 +12,10 @@ What this needs from the library, and checks before any use
 (:func:`library`):
 
 - the functions ``cholmod_l_*`` (64-bit indices, as cvxopt's 64-bit builds
-  call them), found through the extension module's own handle;
+  call them), found through the extension module's own handle, of CHOLMOD
+  3 (``cholmod_l_version``: cvxopt 1.3's wheels bundle 3.0.6; another
+  release could lay its structs out otherwise, and a call through a wrong
+  layout could crash where no check could catch it);
 - the layout of the start of ``cholmod_common`` (the parameters up to
   ``postorder``, as CHOLMOD 3's ``cholmod_core.h`` declares them), checked
   against CHOLMOD's documented defaults, read back after
@@ -137,6 +140,13 @@ class _Library:
         self.solve = f("solve", ctypes.POINTER(_Dense), ctypes.c_int, p, ctypes.POINTER(_Dense), p)
         self.free_dense = f("free_dense", ctypes.c_int, ctypes.POINTER(ctypes.POINTER(_Dense)), p)
         self.free_factor = f("free_factor", ctypes.c_int, ctypes.POINTER(p), p)
+        self.version = f("version", ctypes.c_int, ctypes.POINTER(ctypes.c_int * 3))
+
+    def major(self):
+        """CHOLMOD's major version (``cholmod_l_version``)."""
+        version = (ctypes.c_int * 3)()
+        self.version(ctypes.byref(version))
+        return version[0]
 
     def common(self):
         """A started ``cholmod_common`` set for :class:`Cholesky` (silent,
@@ -167,6 +177,8 @@ def library():
 
         lib = _Library(ctypes.CDLL(cvxopt.cholmod.__file__))
     except (ImportError, OSError, AttributeError):
+        return None
+    if lib.major() != 3:  # the release whose declarations these are (cvxopt 1.3's wheels)
         return None
     common = lib.common()
     if common is None:

@@ -50,6 +50,20 @@ def test_the_library_of_cvxopts_wheels_passes_the_checks():
     _cholmod.library().finish(common)
 
 
+def test_another_cholmod_release_keeps_cvxopts_module(monkeypatch):
+    """Only CHOLMOD 3 is called directly: another release could lay its
+    structs out otherwise."""
+    assert _cholmod.library().major() == 3
+    try:
+        with monkeypatch.context() as m:
+            m.setattr(_cholmod._Library, "major", lambda self: 5)
+            _cholmod.library.cache_clear()
+            assert _cholmod.library() is None
+    finally:
+        _cholmod.library.cache_clear()
+    assert _cholmod.library() is not None
+
+
 def test_defaults_read_back_only_through_the_right_layout():
     """The layout check is one that can fail: a started cholmod_common reads
     as CHOLMOD's defaults, a zeroed or shifted one does not."""
