@@ -1,8 +1,8 @@
 """CHOLMOD called directly, in the library that cvxopt's extension links.
 
 ``cvxopt.cholmod`` (the reference path of ``_backends._CvxoptCholesky``)
-copies the lower triangle twice (into an ``spmatrix``, then into CHOLMOD's
-own matrix at each of ``symbolic`` and ``numeric``), solves one column per
+copies the lower triangle into an ``spmatrix``, and again into CHOLMOD's
+own matrix at each of ``symbolic`` and ``numeric``, solves one column per
 CHOLMOD call, and holds the GIL throughout. The same functions called
 through ``ctypes`` read our arrays where they are, solve all the columns in
 one call (CHOLMOD's supernodal solve then works on blocks of columns), and
