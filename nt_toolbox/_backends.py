@@ -617,18 +617,12 @@ def _spmatrix_new():
 
 
 def _checked_columns(values, rows, colptr, n):
-    """``(values, rows, colptr)`` as contiguous float64 (or complex128),
-    int64 and int64 arrays, after the checks of what CHOLMOD (or cvxopt)
-    would read past the ends of the arrays or out of range, and of rows out
-    of order in a column (which cvxopt.h says may crash it)."""
+    """``(values, rows, colptr)`` as :func:`._cholmod.compressed_columns`
+    checks and converts them (what CHOLMOD or cvxopt would read past the
+    ends of the arrays or out of range), and with rows ascending in each
+    column (cvxopt.h says rows out of order may crash it)."""
+    values, rows, colptr = _cholmod.compressed_columns(values, rows, colptr, n)
     nnz = len(rows)
-    complex_ = values.dtype.kind == "c"
-    values = np.ascontiguousarray(values, dtype=np.complex128 if complex_ else np.float64)
-    rows = np.ascontiguousarray(rows, dtype=np.int64)
-    colptr = np.ascontiguousarray(colptr, dtype=np.int64)
-    if len(values) != nnz or len(colptr) != n + 1 or colptr[0] != 0 or colptr[n] != nnz \
-            or np.any(colptr[1:] < colptr[:-1]) or nnz and (rows.min() < 0 or rows.max() >= n):
-        raise ValueError(f"not the compressed columns of an ({n}, {n}) matrix")
     ascending = rows[1:] > rows[:-1]
     starts = colptr[1:-1]
     ascending[starts[(starts > 0) & (starts < nnz)] - 1] = True  # a column's first row

@@ -227,6 +227,23 @@ def _lower_columns(A):
     return A[rows, cols][order], rows[order].astype(np.int64), colptr
 
 
+def compressed_columns(values, rows, colptr, n):
+    """``(values, rows, colptr)`` as contiguous float64 (or complex128),
+    int64 and int64 arrays, once checked for what CHOLMOD would read past
+    their ends or out of range (it checks none of it): ``n + 1`` column
+    pointers from 0 to ``len(rows) == len(values)``, never going back, rows
+    in ``[0, n)``. Raises ValueError otherwise."""
+    values = np.ascontiguousarray(
+        values, dtype=np.complex128 if values.dtype.kind == "c" else np.float64)
+    rows = np.ascontiguousarray(rows, dtype=np.int64)
+    colptr = np.ascontiguousarray(colptr, dtype=np.int64)
+    nnz = len(rows)
+    if len(values) != nnz or colptr.shape != (n + 1,) or colptr[0] != 0 or colptr[n] != nnz \
+            or np.any(colptr[1:] < colptr[:-1]) or nnz and (rows.min() < 0 or rows.max() >= n):
+        raise ValueError(f"not the compressed columns of an ({n}, {n}) matrix")
+    return values, rows, colptr
+
+
 class NotPositiveDefinite(Exception):
     """A Cholesky-type backend met a non-positive pivot."""
 
@@ -260,18 +277,10 @@ class Cholesky:
         lib = lib or library()
         if lib is None:
             raise RuntimeError("CHOLMOD cannot be called directly here (see library())")
+        values, rows, colptr = compressed_columns(values, rows, colptr, n)
         complex_ = values.dtype.kind == "c"
-        self.n, self.dtype = n, np.complex128 if complex_ else np.float64
+        self.n, self.dtype = n, values.dtype.type
         self._lib, self._lock = lib, threading.Lock()
-        values = np.ascontiguousarray(values, dtype=self.dtype)
-        rows = np.ascontiguousarray(rows, dtype=np.int64)
-        colptr = np.ascontiguousarray(colptr, dtype=np.int64)
-        # what CHOLMOD would read past the ends of the arrays (it checks none of it)
-        nnz = len(rows)
-        if len(values) != nnz or colptr.shape != (n + 1,) or colptr[0] != 0 \
-                or colptr[n] != nnz or np.any(colptr[1:] < colptr[:-1]) \
-                or nnz and (rows.min() < 0 or rows.max() >= n):
-            raise ValueError(f"not the compressed columns of an ({n}, {n}) matrix")
         perm = None
         if order is not None:
             perm = np.asarray(order)
