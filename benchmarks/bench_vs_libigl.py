@@ -26,7 +26,9 @@ meet the same moments of it):
               and their sum.
 
 Each row records the largest difference from libigl (relative to the size of
-the map) and the backends installed. ``--json`` writes the table,
+the map), the backends installed, and the harmonic and LSCM rows the median
+count of minor page faults per call of each side (fresh memory, see
+``bench_page_faults.py``). ``--json`` writes the table,
 ``--markdown FILE.json`` prints the README's table from such a file.
 
 Usage::
@@ -65,15 +67,34 @@ def best(f, repeat):
     return min(times), out
 
 
-def best_alternating(*fs, repeat):
+def minor_faults():
+    """This process's minor page faults so far (``getrusage``: pages the
+    kernel maps, zero-filled, at their first touch), or None where they are
+    not counted."""
+    try:
+        import resource
+    except ImportError:  # (Windows)
+        return None
+    return resource.getrusage(resource.RUSAGE_SELF).ru_minflt
+
+
+def best_alternating(*fs, repeat, faults=None):
     """``best`` of each of ``fs``, called in turns (f, g, f, g, ...): on a
-    loaded machine all then meet the same moments of load."""
+    loaded machine all then meet the same moments of load. ``faults``: a
+    list, given the median count of minor page faults per call of each
+    (None where not counted): see ``bench_page_faults.py``."""
     times, outs = [[] for _ in fs], [None] * len(fs)
+    counts = [[] for _ in fs]
     for _ in range(repeat):
         for i, h in enumerate(fs):
+            before = minor_faults()
             start = time.perf_counter()
             outs[i] = h()
             times[i].append(time.perf_counter() - start)
+            if before is not None:
+                counts[i].append(minor_faults() - before)
+    if faults is not None:
+        faults[:] = [int(np.median(c)) if c else None for c in counts]
     return [(min(t), out) for t, out in zip(times, outs)]
 
 
@@ -108,12 +129,14 @@ def harmonic_row(V, F, repeat):
     B = nt.boundary_loop(F)
     Z = nt.map_to_circle(V, B, spacing="arclength")
     alone, solver = backend_alone(nt.laplacian(nt.cotangent_weights(V, F)), B)
+    faults = []
     (t_igl, ref), (t_nt, UV), (t_alone, _) = best_alternating(
         lambda: igl.harmonic(V, F, B.astype(np.int64), Z, 1),
         lambda: nt.harmonic_map(nt.laplacian(nt.cotangent_weights(V, F)), B, Z),
-        alone, repeat=repeat)
+        alone, repeat=repeat, faults=faults)
     return {"igl": t_igl, "nt": t_nt, "diff": float(np.abs(UV - ref).max()),
-            "backend": solver, "backend_alone": t_alone}
+            "backend": solver, "backend_alone": t_alone,
+            "faults": dict(zip(("igl", "nt", "backend_alone"), faults))}
 
 
 def lscm_row(V, F, repeat):
@@ -123,11 +146,13 @@ def lscm_row(V, F, repeat):
 
     pins, d = _farthest_boundary_pair(V, F)
     pin_uv = np.array([[0.0, 0.0], [d, 0.0]])
+    faults = []
     (t_igl, ref), (t_nt, UV) = best_alternating(
         lambda: igl.lscm(V, F, pins.astype(np.int64), pin_uv),
-        lambda: nt.lscm(V, F, pins=pins, pin_uv=pin_uv), repeat=repeat)
+        lambda: nt.lscm(V, F, pins=pins, pin_uv=pin_uv), repeat=repeat, faults=faults)
     ref = ref[0] if isinstance(ref, tuple) else ref
-    return {"igl": t_igl, "nt": t_nt, "diff": float(np.abs(UV - ref).max() / d)}
+    return {"igl": t_igl, "nt": t_nt, "diff": float(np.abs(UV - ref).max() / d),
+            "faults": dict(zip(("igl", "nt"), faults))}
 
 
 def arap_row(V, F, repeat, iterations):
@@ -207,6 +232,14 @@ def markdown(report):
                   + "; ".join(f"{v:,}: {h['backend']} {1e3 * h['backend_alone']:.1f} ms + "
                               f"{1e3 * (h['nt'] - h['backend_alone']):.1f} ms, "
                               f"{h['igl'] / h['backend_alone']:.2f}x" for v, h in alone) + "."]
+    counted = [(label, r["vertices"], r[key]["faults"])
+               for key, label in (("harmonic", "harmonic map"), ("lscm", "LSCM"))
+               for r in report["rows"] if (r.get(key) or {}).get("faults", {}).get("nt") is not None]
+    if counted:
+        lines += ["", "Minor page faults per call (the median; pages touched for the first "
+                  "time, which the kernel fills with zeros: see `bench_page_faults.py`), ours "
+                  "and libigl's: " + "; ".join(f"{label} {v:,}: {f['nt']:,} and {f['igl']:,}"
+                                                 for label, v, f in counted) + "."]
     p = report.get("pipeline")
     if p:
         lines += ["", f"`nefertiti` ({p['vertices']} vertices), per call: "

@@ -79,6 +79,45 @@ def test_vs_libigl_markdown_states_the_bound():
     text = _vs_libigl().markdown(report)
     assert "| 4,565 | 0.009 s | 0.010 s | 0.90x |" in text
     assert "4,565: cvxopt 6.0 ms + 4.0 ms, 1.50x" in text
+    assert "page faults" not in text  # (a report of before they were counted)
+    report["rows"][0]["harmonic"]["faults"] = {"igl": 12, "nt": 3456, "backend_alone": 0}
+    assert "harmonic map 4,565: 3,456 and 12." in _vs_libigl().markdown(report)
+
+
+def _bench(name):
+    sys.path.insert(0, os.path.join(os.path.dirname(HERE), "benchmarks"))
+    try:
+        return __import__(name)
+    finally:
+        sys.path.pop(0)
+
+
+def test_page_faults_are_counted_per_call():
+    # what bench_page_faults.py and bench_vs_libigl.py report: the pages a
+    # call touches for the first time (80 MB of fresh ones, 4 kB or 2 MB
+    # pages: at least 40 faults)
+    import numpy as np
+
+    bench = _bench("bench_vs_libigl")
+    if bench.minor_faults() is None:
+        pytest.skip("getrusage counts no page faults here")
+    faults = []
+    bench.best_alternating(lambda: np.ones(10_000_000), lambda: None, repeat=3, faults=faults)
+    assert faults[0] >= 40 and faults[1] < 40
+
+
+def test_bench_page_faults_row(nefertiti):
+    pytest.importorskip("igl")
+    bench = _bench("bench_page_faults")
+    V, F = nefertiti
+    r = bench.row(V, F, repeat=2, footprint=True)
+    assert r["vertices"] == len(V) and r["diff"] < 1e-10
+    for name in bench.CALLS:
+        assert 0 < r[name]["best"] <= r[name]["median"] and r[name]["faults"] >= 0
+    if bench.malloc_trim() is not None:  # glibc
+        assert set(r["footprint"]) == {"libigl", "ours"}
+    lines = bench.report_lines(r)
+    assert lines[0].startswith(f"{len(V):,} vertices: libigl ") and "after ours" in lines[1]
 
 
 def test_bench_harmonic_runs_the_readme_call_without_v(nefertiti, monkeypatch):
