@@ -4,7 +4,8 @@ Meshes: ``nefertiti-dense`` (4,565 vertices) refined by 1-to-4 midpoint
 subdivision (``--levels``: 0 to 4 for 4.5k to 1.15M vertices), and the tour's
 ``nefertiti`` (299 vertices) for the per-call overhead.
 
-Rows, each the best of ``--repeat`` runs (wall time, in this process), ours
+Rows, each the best of ``--repeat`` runs (at most ``--repeat-large`` from
+100,000 vertices; wall time, in this process), ours
 and libigl's called in turns (on a machine whose load changes, both then
 meet the same moments of it):
 
@@ -256,6 +257,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--levels", type=int, nargs="+", default=[0, 1, 2, 3])
     ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--repeat-large", type=int, default=3,
+                    help="at most this many runs from 100,000 vertices (default 3)")
     ap.add_argument("--lscm-max", type=int, default=300_000, help="largest mesh for LSCM")
     ap.add_argument("--arap-max", type=int, default=80_000, help="largest mesh for ARAP")
     ap.add_argument("--arap-iterations", type=int, default=20)
@@ -280,8 +283,9 @@ def main():
               "cores": os.cpu_count(), "solvers": list(nt.available_solvers()), "rows": []}
     for level in args.levels:
         V, F = mesh(level)
-        repeat = args.repeat if len(V) < 100_000 else 1
-        row = {"vertices": len(V)}
+        # (one libigl call of LSCM takes half a minute at 288k)
+        repeat = args.repeat if len(V) < 100_000 else min(args.repeat, args.repeat_large)
+        row = {"vertices": len(V), "repeat": repeat}
         if "harmonic" in args.rows:
             row["harmonic"] = harmonic_row(V, F, repeat)
         if "lscm" in args.rows and len(V) <= args.lscm_max:
