@@ -7,7 +7,7 @@ import scipy.sparse as sp
 
 from ._geometry import DegenerateFaceWarning, corner_cotangents
 from ._validate import _user_stacklevel, as_faces, as_square_sparse, as_vertices, check_bool, check_real
-from .weights import _edge_matrix, _intrinsic_delaunay
+from .weights import _intrinsic_delaunay
 
 __all__ = ["cotangent_weights", "laplacian", "DegenerateFaceWarning"]
 
@@ -143,18 +143,24 @@ def _cotangent_weights(V, F, *, clamp=None):
     # Corner k is opposite the half-edge (i, j) = F[:, k+1] -> F[:, k+2]:
     # W[i, j] = W[j, i] sums the cotangents of the half-edges (i, j) and
     # (j, i), cot(alpha_ij) + cot(beta_ij), one term on a boundary edge.
-    # (An edge of three or more faces may round differently in the last bit.)
-    # The (6m,) entries are taken from the columns of F in one gather each:
-    # rows i then j of the half-edges (i, j) = (F[:, k+1], F[:, k+2]) for
-    # k = 0, 1, 2, and the same cotangents again for (j, i).
+    # Each half-edge's cotangent goes to the upper triangle U, at
+    # (min(i, j), max(i, j)), where the two of an edge meet and are added;
+    # then W = U + U^T. What this optimizes: half the entries to group and
+    # sort, (3m,) instead of (6m,) for every half-edge put in both ways (5
+    # to 36% less time from 18k vertices up, 3 to 6% more at 4.5k:
+    # benchmarks/bench_weights.py; on a manifold mesh the same matrix, bit
+    # for bit). Each edge's terms are added once, so that W[i, j] == W[j, i]
+    # exactly on an edge of three or more faces too, where each row adding
+    # them in its own order could differ.
     Ft = F.T.astype(np.int32 if n < 2**31 else np.int64)
-    i = Ft[[1, 2, 0, 2, 0, 1]].reshape(-1)
-    j = Ft[[2, 0, 1, 1, 2, 0]].reshape(-1)
-    c = np.concatenate([cot.reshape(-1), cot.reshape(-1)])
-    W = _edge_matrix(i, j, c, n)
-    if not W.data.all():  # an edge whose two opposite angles sum to pi (a test, far
-        W.eliminate_zeros()  # cheaper than the compaction when there is none)
-    return W
+    i = Ft[[1, 2, 0]].reshape(-1)  # the half-edges (F[:, k+1], F[:, k+2]), k = 0, 1, 2
+    j = Ft[[2, 0, 1]].reshape(-1)
+    lo = np.minimum(i, j)
+    hi = np.maximum(i, j, out=i)
+    U = sp.coo_array((cot.reshape(-1), (lo, hi)), shape=(n, n)).tocsr()
+    # (the sum of two canonical CSR matrices is canonical, with no stored
+    # zero: an edge whose two opposite angles sum to pi gets no entry)
+    return U + U.T.tocsr()
 
 
 def laplacian(W):

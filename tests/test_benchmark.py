@@ -160,3 +160,13 @@ def test_bench_cholmod_direct_compares_the_two_paths():
              for direct in (False, True)]
     assert kinds == [_backends._CvxoptCholesky, _cholmod.Cholesky]
     assert _cholmod.library is bench.LIBRARY and _cholmod.library() is not None
+
+
+def test_bench_weights_compares_the_same_matrix(nefertiti):
+    # its baseline is the former construction, which must give the same matrix
+    pytest.importorskip("igl")
+    bench = _bench("bench_weights")
+    V, F = nefertiti
+    r = bench.row(V, F, pairs=2)
+    assert r["same"] and r["vertices"] == len(V)
+    assert 0 < r["ours"]["best"] and 0 < r["both ways"]["best"] and 0 <= r["ours_faster"] <= 1

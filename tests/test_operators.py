@@ -51,6 +51,21 @@ def test_zero_weights_store_no_entry():
     assert sorted(zip(*W.nonzero())) == [(0, 1), (0, 2), (1, 0), (2, 0)]
 
 
+def test_exactly_symmetric_and_canonical_with_an_edge_of_four_faces():
+    # each edge's terms are added once, in the upper triangle, so that even
+    # four of them (whose sum depends on their order) give W[i, j] == W[j, i]
+    # (adding them in each row's own order broke the tie on this mesh)
+    V = np.random.default_rng(2).standard_normal((6, 3))
+    F = np.array([[0, 1, 2], [1, 0, 3], [0, 1, 4], [1, 0, 5]])
+    W = nt.cotangent_weights(V, F)
+    assert (W != W.T).nnz == 0 and W.has_canonical_format
+    from nt_toolbox.operators import _cotangent_weights_reference
+
+    R = _cotangent_weights_reference(V, F)
+    assert abs(W - R).max() <= 1e-14 * abs(R).max()
+    assert W.nnz == 2 * 9  # the edges 01, 02, 12, 03, 13, 04, 14, 05, 15, both ways
+
+
 def test_equilateral_pair():
     V = np.array([[0.0, 0, 0], [1, 0, 0], [0.5, np.sqrt(3) / 2, 0], [0.5, -np.sqrt(3) / 2, 0]])
     W = nt.cotangent_weights(V, np.array([[0, 1, 2], [0, 3, 1]]))
