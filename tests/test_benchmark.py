@@ -170,3 +170,20 @@ def test_bench_weights_compares_the_same_matrix(nefertiti):
     r = bench.row(V, F, pairs=2)
     assert r["same"] and r["vertices"] == len(V)
     assert 0 < r["ours"]["best"] and 0 < r["both ways"]["best"] and 0 <= r["ours_faster"] <= 1
+
+
+def test_bench_cholmod_phases_gives_amd_its_own_order(nefertiti):
+    # the row "order given" is AMD's share of CHOLMOD's time only if
+    # cvxopt.amd computes the order CHOLMOD computes inside: the same factor
+    pytest.importorskip("igl")
+    pytest.importorskip("cvxopt")
+    from nt_toolbox import _cholmod
+
+    if _cholmod.library() is None:
+        pytest.skip("CHOLMOD cannot be called directly here")
+    bench = _bench("bench_cholmod_phases")
+    V, F = nefertiti
+    r = bench.row(V, F, repeat=1)
+    assert r["same_order"] and r["diff"] < 1e-10
+    assert r["vertices"] == len(V) and 0 < r["unknowns"] < len(V)
+    assert all(t > 0 for t in r["seconds"].values())
