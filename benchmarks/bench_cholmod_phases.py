@@ -50,6 +50,9 @@ from bench_vs_libigl import best_alternating  # noqa: E402
 
 
 def row(V, F, repeat):
+    """The times (s) of the module docstring's calls on one mesh, best of
+    ``repeat`` in turns, the factors' stored values, whether AMD's order
+    given is CHOLMOD's own, and the factor's distance to the harmonic map."""
     import cvxopt.amd
     import igl
 
@@ -119,6 +122,7 @@ def main():
                   "'order given' is not AMD's share)")
         if not r["diff"] < 1e-10:
             sys.exit(f"the factor's solve is {r['diff']:.1e} from harmonic_map's")
+
 
 if __name__ == "__main__":
     main()
