@@ -174,7 +174,8 @@ def test_bench_weights_compares_the_same_matrix(nefertiti):
 
 def test_bench_cholmod_phases_gives_amd_its_own_order(nefertiti):
     # the row "order given" is AMD's share of CHOLMOD's time only if
-    # cvxopt.amd computes the order CHOLMOD computes inside: the same factor
+    # cvxopt.amd computes the order CHOLMOD computes inside (the same count
+    # of stored values)
     pytest.importorskip("igl")
     pytest.importorskip("cvxopt")
     from nt_toolbox import _cholmod
