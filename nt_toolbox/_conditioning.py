@@ -26,7 +26,8 @@ import numpy as np
 
 from ._validate import _user_stacklevel
 
-__all__ = ["IllConditionedWarning", "probe_error", "condition_bound", "check_probe"]
+__all__ = ["IllConditionedWarning", "probe_error", "probe_pair", "recovery_error",
+           "condition_bound", "check_probe"]
 
 PROBE_TOL = 1e-6
 ILL_TOL = 1e-2
@@ -72,8 +73,22 @@ def probe_error(A, solve):
     for a complex ``A``)."""
     if A.shape[0] == 0:
         return 0.0
+    x, b = probe_pair(A)
+    return recovery_error(solve(b), x)
+
+
+def probe_pair(A):
+    """The probe's ``x`` and ``b = A x``, (n, 1) each (n > 0): for a caller
+    that solves ``b`` together with other columns, then measures
+    :func:`recovery_error` as :func:`probe_error` does."""
     x = _random(A, 0)
-    y = np.asarray(solve(A @ x)).reshape(x.shape)
+    return x, A @ x
+
+
+def recovery_error(y, x):
+    """``|y - x|_inf / |x|_inf``: how far the solve of the probe's ``A x``
+    landed from ``x``."""
+    y = np.asarray(y).reshape(x.shape)
     return float(np.abs(y - x).max() / np.abs(x).max())
 
 

@@ -29,7 +29,8 @@ from scipy.sparse import csgraph
 
 from . import _backends
 from ._backends import SOLVERS, available_solvers
-from ._conditioning import PROBE_TOL, IllConditionedWarning, check_probe, probe_error
+from ._conditioning import (PROBE_TOL, IllConditionedWarning, check_probe, probe_error,
+                            probe_pair, recovery_error)
 from ._ordering import geometric_ordering
 from ._validate import (as_index_array, as_square_sparse, as_vertices, check_choice, check_real,
                         read_only)
@@ -342,16 +343,27 @@ class HarmonicSolver:
         self._setup(L, B, solver=solver, tol=float(tol), V=V, ordering=ordering)
 
     @classmethod
-    def _of_valid(cls, L, B, *, solver="auto", tol=1e-10, V=None, ordering="auto"):
+    def _of_valid(cls, L, B, *, solver="auto", tol=1e-10, V=None, ordering="auto",
+                  defer_probe=False):
         """A solver of validated arguments (no checks): ``L`` a square
         canonical CSR float64, ``B`` distinct int64 indices (at least one),
         ``V`` None or (n, 2 or 3) float64, the options as
-        :func:`_check_options` accepts them."""
+        :func:`_check_options` accepts them.
+
+        ``defer_probe=True`` (for one solve, as :func:`harmonic_map` makes):
+        where :meth:`_factor_of_L` factors, its probe is left to the first
+        solve, whose columns it joins (one solve of three columns instead of
+        one and two: 0.5 against 0.66 ms at 4.5k vertices, 3.9 against 4.8
+        ms at 18k, 22 against 31 ms at 72k). That solve raises
+        :class:`_ProbeFailed` when the probe is off by more than
+        ``PROBE_TOL``; the caller then makes the solver again without
+        deferring, whose checks say why (a warning or a ValueError)."""
         self = cls.__new__(cls)
-        self._setup(L, B, solver=solver, tol=float(tol), V=V, ordering=ordering)
+        self._setup(L, B, solver=solver, tol=float(tol), V=V, ordering=ordering,
+                    defer_probe=defer_probe)
         return self
 
-    def _setup(self, L, B, *, solver, tol, V, ordering):
+    def _setup(self, L, B, *, solver, tol, V, ordering, defer_probe=False):
         """The Dirichlet split of ``L`` and the factorization of its interior
         block, from validated arguments."""
         n = L.shape[0]
@@ -362,10 +374,11 @@ class HarmonicSolver:
         # factorization would put Z on other rows than the ones solved for.
         self._n, self._B, self._interior, self._tol = n, B.copy(), I, tol
         self._solver, self._ordering, self._solve = solver, "solver", None
+        self._probe = None  # (x, A x) of a probe deferred to the first solve
         self.ordering_seconds = self.factor_seconds = 0.0
         if not L.has_sorted_indices:
             L = L.sorted_indices()
-        if len(I) and self._factor_of_L(L, free, B, solver, V, ordering):
+        if len(I) and self._factor_of_L(L, free, B, solver, V, ordering, defer_probe):
             return
         # The Dirichlet split: L_II y_I = -L_IB z.
         A, self._L_IB = _split(L, free, B)
@@ -391,7 +404,7 @@ class HarmonicSolver:
         self._solve = self._factor(A, solver, V[I] if geometric else None)
         self.factor_seconds = time.perf_counter() - start
 
-    def _factor_of_L(self, L, free, B, solver, V, ordering):
+    def _factor_of_L(self, L, free, B, solver, V, ordering, defer_probe=False):
         """The split and the factorization in one pass, when they are
         cvxopt's CHOLMOD of a symmetric ``L`` whose free rows have positive
         diagonals (the cotangent Laplacian's, which ``solver="auto"`` sends
@@ -404,7 +417,8 @@ class HarmonicSolver:
         changed nothing that :meth:`_setup` does not set again, in every
         other case, and when the block is not positive definite or the probe
         finds it ill-conditioned: :meth:`_setup`'s general path then factors
-        (or refuses) it and says why."""
+        (or refuses) it and says why. ``defer_probe``: the probe's ``x`` and
+        ``A x`` are kept for the first solve instead (see :meth:`_of_valid`)."""
         I = self._interior
         k = len(I)
         geometric = ordering == "geometric" or (
@@ -434,7 +448,9 @@ class HarmonicSolver:
         except _backends.NotPositiveDefinite:
             return False
         del M
-        if not probe_error(_Interior(L, I), solve) <= PROBE_TOL:
+        if defer_probe:
+            self._probe = probe_pair(_Interior(L, I))
+        elif not probe_error(_Interior(L, I), solve) <= PROBE_TOL:
             return False
         self._L_IB, self._symmetric, self._solver, self._solve = L_IB, True, "cvxopt", solve
         if order is not None:
@@ -609,7 +625,7 @@ class HarmonicSolver:
             rhs = -(self._L_IB @ np.ldexp(Zc, -e))
             if shifted:
                 rhs -= np.outer(self._row_sums, np.ldexp(c, -e))
-            Y_I = self._solve(np.asfortranarray(rhs))
+            Y_I = self._solve_probed(rhs)
             Y_I = np.ldexp(np.asarray(Y_I).reshape(rhs.shape), e)
             if shifted:
                 Y_I += c
@@ -621,6 +637,27 @@ class HarmonicSolver:
             else:
                 Y[self._interior] = Y_I
         return Y
+
+
+    def _solve_probed(self, rhs):
+        """``A^-1 rhs``; with a deferred probe, its ``A x`` solved as one more
+        column of the same call, and checked (:class:`_ProbeFailed`)."""
+        if self._probe is None:
+            return self._solve(np.asfortranarray(rhs))
+        x, b = self._probe
+        columns = np.empty((rhs.shape[0], rhs.shape[1] + 1), order="F")
+        columns[:, :-1] = rhs
+        columns[:, -1] = b[:, 0]
+        out = self._solve(columns)
+        if not recovery_error(out[:, -1], x) <= PROBE_TOL:
+            raise _ProbeFailed
+        self._probe = None
+        return out[:, :-1]
+
+
+class _ProbeFailed(Exception):
+    """A probe deferred to the first solve (``defer_probe``) was off by more
+    than ``PROBE_TOL``."""
 
 
 def harmonic_map(L, B, Z, *, solver="auto", tol=1e-10, V=None, ordering="auto"):
@@ -697,6 +734,14 @@ def harmonic_map(L, B, Z, *, solver="auto", tol=1e-10, V=None, ordering="auto"):
 
 def _harmonic_map(L, B, Z, *, solver="auto", tol=1e-10, V=None, ordering="auto"):
     """:func:`harmonic_map` of validated arguments (no checks; see
-    :meth:`HarmonicSolver._of_valid`, and ``Z`` (p, 2) finite float64)."""
-    return HarmonicSolver._of_valid(L, B, solver=solver, tol=tol, V=V,
-                                    ordering=ordering)._solve_valid(Z)
+    :meth:`HarmonicSolver._of_valid`, and ``Z`` (p, 2) finite float64).
+
+    One solve: the probe of the factorization joins it (``defer_probe``).
+    A probe that fails there is rare (an ill-conditioned or numerically
+    singular block); the block is then factored again with the checks of
+    :class:`HarmonicSolver`, which warn or raise as it would."""
+    options = dict(solver=solver, tol=tol, V=V, ordering=ordering)
+    try:
+        return HarmonicSolver._of_valid(L, B, defer_probe=True, **options)._solve_valid(Z)
+    except _ProbeFailed:
+        return HarmonicSolver._of_valid(L, B, **options)._solve_valid(Z)

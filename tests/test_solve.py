@@ -970,6 +970,60 @@ def test_the_ill_conditioned_warning_points_at_the_callers_line():
         assert record[0].filename == __file__
 
 
+def test_harmonic_map_solves_its_probe_with_the_boundary_columns(monkeypatch):
+    """The one-shot map defers the probe of cvxopt's CHOLMOD to its only
+    solve: one backend call of three columns (the probe's A x last), not one
+    of one and one of two, and the same map as a HarmonicSolver's."""
+    require("cvxopt")
+    V, F = grid_mesh(12, jitter=0.3)
+    L = nt.laplacian(nt.cotangent_weights(V, F))
+    B = nt.boundary_loop(F)
+    Z = nt.map_to_square(V, B)
+    factor_lower, widths = _backends.factor_lower, []
+
+    def counting(*args, **kwargs):
+        solve = factor_lower(*args, **kwargs)
+
+        def counted(rhs):
+            widths.append(np.shape(rhs)[1])
+            return solve(rhs)
+        return counted
+
+    monkeypatch.setattr(_backends, "factor_lower", counting)
+    UV = nt.harmonic_map(L, B, Z, solver="cvxopt")
+    assert widths == [3]
+    del widths[:]
+    S = nt.HarmonicSolver(L, B, solver="cvxopt")
+    assert widths == [1]  # the probe, at the factorization
+    np.testing.assert_allclose(S.solve(Z), UV, rtol=0, atol=1e-14)
+    assert widths == [1, 2]
+    free = S.interior
+    assert np.abs(L[free] @ UV).max() < 1e-12
+
+
+@pytest.mark.parametrize("solver", ["auto", "cvxopt"])
+def test_a_deferred_probe_that_fails_warns_or_raises_as_the_solver_does(solver):
+    """The one-shot map's probe, failing in its solve, falls back to the
+    checked factorization: ill-conditioned blocks warn once, numerically
+    singular ones raise, as HarmonicSolver does."""
+    require("cvxopt")
+
+    def path(d):
+        return nt.laplacian(sp.csr_array(np.array([[0, d, 0], [d, 0, 1.0], [0, 1.0, 0]])))
+
+    Z = np.array([[2.0, -1.0]])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        np.testing.assert_allclose(nt.harmonic_map(path(1e-6), [0], Z, solver=solver), [Z[0]] * 3,
+                                   rtol=1e-9)
+    with pytest.warns(nt.IllConditionedWarning, match="ill-conditioned: a probe solve is") as record:
+        UV = nt.harmonic_map(path(1e-11), [0], Z, solver=solver)
+    assert len(record) == 1 and record[0].filename == __file__
+    np.testing.assert_allclose(UV, [Z[0]] * 3, rtol=1e-4)  # constants
+    with pytest.raises(ValueError, match="singular .*negative weights that cancel"):
+        nt.harmonic_map(path(1e-14), [0], Z, solver=solver)
+
+
 def test_split_equals_scipy_slicing():
     """HarmonicSolver's one-pass split against scipy's fancy indexing, with B
     in any order and an explicit zero stored."""
