@@ -1,5 +1,6 @@
-"""Where the harmonic map's CHOLMOD time goes, and what an order that cost
-nothing would leave: the bound at the small sizes of issue 19.
+"""Where the harmonic map's CHOLMOD time goes, what an order that cost
+nothing would leave (the bound at the small sizes of issue 19), and what
+solving the probe's column with the map's saves.
 
 On ``nefertiti-dense`` refined ``--levels`` times, the interior block of the
 README's Laplacian (split before the clock, as the harmonic map splits it),
@@ -19,7 +20,12 @@ factored by CHOLMOD called directly (``nt_toolbox._cholmod.Cholesky``, what
                  vertices from ``V`` (``solve._interior_order``, what
                  ``harmonic_map(..., V=V, ordering="geometric")`` computes), and
                  CHOLMOD given it;
-``solve``        one solve of the two columns of ``Z`` with the factor.
+``solve``        one solve of the two columns of ``Z`` with the factor;
+``probe apart``  the probe's column solved on its own, then the two of ``Z``
+                 (what ``HarmonicSolver`` does: it probes at the factorization);
+``probe joined`` the three in one solve (what ``harmonic_map`` does);
+``ours, probe apart``  ``HarmonicSolver(laplacian(cotangent_weights(V, F)), B).solve(Z)``,
+                 the README's call with its probe apart.
 
 The last column, ``libigl / (ours - AMD)``, is libigl's time over ours less
 AMD's share (``AMD inside - order given``): the ratio the README's call would
@@ -68,6 +74,8 @@ def row(V, F, repeat):
     amd = np.asarray(cvxopt.amd.order(M), dtype=np.int64).ravel()
     geometric = _interior_order(L, V, free)
     rhs = -(L_IB @ Z)
+    probe = np.random.default_rng(0).standard_normal((k, 1))
+    joined = np.asfortranarray(np.hstack([rhs, probe]))
     factor = _cholmod.Cholesky(*columns, k)
     calls = {
         "libigl": lambda: igl.harmonic(V, F, B.astype(np.int64), Z, 1),
@@ -78,6 +86,10 @@ def row(V, F, repeat):
         "geometric order": lambda: _interior_order(L, V, free),
         "geometric given": lambda: _cholmod.Cholesky(*columns, k, geometric),
         "solve": lambda: factor(rhs),
+        "probe apart": lambda: (factor(probe), factor(rhs)),
+        "probe joined": lambda: factor(joined),
+        "ours, probe apart": lambda: nt.HarmonicSolver(
+            nt.laplacian(nt.cotangent_weights(V, F)), B).solve(Z),
     }
     results = best_alternating(*calls.values(), repeat=repeat)
     seconds = {name: t for name, (t, _) in zip(calls, results)}
@@ -87,7 +99,9 @@ def row(V, F, repeat):
             # the row "order given" is AMD's share only if it is AMD's own
             # order: the same count of stored values, supernodes' zeros included
             "same_order": entries["AMD inside"] == entries["order given"],
-            "diff": float(np.abs(factor(rhs) - nt.harmonic_map(L, B, Z)[free]).max())}
+            "diff": float(np.abs(factor(rhs) - nt.harmonic_map(L, B, Z)[free]).max()),
+            # the columns of Z solved with the probe's or without: the same numbers
+            "joined_diff": float(np.abs(factor(joined)[:, :2] - factor(rhs)).max())}
 
 
 def main():
@@ -117,9 +131,17 @@ def main():
               f"{ms * t['order given']:>11.2f} {geometric:>15} {ms * t['solve']:>6.2f} "
               f"{values:>39} {t['libigl'] / t['ours']:>10.2f}x "
               f"{t['libigl'] / (t['ours'] - amd_share):>16.2f}x")
+        print(f"{'':>9} the probe's column apart and joined: solves "
+              f"{ms * t['probe apart']:.2f} and {ms * t['probe joined']:.2f} ms "
+              f"({t['probe apart'] / t['probe joined']:.2f}x), the README's call "
+              f"{ms * t['ours, probe apart']:.2f} and {ms * t['ours']:.2f} ms "
+              f"({t['ours, probe apart'] / t['ours']:.2f}x)")
         if not r["same_order"]:
             print("  (cvxopt.amd's order is not the one CHOLMOD computes: "
                   "'order given' is not AMD's share)")
+        if not r["joined_diff"] < 1e-12:
+            sys.exit(f"Z's columns solved with the probe's are {r['joined_diff']:.1e} "
+                     "from those solved alone")
         if not r["diff"] < 1e-10:
             sys.exit(f"the factor's solve is {r['diff']:.1e} from harmonic_map's")
 

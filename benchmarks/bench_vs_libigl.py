@@ -102,9 +102,10 @@ def best_alternating(*fs, repeat, faults=None):
 def backend_alone(L, B):
     """The backend's own work in the harmonic map, without ours: the
     analysis and factorization of the interior block (split before the
-    clock) by the backend "auto" takes, and the solves of the probe's column
-    and of the two columns of ``Z``. No call of the harmonic map can take
-    less; libigl's time over this one bounds our ratio."""
+    clock) by the backend "auto" takes, and one solve of three columns (the
+    probe's and the two of ``Z``, which the harmonic map solves together).
+    No call of the harmonic map can take less; libigl's time over this one
+    bounds our ratio."""
     from nt_toolbox import _backends
     from nt_toolbox.solve import _split
 
@@ -118,9 +119,7 @@ def backend_alone(L, B):
     rhs = np.random.default_rng(0).standard_normal((A.shape[0], 3))
 
     def run():
-        solve = _backends.factor(A, solver, spd=True)
-        solve(rhs[:, :1])
-        return solve(rhs[:, 1:])
+        return _backends.factor(A, solver, spd=True)(rhs)
     return run, solver
 
 
@@ -227,7 +226,7 @@ def markdown(report):
              if r.get("harmonic", {}).get("backend_alone")]
     if alone:
         lines += ["", "The harmonic map's backend alone (its analysis, factorization and "
-                  "three column solves, on the block split before the clock), the rest of "
+                  "one solve of three columns, on the block split before the clock), the rest of "
                   "our call (weights, Laplacian, split, checks), and libigl's time over the "
                   "backend's, the most any call on that backend could reach: "
                   + "; ".join(f"{v:,}: {h['backend']} {1e3 * h['backend_alone']:.1f} ms + "

@@ -64,10 +64,10 @@ def test_backend_alone_solves_the_interior_block(nefertiti):
     run, solver = _vs_libigl().backend_alone(L, B)
     assert solver == next(s for s in _backends.auto_candidates(len(V) - len(B), True)
                           if _backends.module(s) is not None)
-    X = run()
+    X = run()  # the three columns in one solve, as the harmonic map makes it
     I = np.setdiff1d(np.arange(len(V)), B)
-    rhs = np.random.default_rng(0).standard_normal((len(I), 3))[:, 1:]
-    assert X.shape == (len(I), 2)
+    rhs = np.random.default_rng(0).standard_normal((len(I), 3))
+    assert X.shape == (len(I), 3)
     assert np.allclose(L.toarray()[np.ix_(I, I)] @ X, rhs, rtol=0, atol=1e-10)
 
 
@@ -185,6 +185,6 @@ def test_bench_cholmod_phases_gives_amd_its_own_order(nefertiti):
     bench = _bench("bench_cholmod_phases")
     V, F = nefertiti
     r = bench.row(V, F, repeat=1)
-    assert r["same_order"] and r["diff"] < 1e-10
+    assert r["same_order"] and r["diff"] < 1e-10 and r["joined_diff"] < 1e-12
     assert r["vertices"] == len(V) and 0 < r["unknowns"] < len(V)
     assert all(t > 0 for t in r["seconds"].values())
