@@ -702,8 +702,9 @@ def harmonic_map(L, B, Z, *, solver="auto", tol=1e-10, V=None, ordering="auto"):
     -----
     Sparse all the way: the boundary columns are moved to the right-hand
     side, the interior block ``L_II`` is factored once and both coordinates
-    are solved with that factorization. To re-solve for new boundary
-    positions without refactoring, use :class:`HarmonicSolver`. With
+    are solved with that factorization, in the same call as the probe of
+    its accuracy (see :class:`HarmonicSolver`, Notes). To re-solve for new
+    boundary positions without refactoring, use :class:`HarmonicSolver`. With
     positive weights and ``Z`` on a strictly convex curve, or on a convex
     polygon where no interior edge joins two vertices placed on one side,
     the map is a bijection onto the region inside (Tutte 1963; Floater
