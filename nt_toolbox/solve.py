@@ -638,7 +638,6 @@ class HarmonicSolver:
                 Y[self._interior] = Y_I
         return Y
 
-
     def _solve_probed(self, rhs):
         """``A^-1 rhs``; with a deferred probe, its ``A x`` solved as one more
         column of the same call, and checked (:class:`_ProbeFailed`)."""
