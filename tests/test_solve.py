@@ -1014,9 +1014,9 @@ def test_a_deferred_probe_that_fails_warns_or_raises_as_the_solver_does(solver):
     Z = np.array([[2.0, -1.0]])
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        np.testing.assert_allclose(nt.harmonic_map(path(1e-6), [0], Z, solver=solver), [Z[0]] * 3,
-                                   rtol=1e-9)
-    with pytest.warns(nt.IllConditionedWarning, match="ill-conditioned: a probe solve is") as record:
+        UV = nt.harmonic_map(path(1e-6), [0], Z, solver=solver)  # silent
+    np.testing.assert_allclose(UV, [Z[0]] * 3, rtol=1e-9)
+    with pytest.warns(nt.IllConditionedWarning, match="ill-conditioned: a probe solve") as record:
         UV = nt.harmonic_map(path(1e-11), [0], Z, solver=solver)
     assert len(record) == 1 and record[0].filename == __file__
     np.testing.assert_allclose(UV, [Z[0]] * 3, rtol=1e-4)  # constants
