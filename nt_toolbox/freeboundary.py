@@ -259,13 +259,13 @@ def _lscm_system(w, F, n, pins, z_pins):
     return A, b, free
 
 
-
 def _adjoint(A):
     """``A^H`` of a complex CSR matrix, as CSR (for fast products): the
     transpose's new arrays, conjugated in place."""
     AH = A.T.tocsr()
     np.conjugate(AH.data, out=AH.data)
     return AH
+
 
 def _lscm_matrix(V, F):
     """Real (2m, 2n) matrix A with ||A [u; v]||^2 the LSCM energy: the real
