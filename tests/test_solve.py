@@ -1001,6 +1001,22 @@ def test_harmonic_map_solves_its_probe_with_the_boundary_columns(monkeypatch):
     assert np.abs(L[free] @ UV).max() < 1e-12
 
 
+def test_the_deferred_probe_through_cvxopts_own_module(monkeypatch):
+    """Where CHOLMOD cannot be called directly, the same three columns go
+    through cvxopt.cholmod (column by column there): the same map."""
+    require("cvxopt")
+    V, F = grid_mesh(12, jitter=0.3)
+    L = nt.laplacian(nt.cotangent_weights(V, F))
+    B = nt.boundary_loop(F)
+    Z = nt.map_to_circle(V, B)
+    direct = nt.harmonic_map(L, B, Z, solver="cvxopt")
+    monkeypatch.setattr(_cholmod, "library", lambda: None)
+    M = _backends.lower_matrix(np.ones(1), np.zeros(1, np.int64), np.array([0, 1]), 1)
+    assert not isinstance(M, _backends._LowerColumns)  # cvxopt's spmatrix: its module
+    np.testing.assert_allclose(nt.harmonic_map(L, B, Z, solver="cvxopt"), direct,
+                               rtol=0, atol=1e-13)
+
+
 @pytest.mark.parametrize("solver", ["auto", "cvxopt"])
 def test_a_deferred_probe_that_fails_warns_or_raises_as_the_solver_does(solver):
     """The one-shot map's probe, failing in its solve, falls back to the
